@@ -1,0 +1,148 @@
+// The slamsim command line: run scenarios, list resources, generate floor plans.
+#include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "scenario/ScenarioConfig.h"
+#include "scenario/ScenarioRunner.h"
+#include "sim/FloorPlanRasterizer.h"
+#include "sim/ResourceLocator.h"
+#include "slam_core/config/ConfigNode.h"
+#include "slam_core/io/AtomicFile.h"
+#include "slam_core/io/MapServerFormat.h"
+
+namespace {
+
+using namespace slamsim;
+
+constexpr int kExitOk = 0;
+constexpr int kExitExpectationFailed = 1;
+constexpr int kExitBadInput = 2;
+
+struct RunArgs {
+  std::string scenario;
+  std::string out;
+  long long seed = -1;
+  std::vector<std::string> overrides;
+};
+
+int runCommand(const RunArgs& args) {
+  const sim::ResourceLocator resources;
+  std::vector<std::string> overrides = args.overrides;
+  if (args.seed >= 0) overrides.push_back("seed=" + std::to_string(args.seed));
+  const scenario::ScenarioConfig config = scenario::loadScenario(args.scenario, overrides, resources);
+
+  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  scenario::ProgressCallback progress;
+  if (tty) {
+    progress = [](double t, double total, double wall) {
+      std::fprintf(stderr, "\r  %6.1f / %.1f s simulated   %5.1fx real time", t, total,
+                   wall > 0.0 ? t / wall : 0.0);
+      std::fflush(stderr);
+    };
+  }
+  const scenario::RunResult result = scenario::runScenario(config, progress);
+  if (tty) std::fprintf(stderr, "\n");
+  scenario::writeRunOutputs(args.out, config, result);
+
+  std::printf("%s: %.1f s simulated in %.2f s wall (%.1fx real time), seed %llu\n",
+              config.name.c_str(), result.sim_duration, result.wall_time,
+              result.wall_time > 0 ? result.sim_duration / result.wall_time : 0.0,
+              static_cast<unsigned long long>(config.seed));
+  std::printf("route: %.2f m, %s, end error %.3f m\n", result.route_length,
+              result.route_completed ? "completed" : "NOT completed", result.route_end_error);
+  for (const auto& e : result.expectations) {
+    std::printf("expect %-22s value %.4f threshold %.4f  %s\n", e.key.c_str(), e.value,
+                e.threshold, e.passed ? "ok" : "FAILED");
+  }
+  std::printf("outputs: %s/{gt.tum,run.json,metrics.json}\n", args.out.c_str());
+  return result.allExpectationsPassed() ? kExitOk : kExitExpectationFailed;
+}
+
+int listCommand() {
+  const sim::ResourceLocator resources;
+  std::printf("resources: %s\n", resources.root().c_str());
+  std::printf("scenarios:\n");
+  for (const std::string& s : resources.scenarios()) std::printf("  %s\n", s.c_str());
+  std::printf("worlds:\n");
+  for (const std::string& w : resources.worlds()) std::printf("  %s\n", w.c_str());
+  std::printf("robots:\n");
+  for (const std::string& r : resources.robots()) std::printf("  %s\n", r.c_str());
+  return kExitOk;
+}
+
+int floorplanCommand(const std::string& world, std::string out_stem,
+                     const sim::FloorPlanSettings& settings) {
+  const sim::ResourceLocator resources;
+  const std::string xml = resources.worldXml(world);
+  if (!sim::fileExists(xml)) {
+    throw core::ConfigError("floorplan: unknown world '" + world + "' (no " + xml + ")");
+  }
+  if (out_stem.empty()) out_stem = resources.worldDir(world) + "/floorplan";
+  const sim::MujocoModel model = sim::MujocoModel::fromFile(xml);
+  const core::OccupancyRaster raster = sim::FloorPlanRasterizer(settings).rasterize(model);
+  core::writeMapServer(out_stem, raster);
+  std::printf("%s: %dx%d cells of %.3f m at z = %.2f m -> %s.pgm, %s.yaml\n", world.c_str(),
+              raster.width(), raster.height(), raster.resolution(), settings.height,
+              out_stem.c_str(), out_stem.c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"slamsim: a deterministic MuJoCo test harness for multi-sensor SLAM"};
+  app.require_subcommand(1);
+
+  RunArgs run_args;
+  CLI::App* run = app.add_subcommand("run", "run a scenario in lockstep and write its outputs");
+  run->add_option("scenario", run_args.scenario, "scenario YAML file")->required();
+  run->add_option("--out", run_args.out, "output directory")->required();
+  run->add_option("--seed", run_args.seed, "override the scenario's seed")
+      ->check(CLI::NonNegativeNumber);
+  run->add_option("--set", run_args.overrides, "override a key: key.path=value (repeatable)");
+
+  app.add_subcommand("list", "list scenarios, worlds and robots");
+
+  std::string world;
+  std::string out_stem;
+  slamsim::sim::FloorPlanSettings settings;
+  CLI::App* floorplan = app.add_subcommand(
+      "floorplan", "rasterise a world's MJCF into a ground-truth floor plan (map_server PGM+YAML)");
+  floorplan->add_option("world", world, "world name (worlds/<name>/world.xml)")->required();
+  floorplan->add_option("--out", out_stem, "output path without extension (default: "
+                                           "worlds/<name>/floorplan)");
+  floorplan->add_option("--resolution", settings.resolution, "cell size in m")
+      ->check(CLI::PositiveNumber);
+  floorplan->add_option("--height", settings.height, "slice height in m");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  }
+
+  try {
+    if (*run) return runCommand(run_args);
+    if (app.got_subcommand("list")) return listCommand();
+    if (*floorplan) return floorplanCommand(world, out_stem, settings);
+  } catch (const slamsim::core::ConfigError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const slamsim::core::IoError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const slamsim::sim::SimError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  }
+  return kExitBadInput;
+}

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package slamsim needs to build and test. Idempotent: packages
+# already present are skipped, and the script prints what it installs.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git clang-format python3
+  libmujoco-dev          # physics (2.2.2 in bookworm)
+  libqhull-dev           # its CMake target names /usr/include/libqhull_r
+  libeigen3-dev          # linear algebra, SE(2)/SE(3)
+  libyaml-cpp-dev        # scenario files
+  libcli11-dev           # command line
+  libspdlog-dev libfmt-dev
+  nlohmann-json3-dev     # run.json / metrics.json
+  libgtest-dev libgmock-dev googletest
+  libbenchmark-dev
+  libpng-dev             # map.png / overlay.png
+  libbz2-dev             # CARMEN .clf.bz2 logs
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y --no-install-recommends "${missing[@]}"

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "scenario/ScenarioConfig.h"
+#include "slam_core/geometry/StampedPose3.h"
+
+namespace slamsim::scenario {
+
+struct ExpectationResult {
+  std::string key;
+  double value = 0.0;
+  double threshold = 0.0;
+  bool passed = false;
+};
+
+// Everything one run produced, before it is written anywhere.
+struct RunResult {
+  std::vector<core::StampedPose3> ground_truth;
+  std::int64_t physics_steps = 0;
+  double sim_duration = 0.0;
+  double route_length = 0.0;
+  bool route_completed = false;
+  double route_completion_time = -1.0;  // s, negative when not reached
+  double route_end_error = 0.0;         // m, final position vs route goal
+  std::vector<ExpectationResult> expectations;
+  double wall_time = 0.0;  // s, measured only for reporting; never feeds back into the run
+
+  bool allExpectationsPassed() const;
+  // metrics.json content. Everything but the "timing" object is deterministic.
+  nlohmann::ordered_json metricsJson() const;
+};
+
+// Called every simulated second with (simulated time, duration, wall seconds so far).
+using ProgressCallback = std::function<void(double, double, double)>;
+
+// Runs simulation (and, later, sensors and SLAM) in lockstep for the scenario's duration.
+RunResult runScenario(const ScenarioConfig& config, const ProgressCallback& progress = {});
+
+// Writes gt.tum, run.json and metrics.json into `out_dir`. The files are first written to a
+// staging folder beside it and then renamed into place, so an interrupted run leaves either
+// the previous outputs or none.
+void writeRunOutputs(const std::string& out_dir, const ScenarioConfig& config,
+                     const RunResult& result);
+
+// run.json content: effective configuration, seed and versions.
+nlohmann::ordered_json runJson(const ScenarioConfig& config);
+
+}  // namespace slamsim::scenario

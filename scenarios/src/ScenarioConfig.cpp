@@ -1,0 +1,172 @@
+#include "scenario/ScenarioConfig.h"
+
+#include <algorithm>
+
+#include "slam_core/config/ConfigNode.h"
+
+namespace slamsim::scenario {
+namespace {
+
+using core::ConfigNode;
+using core::Range;
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out.empty() ? "none" : out;
+}
+
+void readPhysics(const ConfigNode& node, sim::PhysicsSettings& physics) {
+  physics.dt = node.getDouble("dt", physics.dt, {0.0, 0.01, true, false});
+  physics.implicit = node.getString("integrator", "euler", {"euler", "implicit"}) == "implicit";
+  physics.solver_iterations =
+      static_cast<int>(node.getInt("solver_iterations", physics.solver_iterations, {1, 1000}));
+  physics.solver = node.getString("solver", physics.solver, {"newton", "cg", "pgs"});
+  physics.tolerance = node.getDouble("tolerance", physics.tolerance, {0.0, 1e-2, true, false});
+  node.done();
+}
+
+void readRoute(const ConfigNode& node, ScenarioConfig& config) {
+  sim::RouteSpec& route = config.route;
+  for (const auto& p : node.requirePoints("waypoints")) route.waypoints.emplace_back(p[0], p[1]);
+  route.closed = node.getBool("closed", route.closed);
+  route.laps = static_cast<int>(node.getInt("laps", route.laps, {1, 1000}));
+  if (route.laps > 1 && !route.closed) node.fail("laps", "more than one lap needs closed: true");
+  route.speed = node.getDouble("speed", route.speed, {0.0, 2.0, true, false});
+  route.acceleration = node.getDouble("acceleration", route.acceleration, {0.0, 10.0, true, false});
+  route.yaw_rate = node.getDouble("yaw_rate", route.yaw_rate, {0.0, 10.0, true, false});
+  route.lookahead = node.getDouble("lookahead", route.lookahead, {0.0, 5.0, true, false});
+  route.goal_tolerance =
+      node.getDouble("goal_tolerance", route.goal_tolerance, {0.0, 1.0, true, false});
+  config.heading_name = node.getString("heading", "along_path", {"along_path", "fixed"});
+  route.heading =
+      config.heading_name == "fixed" ? sim::HeadingMode::kFixed : sim::HeadingMode::kAlongPath;
+  if (node.has("fixed_yaw")) {
+    if (route.heading != sim::HeadingMode::kFixed) {
+      node.fail("fixed_yaw", "only applies with heading: fixed");
+    }
+    route.has_fixed_yaw = true;
+    route.fixed_yaw = node.getDouble("fixed_yaw", 0.0, Range::closed(-M_PI, M_PI));
+  }
+  config.control_rate =
+      node.getDouble("control_rate", config.control_rate, {0.0, 1.0 / config.physics.dt, true});
+  node.done();
+}
+
+void readSensors(const ConfigNode& node, ScenarioConfig& config) {
+  const auto& known = knownSensorNames();
+  for (const std::string& name : node.keys()) {
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      node.fail(name, "unknown sensor (expected one of: " + joined(known) + ")");
+    }
+    const ConfigNode sensor = node.child(name);
+    SensorConfig s;
+    s.enabled = sensor.getBool("enabled", true);
+    s.rate = sensor.requireDouble("rate", {0.0, 1.0 / config.physics.dt, true, false});
+    sensor.done();
+    config.sensors[name] = s;
+  }
+  node.done();
+}
+
+void readExpect(const ConfigNode& node, ExpectConfig& expect) {
+  if (node.has("route_end_error_max")) {
+    expect.route_end_error_max = node.getDouble("route_end_error_max", 0.0, Range::positive());
+  }
+  if (node.has("route_complete")) expect.route_complete = node.getBool("route_complete", true);
+  node.done();
+}
+
+}  // namespace
+
+const std::vector<std::string>& knownSensorNames() {
+  static const std::vector<std::string> names = {"lidar2d", "lidar3d", "imu",
+                                                 "encoders", "rgbd", "total_station"};
+  return names;
+}
+
+const std::vector<std::string>& knownPipelineNames() {
+  static const std::vector<std::string> names = {"none"};
+  return names;
+}
+
+ScenarioConfig loadScenario(const std::string& path, const std::vector<std::string>& overrides,
+                            const sim::ResourceLocator& resources) {
+  const ConfigNode root = ConfigNode::loadFile(path, overrides);
+  ScenarioConfig config;
+  config.source = path;
+  config.name = root.requireString("name");
+  config.description = root.getString("description", "");
+  config.world = root.requireString("world");
+  config.world_xml = resources.worldXml(config.world);
+  if (!sim::fileExists(config.world_xml)) {
+    root.fail("world", "unknown world '" + config.world + "' (available: " +
+                           joined(resources.worlds()) + ")");
+  }
+  config.robot = root.getString("robot", "mecanum");
+  config.robot_yaml = resources.robotYaml(config.robot);
+  if (!sim::fileExists(config.robot_yaml)) {
+    root.fail("robot", "unknown robot '" + config.robot + "' (available: " +
+                           joined(resources.robots()) + ")");
+  }
+  config.seed = static_cast<std::uint64_t>(root.getInt("seed", 0, {0.0, 9.0e15}));
+  config.duration = root.requireDouble("duration", {0.0, 86400.0, true, false});
+  readPhysics(root.child("physics"), config.physics);
+
+  const ConfigNode start = root.requireChild("start");
+  config.start.x = start.requireDouble("x");
+  config.start.y = start.requireDouble("y");
+  config.start.yaw = start.getDouble("yaw", 0.0, Range::closed(-M_PI, M_PI));
+  start.done();
+
+  readRoute(root.requireChild("route"), config);
+  const ConfigNode gt = root.child("ground_truth");
+  config.ground_truth_rate =
+      gt.getDouble("rate", config.ground_truth_rate, {0.0, 1.0 / config.physics.dt, true, false});
+  gt.done();
+  readSensors(root.child("sensors"), config);
+  const ConfigNode slam = root.child("slam");
+  config.slam_pipeline = slam.getString("pipeline", "none", knownPipelineNames());
+  slam.done();
+  readExpect(root.child("expect"), config.expect);
+  root.done();
+  return config;
+}
+
+nlohmann::ordered_json ScenarioConfig::toJson() const {
+  nlohmann::ordered_json j;
+  j["name"] = name;
+  if (!description.empty()) j["description"] = description;
+  j["world"] = world;
+  j["robot"] = robot;
+  j["seed"] = seed;
+  j["duration"] = duration;
+  j["physics"] = {{"dt", physics.dt},
+                  {"integrator", physics.implicit ? "implicit" : "euler"},
+                  {"solver_iterations", physics.solver_iterations},
+                  {"solver", physics.solver},
+                  {"tolerance", physics.tolerance}};
+  j["start"] = {{"x", start.x}, {"y", start.y}, {"yaw", start.yaw}};
+  nlohmann::ordered_json waypoints = nlohmann::ordered_json::array();
+  for (const auto& w : route.waypoints) waypoints.push_back({w.x(), w.y()});
+  j["route"] = {{"waypoints", waypoints},     {"closed", route.closed},
+                {"laps", route.laps},         {"speed", route.speed},
+                {"acceleration", route.acceleration}, {"yaw_rate", route.yaw_rate},
+                {"lookahead", route.lookahead}, {"goal_tolerance", route.goal_tolerance},
+                {"heading", heading_name},    {"control_rate", control_rate}};
+  if (route.has_fixed_yaw) j["route"]["fixed_yaw"] = route.fixed_yaw;
+  j["ground_truth"] = {{"rate", ground_truth_rate}};
+  nlohmann::ordered_json sensor_json = nlohmann::ordered_json::object();
+  for (const auto& [sensor, s] : sensors) {
+    sensor_json[sensor] = {{"enabled", s.enabled}, {"rate", s.rate}};
+  }
+  j["sensors"] = sensor_json;
+  j["slam"] = {{"pipeline", slam_pipeline}};
+  nlohmann::ordered_json expect_json = nlohmann::ordered_json::object();
+  if (expect.route_end_error_max) expect_json["route_end_error_max"] = *expect.route_end_error_max;
+  if (expect.route_complete) expect_json["route_complete"] = *expect.route_complete;
+  j["expect"] = expect_json;
+  return j;
+}
+
+}  // namespace slamsim::scenario

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <array>
+#include <map>
+#include <string>
+
+#include "slam_core/odometry/MecanumKinematics.h"
+
+namespace slamsim::sim {
+
+// What robot.yaml says about a robot: where its MJCF is, its kinematics and its mounts.
+struct RobotDescription {
+  std::string name;
+  std::string mjcf_path;  // absolute
+  std::string base_body;
+  double wheel_radius = 0.0;
+  double lx = 0.0;
+  double ly = 0.0;
+  int ticks_per_rev = 0;
+  double max_wheel_speed = 0.0;
+  std::array<std::string, 4> wheel_joints;     // slamsim wheel order (fl, fr, rl, rr)
+  std::array<std::string, 4> wheel_actuators;  // same order
+  std::map<std::string, std::string> mounts;   // mount name -> site name
+
+  core::MecanumKinematics kinematics() const { return {wheel_radius, lx, ly}; }
+
+  // Reads and validates robots/<name>/robot.yaml; throws core::ConfigError.
+  static RobotDescription load(const std::string& yaml_path);
+};
+
+}  // namespace slamsim::sim

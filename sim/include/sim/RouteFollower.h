@@ -1,0 +1,62 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "slam_core/geometry/Pose2.h"
+
+namespace slamsim::sim {
+
+enum class HeadingMode {
+  kFixed,      // keep the start heading (or `fixed_yaw`) the whole way: a holonomic strafe
+  kAlongPath,  // face along the path, turning at corners
+};
+
+struct RouteSpec {
+  std::vector<Eigen::Vector2d> waypoints;
+  bool closed = true;          // return to the start position after the last waypoint
+  int laps = 1;                // times the (closed) circuit is driven
+  double speed = 0.4;          // m/s, cruise speed
+  double acceleration = 0.5;   // m/s^2, limit on the change of the velocity vector
+  double yaw_rate = 1.0;       // rad/s
+  double lookahead = 0.25;     // m, pursuit point ahead of the robot's projection on the path
+  double goal_tolerance = 0.01;  // m
+  HeadingMode heading = HeadingMode::kAlongPath;
+  bool has_fixed_yaw = false;
+  double fixed_yaw = 0.0;
+};
+
+// Holonomic pure pursuit along a polyline that starts at the robot's start position. Each
+// update projects the pose on the path (progress only moves forward), aims at the point one
+// lookahead further, limits speed so the robot can stop at the goal and slow into sharp
+// corners, and limits acceleration. Near the goal it servos onto the last point.
+class RouteFollower {
+ public:
+  RouteFollower(const RouteSpec& spec, const core::Pose2& start);
+
+  // Body twist for the next control period of length dt.
+  core::Twist2 update(const core::Pose2& pose, double dt);
+
+  bool finished() const { return finished_; }
+  const std::vector<Eigen::Vector2d>& path() const { return path_; }
+  const Eigen::Vector2d& goal() const { return path_.back(); }
+  double length() const { return arc_.back(); }
+
+ private:
+  Eigen::Vector2d pointAt(double s) const;
+  size_t segmentAt(double s) const;
+  double project(const Eigen::Vector2d& p);
+  double cornerSpeedLimit(double s) const;
+
+  RouteSpec spec_;
+  std::vector<Eigen::Vector2d> path_;
+  std::vector<double> arc_;  // cumulative length at each path vertex
+  size_t segment_ = 0;       // segment of the last projection
+  double progress_ = 0.0;
+  double hold_yaw_ = 0.0;
+  Eigen::Vector2d velocity_ = Eigen::Vector2d::Zero();  // commanded, world frame
+  double yaw_rate_ = 0.0;
+  bool finished_ = false;
+};
+
+}  // namespace slamsim::sim

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "sim/MujocoModel.h"
+#include "sim/RobotDescription.h"
+#include "slam_core/geometry/Pose2.h"
+#include "slam_core/geometry/StampedPose3.h"
+
+namespace slamsim::sim {
+
+struct PhysicsSettings {
+  double dt = 0.002;          // s; see docs/PERFORMANCE.md for why 2 ms
+  bool implicit = false;      // MuJoCo's implicit-in-velocity integrator (4x slower here)
+  int solver_iterations = 50;
+  std::string solver = "newton";  // newton | cg | pgs
+  double tolerance = 1e-8;        // solver early-exit tolerance
+};
+
+// Geom group of every robot geom, so sensors' ray casts can leave the robot out.
+constexpr int kRobotGeomGroup = 3;
+
+// One world and one robot composed into a single MuJoCo model, the robot standing at its
+// start pose. Owns the model; knows the robot's joints, actuators and mount sites by index.
+class Scene {
+ public:
+  static Scene create(const std::string& world_xml, const RobotDescription& robot,
+                      const core::Pose2& start, const PhysicsSettings& physics);
+
+  mjModel* model() const { return mujoco_.model(); }
+  mjData* data() const { return mujoco_.data(); }
+  const RobotDescription& robot() const { return robot_; }
+
+  // One physics step; throws SimError when MuJoCo reports the state went unstable.
+  void step();
+
+  // Ground truth: the robot's base frame in the world, as MuJoCo computed it last step.
+  core::StampedPose3 basePose(double time) const;
+  core::Pose2 basePose2() const;
+
+  int wheelQposAddress(int wheel) const { return wheel_qpos_[wheel]; }
+  int wheelDofAddress(int wheel) const { return wheel_dof_[wheel]; }
+  int wheelActuator(int wheel) const { return wheel_actuator_[wheel]; }
+  int baseBody() const { return base_body_; }
+  // Site id of a mount named in robot.yaml (lidar, imu, camera, prism); throws if unknown.
+  int mountSite(const std::string& mount) const;
+
+ private:
+  Scene(MujocoModel mujoco, RobotDescription robot);
+
+  MujocoModel mujoco_;
+  RobotDescription robot_;
+  int base_body_ = -1;
+  std::array<int, 4> wheel_qpos_{};
+  std::array<int, 4> wheel_dof_{};
+  std::array<int, 4> wheel_actuator_{};
+};
+
+// MJCF text that includes the world and the robot files into one model.
+std::string composeSceneXml(const std::string& world_xml, const std::string& robot_xml);
+
+}  // namespace slamsim::sim

@@ -1,0 +1,96 @@
+#include "sim/Scene.h"
+
+#include <cmath>
+
+namespace slamsim::sim {
+namespace {
+
+int requireId(const mjModel* m, mjtObj type, const std::string& name, const char* what) {
+  const int id = mj_name2id(m, type, name.c_str());
+  if (id < 0) throw SimError(std::string("robot model has no ") + what + " named '" + name + "'");
+  return id;
+}
+
+}  // namespace
+
+std::string composeSceneXml(const std::string& world_xml, const std::string& robot_xml) {
+  // Both parts are whole MJCF files; <include> merges their sections into one model.
+  return "<mujoco model=\"slamsim_scene\">\n"
+         "  <include file=\"" + world_xml + "\"/>\n"
+         "  <include file=\"" + robot_xml + "\"/>\n"
+         "</mujoco>\n";
+}
+
+Scene::Scene(MujocoModel mujoco, RobotDescription robot)
+    : mujoco_(std::move(mujoco)), robot_(std::move(robot)) {}
+
+Scene Scene::create(const std::string& world_xml, const RobotDescription& robot,
+                    const core::Pose2& start, const PhysicsSettings& physics) {
+  Scene scene(MujocoModel::fromXmlString(composeSceneXml(world_xml, robot.mjcf_path)), robot);
+  mjModel* m = scene.model();
+  m->opt.timestep = physics.dt;
+  m->opt.integrator = physics.implicit ? mjINT_IMPLICIT : mjINT_EULER;
+  m->opt.iterations = physics.solver_iterations;
+  m->opt.tolerance = physics.tolerance;
+  m->opt.solver = physics.solver == "pgs" ? mjSOL_PGS : physics.solver == "cg" ? mjSOL_CG : mjSOL_NEWTON;
+
+  scene.base_body_ = requireId(m, mjOBJ_BODY, robot.base_body, "body");
+  const int free_joint = m->body_jntadr[scene.base_body_];
+  if (free_joint < 0 || m->jnt_type[free_joint] != mjJNT_FREE) {
+    throw SimError("robot base body '" + robot.base_body + "' needs a free joint");
+  }
+  for (int i = 0; i < 4; ++i) {
+    const int joint = requireId(m, mjOBJ_JOINT, robot.wheel_joints[i], "joint");
+    scene.wheel_qpos_[i] = m->jnt_qposadr[joint];
+    scene.wheel_dof_[i] = m->jnt_dofadr[joint];
+    scene.wheel_actuator_[i] = requireId(m, mjOBJ_ACTUATOR, robot.wheel_actuators[i], "actuator");
+  }
+  for (const auto& mount : robot.mounts) requireId(m, mjOBJ_SITE, mount.second, "site");
+
+  // The free joint's reference pose becomes the start pose, so every reset starts there.
+  mjtNum* q = m->qpos0 + m->jnt_qposadr[free_joint];
+  q[0] = start.x;
+  q[1] = start.y;
+  q[3] = std::cos(start.yaw / 2.0);
+  q[4] = 0.0;
+  q[5] = 0.0;
+  q[6] = std::sin(start.yaw / 2.0);
+  scene.mujoco_.reset();
+  return scene;
+}
+
+void Scene::step() {
+  mjData* d = data();
+  mj_step(model(), d);
+  if (d->warning[mjWARN_BADQACC].number > 0) {
+    throw SimError("physics became unstable at t = " + std::to_string(d->time) +
+                   " s (try a smaller physics.dt)");
+  }
+}
+
+core::StampedPose3 Scene::basePose(double time) const {
+  const mjData* d = data();
+  core::StampedPose3 pose;
+  pose.time = time;
+  const mjtNum* p = d->xpos + 3 * base_body_;
+  const mjtNum* q = d->xquat + 4 * base_body_;
+  pose.position = Eigen::Vector3d(p[0], p[1], p[2]);
+  pose.orientation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
+  return pose;
+}
+
+core::Pose2 Scene::basePose2() const {
+  const mjData* d = data();
+  const mjtNum* p = d->xpos + 3 * base_body_;
+  const mjtNum* R = d->xmat + 9 * base_body_;
+  // Heading of the body x axis projected on the floor; robust to small roll and pitch.
+  return {p[0], p[1], std::atan2(R[3], R[0])};
+}
+
+int Scene::mountSite(const std::string& mount) const {
+  const auto it = robot_.mounts.find(mount);
+  if (it == robot_.mounts.end()) throw SimError("robot has no mount named '" + mount + "'");
+  return mj_name2id(model(), mjOBJ_SITE, it->second.c_str());
+}
+
+}  // namespace slamsim::sim

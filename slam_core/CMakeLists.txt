@@ -1,0 +1,12 @@
+# slam_core: the SLAM side. Never links MuJoCo or includes simulator types.
+add_library(slam_core
+  src/config/ConfigNode.cpp
+  src/geometry/Pose2.cpp
+  src/io/AtomicFile.cpp
+  src/io/MapServerFormat.cpp
+  src/io/TumTrajectory.cpp
+  src/mapping/OccupancyRaster.cpp
+  src/odometry/MecanumKinematics.cpp
+)
+target_include_directories(slam_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(slam_core PUBLIC Eigen3::Eigen yaml-cpp)

@@ -1,0 +1,58 @@
+include(GoogleTest)
+
+# One gtest binary per part; each test file sits in the folder of the part it checks.
+function(slamsim_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    SLAMSIM_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SLAMSIM_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+slamsim_test(slam_core_tests
+  SOURCES
+    slam_core/ConfigNodeTest.cpp
+    slam_core/MapServerFormatTest.cpp
+    slam_core/MecanumKinematicsMathTest.cpp
+    slam_core/Pose2Test.cpp
+    slam_core/TumTrajectoryTest.cpp
+  LIBS slam_core)
+
+if(SLAMSIM_WITH_SIM)
+  slamsim_test(sim_tests
+    SOURCES
+      sim/FloorPlanTest.cpp
+      sim/LockstepSchedulerTest.cpp
+      sim/MecanumKinematicsTest.cpp
+      sim/RouteFollowerTest.cpp
+      sim/SceneTest.cpp
+    LIBS slamsim_sim)
+  slamsim_test(scenario_tests
+    SOURCES
+      scenario/ScenarioConfigTest.cpp
+      scenario/ScenarioRunTest.cpp
+    LIBS slamsim_scenario)
+  # End-to-end checks of the slamsim binary (exit codes, messages, outputs).
+  add_test(NAME cli.bad_scenarios
+           COMMAND ${CMAKE_COMMAND} -E env SLAMSIM=$<TARGET_FILE:slamsim>
+                   bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_scenarios_test.sh
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)
+  add_test(NAME cli.determinism
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism_test.sh $<TARGET_FILE:slamsim>
+                   ${CMAKE_SOURCE_DIR}/scenarios/living_room_loop.yaml)
+  add_test(NAME cli.floorplans_up_to_date
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/floorplan_test.sh $<TARGET_FILE:slamsim>
+                   ${CMAKE_SOURCE_DIR})
+  add_test(NAME cli.default_scenario
+           COMMAND $<TARGET_FILE:slamsim> run ${CMAKE_SOURCE_DIR}/scenarios/living_room_loop.yaml
+                   --out ${CMAKE_BINARY_DIR}/test_out/living_room_loop)
+endif()
+
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME style.clang_format
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/clang_format_test.sh ${CLANG_FORMAT}
+                   ${CMAKE_SOURCE_DIR})
+endif()

@@ -1,0 +1,58 @@
+#include "scenario/ScenarioConfig.h"
+
+#include <gtest/gtest.h>
+
+#include "TestPaths.h"
+#include "slam_core/config/ConfigNode.h"
+
+namespace slamsim::scenario {
+namespace {
+
+const sim::ResourceLocator kResources(test::sourceDir());
+
+std::string scenarioPath() { return test::sourceDir() + "/scenarios/living_room_loop.yaml"; }
+
+TEST(ScenarioConfigTest, DefaultScenarioLoadsWithItsValues) {
+  const ScenarioConfig c = loadScenario(scenarioPath(), {}, kResources);
+  EXPECT_EQ(c.name, "living_room_loop");
+  EXPECT_EQ(c.world, "living_room");
+  EXPECT_EQ(c.seed, 42u);
+  EXPECT_DOUBLE_EQ(c.physics.dt, 0.002);
+  EXPECT_EQ(c.route.laps, 2);
+  EXPECT_EQ(c.route.waypoints.size(), 5u);
+  ASSERT_TRUE(c.expect.route_end_error_max.has_value());
+  EXPECT_DOUBLE_EQ(*c.expect.route_end_error_max, 0.05);
+}
+
+TEST(ScenarioConfigTest, OverridesReachTheEffectiveConfig) {
+  const ScenarioConfig c =
+      loadScenario(scenarioPath(), {"route.speed=0.3", "seed=7", "physics.dt=0.001"}, kResources);
+  EXPECT_DOUBLE_EQ(c.route.speed, 0.3);
+  EXPECT_EQ(c.seed, 7u);
+  EXPECT_DOUBLE_EQ(c.toJson()["physics"]["dt"].get<double>(), 0.001);
+}
+
+TEST(ScenarioConfigTest, BadOverrideNamesTheOverride) {
+  try {
+    loadScenario(scenarioPath(), {"route.speed=fast"}, kResources);
+    FAIL();
+  } catch (const core::ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "--set route.speed=fast: route.speed: expected a number, got 'fast'");
+  }
+}
+
+TEST(ScenarioConfigTest, SensorRateAbovePhysicsRateIsRejected) {
+  EXPECT_THROW(loadScenario(scenarioPath(), {"sensors.imu.rate=1000"}, kResources),
+               core::ConfigError);
+  EXPECT_NO_THROW(loadScenario(scenarioPath(), {"sensors.imu.rate=500"}, kResources));
+}
+
+TEST(ScenarioConfigTest, EveryShippedScenarioIsValid) {
+  for (const std::string& s : kResources.scenarios()) {
+    EXPECT_NO_THROW(loadScenario(test::sourceDir() + "/" + s, {}, kResources)) << s;
+  }
+}
+
+}  // namespace
+}  // namespace slamsim::scenario

@@ -1,0 +1,73 @@
+#include "sim/RouteFollower.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace slamsim::sim {
+namespace {
+
+// Integrates the follower's body twist on an ideal holonomic robot.
+struct IdealRobot {
+  core::Pose2 pose;
+  double max_speed = 0.0;
+  void apply(const core::Twist2& t, double dt) {
+    const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+    pose.x += (c * t.vx - s * t.vy) * dt;
+    pose.y += (s * t.vx + c * t.vy) * dt;
+    pose.yaw = core::normalizeAngle(pose.yaw + t.wz * dt);
+    max_speed = std::max(max_speed, std::hypot(t.vx, t.vy));
+  }
+};
+
+RouteSpec square() {
+  RouteSpec spec;
+  spec.waypoints = {{2.0, 0.0}, {2.0, 2.0}, {0.0, 2.0}};
+  spec.closed = true;
+  return spec;
+}
+
+TEST(RouteFollowerTest, ClosedSquareEndsAtItsStart) {
+  RouteFollower follower(square(), {0.0, 0.0, 0.0});
+  EXPECT_NEAR(follower.length(), 8.0, 1e-12);
+  IdealRobot robot;
+  const double dt = 0.01;
+  for (int i = 0; i < 10000 && !follower.finished(); ++i) robot.apply(follower.update(robot.pose, dt), dt);
+  EXPECT_TRUE(follower.finished());
+  EXPECT_LT(std::hypot(robot.pose.x, robot.pose.y), 0.011);
+  EXPECT_LE(robot.max_speed, square().speed + 1e-9);
+}
+
+TEST(RouteFollowerTest, LapsRepeatTheCircuit) {
+  RouteSpec spec = square();
+  spec.laps = 3;
+  RouteFollower follower(spec, {0.0, 0.0, 0.0});
+  EXPECT_NEAR(follower.length(), 24.0, 1e-12);
+}
+
+TEST(RouteFollowerTest, FixedHeadingStrafesWithoutTurning) {
+  RouteSpec spec;
+  spec.waypoints = {{0.0, 1.5}};
+  spec.closed = false;
+  spec.heading = HeadingMode::kFixed;
+  RouteFollower follower(spec, {0.0, 0.0, 0.3});
+  IdealRobot robot;
+  robot.pose = {0.0, 0.0, 0.3};
+  for (int i = 0; i < 3000 && !follower.finished(); ++i) robot.apply(follower.update(robot.pose, 0.01), 0.01);
+  EXPECT_TRUE(follower.finished());
+  EXPECT_NEAR(robot.pose.yaw, 0.3, 1e-9);
+  EXPECT_NEAR(robot.pose.y, 1.5, 0.011);
+}
+
+TEST(RouteFollowerTest, AccelerationIsLimited) {
+  RouteSpec spec;
+  spec.waypoints = {{10.0, 0.0}};
+  spec.closed = false;
+  spec.acceleration = 0.5;
+  RouteFollower follower(spec, {0.0, 0.0, 0.0});
+  const core::Twist2 first = follower.update({0.0, 0.0, 0.0}, 0.1);
+  EXPECT_NEAR(first.vx, 0.05, 1e-12);
+}
+
+}  // namespace
+}  // namespace slamsim::sim

@@ -1,0 +1,60 @@
+#include "sim/Scene.h"
+
+#include <gtest/gtest.h>
+
+#include "TestPaths.h"
+#include "slam_core/config/ConfigNode.h"
+
+namespace slamsim::sim {
+namespace {
+
+TEST(SceneTest, RobotStandsAtTheStartPoseInTheWorld) {
+  const RobotDescription robot = RobotDescription::load(test::robotYaml());
+  Scene scene = Scene::create(test::worldXml("living_room"), robot, {1.0, 1.5, 0.5}, {});
+  const core::Pose2 pose = scene.basePose2();
+  EXPECT_NEAR(pose.x, 1.0, 1e-9);
+  EXPECT_NEAR(pose.y, 1.5, 1e-9);
+  EXPECT_NEAR(pose.yaw, 0.5, 1e-9);
+  EXPECT_NEAR(scene.basePose(0.0).position.z(), robot.wheel_radius, 1e-9);
+  EXPECT_DOUBLE_EQ(scene.model()->opt.timestep, 0.002);
+}
+
+TEST(SceneTest, EveryRobotGeomIsInTheRobotGroup) {
+  const RobotDescription robot = RobotDescription::load(test::robotYaml());
+  Scene scene = Scene::create(test::flatWorldXml(), robot, {}, {});
+  const mjModel* m = scene.model();
+  int robot_geoms = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const bool on_robot = m->geom_bodyid[g] != 0;
+    if (on_robot) {
+      ++robot_geoms;
+      EXPECT_EQ(m->geom_group[g], kRobotGeomGroup) << mj_id2name(m, mjOBJ_GEOM, g);
+    }
+  }
+  EXPECT_GT(robot_geoms, 30);
+}
+
+TEST(SceneTest, RobotDescriptionMatchesTheResearchPlatformSize) {
+  const RobotDescription robot = RobotDescription::load(test::robotYaml());
+  Scene scene = Scene::create(test::flatWorldXml(), robot, {}, {});
+  double mass = 0.0;
+  for (int b = 1; b < scene.model()->nbody; ++b) mass += scene.model()->body_mass[b];
+  EXPECT_NEAR(mass, 5.0, 0.3);
+  EXPECT_EQ(robot.ticks_per_rev, 1320);
+  for (const char* mount : {"lidar", "imu", "camera", "prism"}) {
+    EXPECT_GE(scene.mountSite(mount), 0) << mount;
+  }
+}
+
+TEST(SceneTest, BadRobotFileIsAConfigError) {
+  EXPECT_THROW(RobotDescription::load(test::sourceDir() + "/no/such/robot.yaml"),
+               core::ConfigError);
+}
+
+TEST(SceneTest, BrokenWorldIsASimError) {
+  EXPECT_THROW(MujocoModel::fromXmlString("<mujoco><worldbody><geom type=\"box\"/></mujoco>"),
+               SimError);
+}
+
+}  // namespace
+}  // namespace slamsim::sim
