@@ -1,7 +1,7 @@
 // The slamsim command line: run scenarios, list resources, generate floor plans.
-#include <CLI/CLI.hpp>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -33,7 +33,8 @@ int runCommand(const RunArgs& args) {
   const sim::ResourceLocator resources;
   std::vector<std::string> overrides = args.overrides;
   if (args.seed >= 0) overrides.push_back("seed=" + std::to_string(args.seed));
-  const scenario::ScenarioConfig config = scenario::loadScenario(args.scenario, overrides, resources);
+  const scenario::ScenarioConfig config =
+      scenario::loadScenario(args.scenario, overrides, resources);
 
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   scenario::ProgressCallback progress;
@@ -55,8 +56,8 @@ int runCommand(const RunArgs& args) {
   std::printf("route: %.2f m, %s, end error %.3f m\n", result.route_length,
               result.route_completed ? "completed" : "NOT completed", result.route_end_error);
   for (const auto& e : result.expectations) {
-    std::printf("expect %-22s value %.4f threshold %.4f  %s\n", e.key.c_str(), e.value,
-                e.threshold, e.passed ? "ok" : "FAILED");
+    std::printf("expect %-22s value %.4f threshold %.4f  %s\n", e.key.c_str(), e.value, e.threshold,
+                e.passed ? "ok" : "FAILED");
   }
   std::printf("outputs: %s/{gt.tum,run.json,metrics.json}\n", args.out.c_str());
   return result.allExpectationsPassed() ? kExitOk : kExitExpectationFailed;
@@ -113,8 +114,9 @@ int main(int argc, char** argv) {
   CLI::App* floorplan = app.add_subcommand(
       "floorplan", "rasterise a world's MJCF into a ground-truth floor plan (map_server PGM+YAML)");
   floorplan->add_option("world", world, "world name (worlds/<name>/world.xml)")->required();
-  floorplan->add_option("--out", out_stem, "output path without extension (default: "
-                                           "worlds/<name>/floorplan)");
+  floorplan->add_option("--out", out_stem,
+                        "output path without extension (default: "
+                        "worlds/<name>/floorplan)");
   floorplan->add_option("--resolution", settings.resolution, "cell size in m")
       ->check(CLI::PositiveNumber);
   floorplan->add_option("--height", settings.height, "slice height in m");
@@ -126,7 +128,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    std::fprintf(stderr, "error: %s (see slamsim --help)\n", e.what());
     return kExitBadInput;
   }
 

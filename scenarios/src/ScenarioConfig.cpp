@@ -80,8 +80,8 @@ void readExpect(const ConfigNode& node, ExpectConfig& expect) {
 }  // namespace
 
 const std::vector<std::string>& knownSensorNames() {
-  static const std::vector<std::string> names = {"lidar2d", "lidar3d", "imu",
-                                                 "encoders", "rgbd", "total_station"};
+  static const std::vector<std::string> names = {"lidar2d",  "lidar3d", "imu",
+                                                 "encoders", "rgbd",    "total_station"};
   return names;
 }
 
@@ -100,14 +100,14 @@ ScenarioConfig loadScenario(const std::string& path, const std::vector<std::stri
   config.world = root.requireString("world");
   config.world_xml = resources.worldXml(config.world);
   if (!sim::fileExists(config.world_xml)) {
-    root.fail("world", "unknown world '" + config.world + "' (available: " +
-                           joined(resources.worlds()) + ")");
+    root.fail("world", "unknown world '" + config.world +
+                           "' (available: " + joined(resources.worlds()) + ")");
   }
   config.robot = root.getString("robot", "mecanum");
   config.robot_yaml = resources.robotYaml(config.robot);
   if (!sim::fileExists(config.robot_yaml)) {
-    root.fail("robot", "unknown robot '" + config.robot + "' (available: " +
-                           joined(resources.robots()) + ")");
+    root.fail("robot", "unknown robot '" + config.robot +
+                           "' (available: " + joined(resources.robots()) + ")");
   }
   config.seed = static_cast<std::uint64_t>(root.getInt("seed", 0, {0.0, 9.0e15}));
   config.duration = root.requireDouble("duration", {0.0, 86400.0, true, false});
@@ -149,11 +149,16 @@ nlohmann::ordered_json ScenarioConfig::toJson() const {
   j["start"] = {{"x", start.x}, {"y", start.y}, {"yaw", start.yaw}};
   nlohmann::ordered_json waypoints = nlohmann::ordered_json::array();
   for (const auto& w : route.waypoints) waypoints.push_back({w.x(), w.y()});
-  j["route"] = {{"waypoints", waypoints},     {"closed", route.closed},
-                {"laps", route.laps},         {"speed", route.speed},
-                {"acceleration", route.acceleration}, {"yaw_rate", route.yaw_rate},
-                {"lookahead", route.lookahead}, {"goal_tolerance", route.goal_tolerance},
-                {"heading", heading_name},    {"control_rate", control_rate}};
+  j["route"] = {{"waypoints", waypoints},
+                {"closed", route.closed},
+                {"laps", route.laps},
+                {"speed", route.speed},
+                {"acceleration", route.acceleration},
+                {"yaw_rate", route.yaw_rate},
+                {"lookahead", route.lookahead},
+                {"goal_tolerance", route.goal_tolerance},
+                {"heading", heading_name},
+                {"control_rate", control_rate}};
   if (route.has_fixed_yaw) j["route"]["fixed_yaw"] = route.fixed_yaw;
   j["ground_truth"] = {{"rate", ground_truth_rate}};
   nlohmann::ordered_json sensor_json = nlohmann::ordered_json::object();

@@ -1,8 +1,9 @@
 #include "scenario/ScenarioRunner.h"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <filesystem>
-#include <unistd.h>
 
 #include "sim/LockstepScheduler.h"
 #include "sim/MecanumDrive.h"
@@ -54,8 +55,8 @@ nlohmann::ordered_json RunResult::metricsJson() const {
                 {"end_error_m", route_end_error}};
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const ExpectationResult& e : expectations) {
-    list.push_back({{"key", e.key}, {"value", e.value}, {"threshold", e.threshold},
-                    {"passed", e.passed}});
+    list.push_back(
+        {{"key", e.key}, {"value", e.value}, {"threshold", e.threshold}, {"passed", e.passed}});
   }
   j["expectations"] = list;
   j["passed"] = allExpectationsPassed();

@@ -73,8 +73,10 @@ core::OccupancyRaster FloorPlanRasterizer::rasterize(const MujocoModel& world) c
     }
     SliceGeom g;
     g.type = type;
-    g.center = Eigen::Vector3d(d->geom_xpos[3 * i], d->geom_xpos[3 * i + 1], d->geom_xpos[3 * i + 2]);
-    g.rotation = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(d->geom_xmat + 9 * i);
+    g.center =
+        Eigen::Vector3d(d->geom_xpos[3 * i], d->geom_xpos[3 * i + 1], d->geom_xpos[3 * i + 2]);
+    g.rotation =
+        Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(d->geom_xmat + 9 * i);
     g.size = Eigen::Vector3d(m->geom_size[3 * i], m->geom_size[3 * i + 1], m->geom_size[3 * i + 2]);
     const Eigen::Vector3d extent = g.rotation.cwiseAbs() * localHalfExtents(g);
     if (std::abs(g.center.z() - settings_.height) > extent.z()) continue;
@@ -91,16 +93,20 @@ core::OccupancyRaster FloorPlanRasterizer::rasterize(const MujocoModel& world) c
   if (geoms.empty()) throw SimError("floor plan: no geometry crosses the slice height");
 
   const double res = settings_.resolution;
-  // Origin on the resolution grid, so regenerating after small edits keeps cells aligned.
-  const double origin_x = std::floor((min_x - settings_.margin) / res) * res;
-  const double origin_y = std::floor((min_y - settings_.margin) / res) * res;
-  const int width = static_cast<int>(std::ceil((max_x + settings_.margin - origin_x) / res));
-  const int height = static_cast<int>(std::ceil((max_y + settings_.margin - origin_y) / res));
+  // Origin on the resolution grid (with a guard against 50.99999 becoming 50), so regenerating
+  // after small edits keeps cells aligned.
+  const double origin_x = std::floor((min_x - settings_.margin) / res + 1e-9) * res;
+  const double origin_y = std::floor((min_y - settings_.margin) / res + 1e-9) * res;
+  const int width = static_cast<int>(std::ceil((max_x + settings_.margin - origin_x) / res - 1e-9));
+  const int height =
+      static_cast<int>(std::ceil((max_y + settings_.margin - origin_y) / res - 1e-9));
   core::OccupancyRaster raster(width, height, res, origin_x, origin_y,
                                core::OccupancyRaster::Cell::kFree);
   for (const SliceGeom& g : geoms) {
-    const int c0 = std::max(0, raster.colOf(g.min_x)), c1 = std::min(width - 1, raster.colOf(g.max_x));
-    const int r0 = std::max(0, raster.rowOf(g.min_y)), r1 = std::min(height - 1, raster.rowOf(g.max_y));
+    const int c0 = std::max(0, raster.colOf(g.min_x)),
+              c1 = std::min(width - 1, raster.colOf(g.max_x));
+    const int r0 = std::max(0, raster.rowOf(g.min_y)),
+              r1 = std::min(height - 1, raster.rowOf(g.max_y));
     bool marked_any = false;
     for (int row = r0; row <= r1; ++row) {
       for (int col = c0; col <= c1; ++col) {
@@ -109,9 +115,9 @@ core::OccupancyRaster FloorPlanRasterizer::rasterize(const MujocoModel& world) c
         int inside_count = 0;
         for (int a = 0; a < 5; ++a) {
           for (int b = 0; b < 5; ++b) {
-            inside_count += inside(g, Eigen::Vector3d(origin_x + (col + (a + 0.5) / 5) * res,
-                                                      origin_y + (row + (b + 0.5) / 5) * res,
-                                                      settings_.height));
+            inside_count += inside(
+                g, Eigen::Vector3d(origin_x + (col + (a + 0.5) / 5) * res,
+                                   origin_y + (row + (b + 0.5) / 5) * res, settings_.height));
           }
         }
         const bool hit = inside_count >= 13;

@@ -21,8 +21,8 @@ LockstepScheduler::Event LockstepScheduler::makeEvent(const std::string& name, d
   if (!(rate_hz > 0.0)) throw SimError(name + ": rate must be positive");
   const double period_ns = 1e9 / rate_hz;
   if (period_ns < static_cast<double>(dt_ns_) * (1.0 - 1e-9)) {
-    throw SimError(name + ": rate " + std::to_string(rate_hz) +
-                   " Hz is above the physics rate " + std::to_string(1.0 / dt_) + " Hz");
+    throw SimError(name + ": rate " + std::to_string(rate_hz) + " Hz is above the physics rate " +
+                   std::to_string(1.0 / dt_) + " Hz");
   }
   Event event{name, period_ns, 0, 0, std::move(callback)};
   return event;
@@ -34,8 +34,7 @@ void LockstepScheduler::advance(Event& event) {
   event.next_ns = std::llround(static_cast<double>(event.next_index) * event.period_ns);
 }
 
-void LockstepScheduler::addController(const std::string& name, double rate_hz,
-                                      Callback callback) {
+void LockstepScheduler::addController(const std::string& name, double rate_hz, Callback callback) {
   controllers_.push_back(makeEvent(name, rate_hz, std::move(callback)));
 }
 

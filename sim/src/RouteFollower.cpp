@@ -1,16 +1,16 @@
 #include "sim/RouteFollower.h"
 
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace slamsim::sim {
 namespace {
 
-constexpr double kYawGain = 2.0;          // 1/s, heading error to yaw rate
-constexpr double kGoalGain = 1.5;         // 1/s, final approach position gain
-constexpr double kCornerAngle = 0.35;     // rad; sharper turns get a corner speed limit
+constexpr double kYawGain = 2.0;             // 1/s, heading error to yaw rate
+constexpr double kGoalGain = 1.5;            // 1/s, final approach position gain
+constexpr double kCornerAngle = 0.35;        // rad; sharper turns get a corner speed limit
 constexpr double kCornerSpeedFactor = 0.35;  // fraction of cruise speed through a right angle
 
 }  // namespace
@@ -28,7 +28,8 @@ RouteFollower::RouteFollower(const RouteSpec& spec, const core::Pose2& start) : 
   }
   if (path_.size() < 2) path_.push_back(origin);  // a route that stays put
   arc_.push_back(0.0);
-  for (size_t i = 1; i < path_.size(); ++i) arc_.push_back(arc_.back() + (path_[i] - path_[i - 1]).norm());
+  for (size_t i = 1; i < path_.size(); ++i)
+    arc_.push_back(arc_.back() + (path_[i] - path_[i - 1]).norm());
   hold_yaw_ = spec.has_fixed_yaw ? spec.fixed_yaw : start.yaw;
 }
 
@@ -112,8 +113,8 @@ core::Twist2 RouteFollower::update(const core::Pose2& pose, double dt) {
   }
   const Eigen::Vector2d change = desired - velocity_;
   const double max_change = spec_.acceleration * dt;
-  velocity_ += change.norm() > max_change ? Eigen::Vector2d(change.normalized() * max_change)
-                                          : change;
+  velocity_ +=
+      change.norm() > max_change ? Eigen::Vector2d(change.normalized() * max_change) : change;
   if (finished_) velocity_.setZero();
 
   double yaw_target = hold_yaw_;
@@ -123,9 +124,10 @@ core::Twist2 RouteFollower::update(const core::Pose2& pose, double dt) {
     if (tangent.norm() > 1e-9) yaw_target = std::atan2(tangent.y(), tangent.x());
     hold_yaw_ = yaw_target;
   }
-  double desired_rate = finished_ ? 0.0
-                                  : std::clamp(kYawGain * core::normalizeAngle(yaw_target - pose.yaw),
-                                               -spec_.yaw_rate, spec_.yaw_rate);
+  double desired_rate = finished_
+                            ? 0.0
+                            : std::clamp(kYawGain * core::normalizeAngle(yaw_target - pose.yaw),
+                                         -spec_.yaw_rate, spec_.yaw_rate);
   const double max_rate_change = 2.0 * spec_.yaw_rate * dt;  // reach full rate in 0.5 s
   yaw_rate_ += std::clamp(desired_rate - yaw_rate_, -max_rate_change, max_rate_change);
   if (finished_) yaw_rate_ = 0.0;

@@ -16,8 +16,12 @@ int requireId(const mjModel* m, mjtObj type, const std::string& name, const char
 std::string composeSceneXml(const std::string& world_xml, const std::string& robot_xml) {
   // Both parts are whole MJCF files; <include> merges their sections into one model.
   return "<mujoco model=\"slamsim_scene\">\n"
-         "  <include file=\"" + world_xml + "\"/>\n"
-         "  <include file=\"" + robot_xml + "\"/>\n"
+         "  <include file=\"" +
+         world_xml +
+         "\"/>\n"
+         "  <include file=\"" +
+         robot_xml +
+         "\"/>\n"
          "</mujoco>\n";
 }
 
@@ -32,7 +36,9 @@ Scene Scene::create(const std::string& world_xml, const RobotDescription& robot,
   m->opt.integrator = physics.implicit ? mjINT_IMPLICIT : mjINT_EULER;
   m->opt.iterations = physics.solver_iterations;
   m->opt.tolerance = physics.tolerance;
-  m->opt.solver = physics.solver == "pgs" ? mjSOL_PGS : physics.solver == "cg" ? mjSOL_CG : mjSOL_NEWTON;
+  m->opt.solver = physics.solver == "pgs"  ? mjSOL_PGS
+                  : physics.solver == "cg" ? mjSOL_CG
+                                           : mjSOL_NEWTON;
 
   scene.base_body_ = requireId(m, mjOBJ_BODY, robot.base_body, "body");
   const int free_joint = m->body_jntadr[scene.base_body_];

@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Same binary + scenario + seed => byte-identical gt.tum, run.json and metrics.json (its
-# "timing" object, the wall-clock figures, removed); another seed still runs.
+# "timing" object, the wall-clock figures, removed); another seed is recorded as such.
 set -eu
 bin=$1
 scenario=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-"$bin" run "$scenario" --out "$work/a" --set duration=30 >/dev/null
-"$bin" run "$scenario" --out "$work/b" --set duration=30 >/dev/null
+"$bin" run "$scenario" --out "$work/a" >/dev/null
+"$bin" run "$scenario" --out "$work/b" >/dev/null
+"$bin" run "$scenario" --out "$work/c" --seed 43 >/dev/null
 strip_timing() { python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); d.pop("timing"); print(json.dumps(d, indent=2))' "$1"; }
 cmp "$work/a/gt.tum" "$work/b/gt.tum"
 cmp "$work/a/run.json" "$work/b/run.json"
@@ -15,4 +16,6 @@ cmp <(strip_timing "$work/a/metrics.json") <(strip_timing "$work/b/metrics.json"
 # Only the timing block may differ in the raw metrics file.
 diff <(grep -v -e wall_time_s -e real_time_factor "$work/a/metrics.json") \
      <(grep -v -e wall_time_s -e real_time_factor "$work/b/metrics.json")
+# The seed is echoed in run.json, so another seed gives another run.json.
+! cmp -s "$work/a/run.json" "$work/c/run.json"
 echo "1 passed, 0 failed"

@@ -1,8 +1,7 @@
-#include "scenario/ScenarioConfig.h"
-
 #include <gtest/gtest.h>
 
 #include "TestPaths.h"
+#include "scenario/ScenarioConfig.h"
 #include "slam_core/config/ConfigNode.h"
 
 namespace slamsim::scenario {

@@ -43,7 +43,8 @@ double agreement(const std::string& world, int rays) {
     const mjtNum origin[3] = {x, y, settings.height};
     const mjtNum dir[3] = {std::cos(angle), std::sin(angle), 0.0};
     int geom = -1;
-    const double mujoco_range = mj_ray(model.model(), model.data(), origin, dir, nullptr, 1, -1, &geom);
+    const double mujoco_range =
+        mj_ray(model.model(), model.data(), origin, dir, nullptr, 1, -1, &geom);
     const double raster_range = raster.castRay(x, y, angle, 100.0);
     ++cast;
     if (mujoco_range < 0.0) {
@@ -56,15 +57,17 @@ double agreement(const std::string& world, int rays) {
                   angle, mujoco_range, mj_id2name(model.model(), mjOBJ_GEOM, geom), raster_range);
     }
   }
-  return static_cast<double>(agreed) / cast;
+  const double fraction = static_cast<double>(agreed) / cast;
+  std::printf("%s: %d of %d rays agree (%.2f %%)\n", world.c_str(), agreed, cast, 100.0 * fraction);
+  return fraction;
 }
 
 TEST(FloorPlanTest, LivingRoomPlanAgreesWithRayCasts) {
-  EXPECT_GE(agreement("living_room", 2000), 0.99);
+  EXPECT_GE(agreement("living_room", 5000), 0.99);
 }
 
 TEST(FloorPlanTest, OfficeCorridorPlanAgreesWithRayCasts) {
-  EXPECT_GE(agreement("office_corridor", 2000), 0.99);
+  EXPECT_GE(agreement("office_corridor", 5000), 0.99);
 }
 
 TEST(FloorPlanTest, RasterizesABoxExactly) {
@@ -89,7 +92,7 @@ TEST(FloorPlanTest, GeomsAboveTheSliceAreIgnored) {
       "<geom type=\"cylinder\" pos=\"3 0 1\" size=\"0.2 1\"/></worldbody></mujoco>");
   const core::OccupancyRaster raster = FloorPlanRasterizer({}).rasterize(model);
   // Only the cylinder crosses the slice, so the raster spans it and its margin alone.
-  EXPECT_EQ(raster.width(), 18);
+  EXPECT_EQ(raster.width(), 18);  // 0.4 m + two 0.25 m margins
   EXPECT_EQ(raster.atPoint(0.0, 0.0), core::OccupancyRaster::Cell::kUnknown);
   EXPECT_EQ(raster.atPoint(3.0, 0.0), core::OccupancyRaster::Cell::kOccupied);
 }

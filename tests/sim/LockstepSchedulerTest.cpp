@@ -1,7 +1,6 @@
-#include "sim/LockstepScheduler.h"
-
 #include <gtest/gtest.h>
 
+#include "sim/LockstepScheduler.h"
 #include "sim/MujocoModel.h"
 
 namespace slamsim::sim {
@@ -10,9 +9,12 @@ namespace {
 TEST(LockstepSchedulerTest, OrderIsControllerPhysicsThenObserversByTimeAndRegistration) {
   LockstepScheduler clock(0.01);
   std::vector<std::string> log;
-  clock.addController("ctrl", 50.0, [&](double t) { log.push_back("c@" + std::to_string(int(t * 100))); });
-  clock.addObserver("slow", 25.0, [&](double t) { log.push_back("s@" + std::to_string(int(t * 100 + 0.5))); });
-  clock.addObserver("fast", 50.0, [&](double t) { log.push_back("f@" + std::to_string(int(t * 100 + 0.5))); });
+  clock.addController("ctrl", 50.0,
+                      [&](double t) { log.push_back("c@" + std::to_string(int(t * 100))); });
+  clock.addObserver("slow", 25.0,
+                    [&](double t) { log.push_back("s@" + std::to_string(int(t * 100 + 0.5))); });
+  clock.addObserver("fast", 50.0,
+                    [&](double t) { log.push_back("f@" + std::to_string(int(t * 100 + 0.5))); });
   int steps = 0;
   clock.run(4, [&] {
     ++steps;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "TestPaths.h"
 #include "sim/LockstepScheduler.h"
@@ -50,6 +51,11 @@ void expectTranslation(const core::Twist2& twist, double max_cross_track) {
   EXPECT_LE(std::abs(moved.yaw), 3.0 * M_PI / 180.0) << "heading drift " << moved.yaw;
   // Cross-track: offset perpendicular to the commanded direction.
   const double cross = (-moved.x * expected_y + moved.y * expected_x) / 2.0;
+  std::printf(
+      "twist (%.2f, %.2f): moved (%.4f, %.4f) of (%.4f, %.4f): error %.2f %% of 2 m, "
+      "heading drift %.3f deg, cross-track %.4f m\n",
+      twist.vx, twist.vy, moved.x, moved.y, expected_x, expected_y, 100.0 * error / 2.0,
+      moved.yaw * 180.0 / M_PI, cross);
   EXPECT_LE(std::abs(cross), max_cross_track) << "cross-track " << cross;
 }
 
@@ -75,6 +81,8 @@ TEST(MecanumKinematicsTest, RotationRateMatchesKinematics) {
   const double rate = 0.5;
   const Motion m = drive({0.0, 0.0, rate}, 2.0);
   const double turned = core::normalizeAngle(m.end.yaw - m.start.yaw);
+  std::printf("rotation: turned %.4f rad of %.4f (%.2f %% error)\n", turned, rate * 2.0,
+              100.0 * (turned - rate * 2.0) / (rate * 2.0));
   EXPECT_NEAR(turned, rate * 2.0, 0.05 * rate * 2.0);
 }
 

@@ -1,8 +1,8 @@
-#include "sim/RouteFollower.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "sim/RouteFollower.h"
 
 namespace slamsim::sim {
 namespace {
@@ -32,7 +32,8 @@ TEST(RouteFollowerTest, ClosedSquareEndsAtItsStart) {
   EXPECT_NEAR(follower.length(), 8.0, 1e-12);
   IdealRobot robot;
   const double dt = 0.01;
-  for (int i = 0; i < 10000 && !follower.finished(); ++i) robot.apply(follower.update(robot.pose, dt), dt);
+  for (int i = 0; i < 10000 && !follower.finished(); ++i)
+    robot.apply(follower.update(robot.pose, dt), dt);
   EXPECT_TRUE(follower.finished());
   EXPECT_LT(std::hypot(robot.pose.x, robot.pose.y), 0.011);
   EXPECT_LE(robot.max_speed, square().speed + 1e-9);
@@ -53,7 +54,8 @@ TEST(RouteFollowerTest, FixedHeadingStrafesWithoutTurning) {
   RouteFollower follower(spec, {0.0, 0.0, 0.3});
   IdealRobot robot;
   robot.pose = {0.0, 0.0, 0.3};
-  for (int i = 0; i < 3000 && !follower.finished(); ++i) robot.apply(follower.update(robot.pose, 0.01), 0.01);
+  for (int i = 0; i < 3000 && !follower.finished(); ++i)
+    robot.apply(follower.update(robot.pose, 0.01), 0.01);
   EXPECT_TRUE(follower.finished());
   EXPECT_NEAR(robot.pose.yaw, 0.3, 1e-9);
   EXPECT_NEAR(robot.pose.y, 1.5, 0.011);

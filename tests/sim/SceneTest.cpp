@@ -1,8 +1,7 @@
-#include "sim/Scene.h"
-
 #include <gtest/gtest.h>
 
 #include "TestPaths.h"
+#include "sim/Scene.h"
 #include "slam_core/config/ConfigNode.h"
 
 namespace slamsim::sim {

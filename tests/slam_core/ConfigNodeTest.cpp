@@ -1,6 +1,6 @@
-#include "slam_core/config/ConfigNode.h"
-
 #include <gtest/gtest.h>
+
+#include "slam_core/config/ConfigNode.h"
 
 namespace slamsim::core {
 namespace {
@@ -34,7 +34,8 @@ TEST(ConfigNodeTest, UnknownKeyNamesFileLineAndPath) {
 
 TEST(ConfigNodeTest, WrongTypeAndRange) {
   const ConfigNode root = ConfigNode::loadString("a: abc\nb: -1\nc: .nan\n", "t.yaml");
-  EXPECT_EQ(errorOf([&] { root.getDouble("a", 0.0); }), "t.yaml:1:1: a: expected a number, got 'abc'");
+  EXPECT_EQ(errorOf([&] { root.getDouble("a", 0.0); }),
+            "t.yaml:1:1: a: expected a number, got 'abc'");
   EXPECT_EQ(errorOf([&] { root.getDouble("b", 0.0, Range::positive()); }),
             "t.yaml:2:1: b: must be > 0, got -1");
   EXPECT_NE(errorOf([&] { root.getDouble("c", 0.0); }).find("finite"), std::string::npos);
@@ -59,16 +60,17 @@ TEST(ConfigNodeTest, OverridesReplaceAndCreateKeys) {
 }
 
 TEST(ConfigNodeTest, ErrorsInOverriddenValuesNameTheOverride) {
-  const ConfigNode root = ConfigNode::loadString("route: {speed: 0.4}\n", "t.yaml",
-                                                 {"route.speed=-2"});
+  const ConfigNode root =
+      ConfigNode::loadString("route: {speed: 0.4}\n", "t.yaml", {"route.speed=-2"});
   EXPECT_EQ(errorOf([&] { root.child("route").getDouble("speed", 0.0, Range::positive()); }),
             "--set route.speed=-2: route.speed: must be > 0, got -2");
 }
 
 TEST(ConfigNodeTest, MalformedOverride) {
   EXPECT_NE(errorOf([] { ConfigNode::loadString("a: 1\n", "t.yaml", {"novalue"}); }), "");
-  EXPECT_NE(errorOf([] { ConfigNode::loadString("a: 1\n", "t.yaml", {"a.b=1"}); }).find("not a section"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf([] { ConfigNode::loadString("a: 1\n", "t.yaml", {"a.b=1"}); }).find("not a section"),
+      std::string::npos);
 }
 
 TEST(ConfigNodeTest, PointsMustBePairs) {

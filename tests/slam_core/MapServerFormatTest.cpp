@@ -1,17 +1,16 @@
-#include "slam_core/io/MapServerFormat.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "slam_core/io/AtomicFile.h"
+#include "slam_core/io/MapServerFormat.h"
 
 namespace slamsim::core {
 namespace {
 
 TEST(MapServerFormatTest, RoundTripKeepsEveryCellAndTheFrame) {
   OccupancyRaster raster(7, 5, 0.05, -1.0, 2.5, OccupancyRaster::Cell::kFree);
-  raster.set(0, 0, OccupancyRaster::Cell::kOccupied);   // lowest row, first column
+  raster.set(0, 0, OccupancyRaster::Cell::kOccupied);  // lowest row, first column
   raster.set(6, 4, OccupancyRaster::Cell::kUnknown);
   raster.set(3, 2, OccupancyRaster::Cell::kOccupied);
   const std::string stem = ::testing::TempDir() + "/map_round_trip";
@@ -35,7 +34,8 @@ TEST(MapServerFormatTest, FirstImageRowIsTheHighestY) {
 TEST(MapServerFormatTest, TruncatedImageIsRejected) {
   const std::string dir = ::testing::TempDir();
   writeFileAtomically(dir + "/short.pgm", "P5\n10 10\n255\nabc");
-  writeFileAtomically(dir + "/short.yaml", "image: short.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n");
+  writeFileAtomically(dir + "/short.yaml",
+                      "image: short.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n");
   EXPECT_THROW(readMapServer(dir + "/short.yaml"), IoError);
 }
 

@@ -1,6 +1,6 @@
-#include "slam_core/geometry/Pose2.h"
-
 #include <gtest/gtest.h>
+
+#include "slam_core/geometry/Pose2.h"
 
 namespace slamsim::core {
 namespace {

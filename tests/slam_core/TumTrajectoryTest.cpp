@@ -1,17 +1,14 @@
-#include "slam_core/io/TumTrajectory.h"
-
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
 #include "slam_core/io/AtomicFile.h"
+#include "slam_core/io/TumTrajectory.h"
 
 namespace slamsim::core {
 namespace {
 
-std::string tempPath(const std::string& name) {
-  return ::testing::TempDir() + "/" + name;
-}
+std::string tempPath(const std::string& name) { return ::testing::TempDir() + "/" + name; }
 
 TEST(TumTrajectoryTest, FormatIsTimeXyzThenQuaternionXyzw) {
   StampedPose3 p;

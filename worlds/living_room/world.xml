@@ -75,12 +75,12 @@
     <geom name="dining_table_leg_3" type="box" pos="8.275 2.575 0.37" size="0.025 0.025 0.37" material="wood_mat" contype="2" conaffinity="2"/>
     <geom name="dining_table_leg_4" type="box" pos="9.325 2.575 0.37" size="0.025 0.025 0.37" material="wood_mat" contype="2" conaffinity="2"/>
     <geom name="chair_1" type="box" pos="8.5 1.55 0.23" size="0.2 0.2 0.23" material="wood_mat" contype="2" conaffinity="2"/>
-    <geom name="chair_2" type="box" pos="9.1 3.05 0.23" size="0.2 0.2 0.23" euler="0 0 -10" material="wood_mat" contype="2" conaffinity="2"/>
+    <geom name="chair_2" type="box" pos="9.1 3.05 0.23" size="0.2 0.2 0.23" material="wood_mat" contype="2" conaffinity="2"/>
 
     <!-- hallway -->
     <geom name="shoe_cabinet" type="box" pos="1.5 7.8 0.5" size="0.6 0.15 0.5" material="wood_mat" contype="2" conaffinity="2"/>
     <geom name="console" type="box" pos="5.5 7.8 0.4" size="0.5 0.15 0.4" material="white_mat" contype="2" conaffinity="2"/>
-    <geom name="coat_rack" type="cylinder" pos="8.0 7.6 0.9" size="0.15 0.9" material="wood_mat" contype="2" conaffinity="2"/>
-    <geom name="umbrella_stand" type="cylinder" pos="9.6 6.0 0.3" size="0.12 0.3" material="frame_mat" contype="2" conaffinity="2"/>
+    <geom name="wardrobe" type="box" pos="8.0 7.65 0.9" size="0.4 0.25 0.9" material="wood_mat" contype="2" conaffinity="2"/>
+    <geom name="umbrella_stand" type="box" pos="9.6 6.0 0.3" size="0.1 0.1 0.3" material="frame_mat" contype="2" conaffinity="2"/>
   </worldbody>
 </mujoco>

@@ -16,8 +16,9 @@ struct FloorPlanSettings {
 // Ground-truth floor plan of a world: the horizontal slice of its static geometry at a given
 // height, computed from the MJCF geoms themselves (boxes, cylinders, capsules, spheres,
 // ellipsoids in any orientation). A cell is occupied when its centre lies inside a geom; a geom
-// that covers no cell centre marks the cell holding its own centre. Planes (the floor) and geoms invisible to rays (alpha 0)
-// are left out. Meshes and height fields are rejected: no exact inside test is implemented.
+// that covers no cell centre marks the cell holding its own centre. Planes (the floor) and geoms
+// invisible to rays (alpha 0) are left out. Meshes and height fields are rejected: no exact inside
+// test is implemented.
 class FloorPlanRasterizer {
  public:
   explicit FloorPlanRasterizer(const FloorPlanSettings& settings) : settings_(settings) {}

@@ -13,9 +13,9 @@ class ResourceLocator {
   explicit ResourceLocator(std::string root) : root_(std::move(root)) {}
 
   const std::string& root() const { return root_; }
-  std::string worldXml(const std::string& world) const;     // worlds/<name>/world.xml
-  std::string worldDir(const std::string& world) const;     // worlds/<name>
-  std::string robotYaml(const std::string& robot) const;    // robots/<name>/robot.yaml
+  std::string worldXml(const std::string& world) const;   // worlds/<name>/world.xml
+  std::string worldDir(const std::string& world) const;   // worlds/<name>
+  std::string robotYaml(const std::string& robot) const;  // robots/<name>/robot.yaml
 
   // Sorted names of what exists, for `slamsim list` and for "did you mean" messages.
   std::vector<std::string> worlds() const;

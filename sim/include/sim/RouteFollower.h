@@ -14,12 +14,12 @@ enum class HeadingMode {
 
 struct RouteSpec {
   std::vector<Eigen::Vector2d> waypoints;
-  bool closed = true;          // return to the start position after the last waypoint
-  int laps = 1;                // times the (closed) circuit is driven
-  double speed = 0.4;          // m/s, cruise speed
-  double acceleration = 0.5;   // m/s^2, limit on the change of the velocity vector
-  double yaw_rate = 1.0;       // rad/s
-  double lookahead = 0.25;     // m, pursuit point ahead of the robot's projection on the path
+  bool closed = true;            // return to the start position after the last waypoint
+  int laps = 1;                  // times the (closed) circuit is driven
+  double speed = 0.4;            // m/s, cruise speed
+  double acceleration = 0.5;     // m/s^2, limit on the change of the velocity vector
+  double yaw_rate = 1.0;         // rad/s
+  double lookahead = 0.25;       // m, pursuit point ahead of the robot's projection on the path
   double goal_tolerance = 0.01;  // m
   HeadingMode heading = HeadingMode::kAlongPath;
   bool has_fixed_yaw = false;

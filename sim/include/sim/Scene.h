@@ -11,8 +11,8 @@
 namespace slamsim::sim {
 
 struct PhysicsSettings {
-  double dt = 0.002;          // s; see docs/PERFORMANCE.md for why 2 ms
-  bool implicit = false;      // MuJoCo's implicit-in-velocity integrator (4x slower here)
+  double dt = 0.002;      // s; see docs/PERFORMANCE.md for why 2 ms
+  bool implicit = false;  // MuJoCo's implicit-in-velocity integrator (4x slower here)
   int solver_iterations = 50;
   std::string solver = "newton";  // newton | cg | pgs
   double tolerance = 1e-8;        // solver early-exit tolerance

@@ -22,16 +22,14 @@ std::string formatNumber(double v) {
 }
 
 // Maps may not repeat a key: YAML says so, and yaml-cpp would silently keep the first.
-void rejectDuplicateKeys(const YAML::Node& node, const std::string& path,
-                         const std::string& file) {
+void rejectDuplicateKeys(const YAML::Node& node, const std::string& path, const std::string& file) {
   if (node.IsMap()) {
     std::set<std::string> seen;
     for (const auto& entry : node) {
       const std::string key = entry.first.Scalar();
       const std::string full = path.empty() ? key : path + "." + key;
       if (!seen.insert(key).second) {
-        throw ConfigError(markText(file, entry.first.Mark()) + ": " + full +
-                          ": duplicate key");
+        throw ConfigError(markText(file, entry.first.Mark()) + ": " + full + ": duplicate key");
       }
       rejectDuplicateKeys(entry.second, full, file);
     }
@@ -311,7 +309,8 @@ std::vector<std::array<double, 2>> ConfigNode::requirePoints(const std::string& 
   for (size_t i = 0; i < v.size(); ++i) {
     const std::string item = key + "[" + std::to_string(i) + "]";
     if (!v[i].IsSequence() || v[i].size() != 2) fail(item, "expected a point [x, y]");
-    points.push_back({toDouble(item, v[i][0], Range::any()), toDouble(item, v[i][1], Range::any())});
+    points.push_back(
+        {toDouble(item, v[i][0], Range::any()), toDouble(item, v[i][1], Range::any())});
   }
   return points;
 }

@@ -43,8 +43,8 @@ std::string nextHeaderToken(const std::string& data, size_t& pos) {
 }  // namespace
 
 void writeMapServer(const std::string& stem, const OccupancyRaster& raster) {
-  std::string pgm = "P5\n" + std::to_string(raster.width()) + " " +
-                    std::to_string(raster.height()) + "\n255\n";
+  std::string pgm =
+      "P5\n" + std::to_string(raster.width()) + " " + std::to_string(raster.height()) + "\n255\n";
   const size_t header = pgm.size();
   pgm.resize(header + static_cast<size_t>(raster.width()) * raster.height());
   for (int image_row = 0; image_row < raster.height(); ++image_row) {
@@ -52,9 +52,15 @@ void writeMapServer(const std::string& stem, const OccupancyRaster& raster) {
     for (int col = 0; col < raster.width(); ++col) {
       unsigned char pixel = kUnknownPixel;
       switch (raster.at(col, row)) {
-        case OccupancyRaster::Cell::kFree: pixel = kFreePixel; break;
-        case OccupancyRaster::Cell::kOccupied: pixel = kOccupiedPixel; break;
-        case OccupancyRaster::Cell::kUnknown: pixel = kUnknownPixel; break;
+        case OccupancyRaster::Cell::kFree:
+          pixel = kFreePixel;
+          break;
+        case OccupancyRaster::Cell::kOccupied:
+          pixel = kOccupiedPixel;
+          break;
+        case OccupancyRaster::Cell::kUnknown:
+          pixel = kUnknownPixel;
+          break;
       }
       pgm[header + static_cast<size_t>(image_row) * raster.width() + col] =
           static_cast<char>(pixel);
@@ -115,8 +121,10 @@ OccupancyRaster readMapServer(const std::string& yaml_path) {
       // map_server's trinary interpretation: occupancy probability p = (255 - pixel) / 255.
       const double p = (255.0 - pixel) / 255.0;
       OccupancyRaster::Cell cell = OccupancyRaster::Cell::kUnknown;
-      if (p > 0.65) cell = OccupancyRaster::Cell::kOccupied;
-      else if (p < 0.196) cell = OccupancyRaster::Cell::kFree;
+      if (p > 0.65)
+        cell = OccupancyRaster::Cell::kOccupied;
+      else if (p < 0.196)
+        cell = OccupancyRaster::Cell::kFree;
       raster.set(col, height - 1 - image_row, cell);
     }
   }

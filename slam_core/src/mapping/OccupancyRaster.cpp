@@ -46,9 +46,8 @@ double OccupancyRaster::castRay(double x, double y, double angle, double max_ran
 }
 
 bool OccupancyRaster::operator==(const OccupancyRaster& other) const {
-  return width_ == other.width_ && height_ == other.height_ &&
-         resolution_ == other.resolution_ && origin_x_ == other.origin_x_ &&
-         origin_y_ == other.origin_y_ && cells_ == other.cells_;
+  return width_ == other.width_ && height_ == other.height_ && resolution_ == other.resolution_ &&
+         origin_x_ == other.origin_x_ && origin_y_ == other.origin_y_ && cells_ == other.cells_;
 }
 
 }  // namespace slamsim::core

@@ -14,8 +14,8 @@ MecanumKinematics::MecanumKinematics(double wheel_radius, double lx, double ly)
 WheelSpeeds MecanumKinematics::inverse(const Twist2& t) const {
   const double k = lx_ + ly_;
   const double r = wheel_radius_;
-  return {(t.vx - t.vy - k * t.wz) / r, (t.vx + t.vy + k * t.wz) / r,
-          (t.vx + t.vy - k * t.wz) / r, (t.vx - t.vy + k * t.wz) / r};
+  return {(t.vx - t.vy - k * t.wz) / r, (t.vx + t.vy + k * t.wz) / r, (t.vx + t.vy - k * t.wz) / r,
+          (t.vx - t.vy + k * t.wz) / r};
 }
 
 Twist2 MecanumKinematics::forward(const WheelSpeeds& w) const {
