@@ -1,1 +1,3 @@
-
+add_executable(physics_bench physics_bench.cpp)
+target_link_libraries(physics_bench PRIVATE slamsim_sim benchmark::benchmark)
+target_compile_definitions(physics_bench PRIVATE SLAMSIM_BENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -3,6 +3,7 @@ add_library(slamsim_sim
   src/FloorPlanRasterizer.cpp
   src/LockstepScheduler.cpp
   src/MecanumDrive.cpp
+  src/MujocoAllocator.cpp
   src/MujocoModel.cpp
   src/ResourceLocator.cpp
   src/RobotDescription.cpp

@@ -12,8 +12,8 @@ import pathlib
 WHEEL_RADIUS = 0.04      # m, outer envelope of the rollers
 LX = 0.10                # m, half wheelbase (centre to front axle)
 LY = 0.145               # m, half track (centre to wheel mid-plane)
-ROLLERS = int(os.environ.get("ROLLERS", 10))             # passive rollers per wheel
-ROLLER_RADIUS = float(os.environ.get("ROLLER_RADIUS", 0.013))    # m, sphere radius of one roller
+ROLLERS = int(os.environ.get("ROLLERS", 9))             # passive rollers per wheel
+ROLLER_RADIUS = float(os.environ.get("ROLLER_RADIUS", 0.014))    # m, sphere radius of one roller
 ROLLER_MASS = 0.006      # kg
 HUB_MASS = 0.12          # kg (hub + motor rotor share)
 CHASSIS_MASS = 4.2       # kg, so the robot weighs about 5 kg

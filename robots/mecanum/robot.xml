@@ -27,221 +27,201 @@
       <body name="fl_hub" pos="0.1 0.145 0">
         <joint name="fl_hub" type="hinge" axis="0 1 0" damping="0.002" armature="0.0005"/>
         <inertial pos="0 0 0" mass="0.12" diaginertia="6e-05 0.0001 6e-05"/>
-        <geom class="hub_visual" size="0.0243 0.012"/>
-        <body name="fl_roller0" pos="0 0 -0.027">
+        <geom class="hub_visual" size="0.0234 0.012"/>
+        <body name="fl_roller0" pos="0 0 -0.026">
           <joint class="roller" name="fl_roller0" axis="0.707107 -0.707107 0"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="fl_roller1" pos="-0.0158702 0 -0.0218435">
-          <joint class="roller" name="fl_roller1" axis="0.572061 -0.707107 -0.415627"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="fl_roller1" pos="-0.0167125 0 -0.0199172">
+          <joint class="roller" name="fl_roller1" axis="0.541675 -0.707107 -0.454519"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="fl_roller2" pos="-0.0256785 0 -0.00834346">
-          <joint class="roller" name="fl_roller2" axis="0.218508 -0.707107 -0.672499"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="fl_roller2" pos="-0.025605 0 -0.00451485">
+          <joint class="roller" name="fl_roller2" axis="0.122788 -0.707107 -0.696364"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="fl_roller3" pos="-0.0256785 0 0.00834346">
-          <joint class="roller" name="fl_roller3" axis="-0.218508 -0.707107 -0.672499"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="fl_roller3" pos="-0.0225167 0 0.013">
+          <joint class="roller" name="fl_roller3" axis="-0.353553 -0.707107 -0.612372"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="fl_roller4" pos="-0.0158702 0 0.0218435">
-          <joint class="roller" name="fl_roller4" axis="-0.572061 -0.707107 -0.415627"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="fl_roller4" pos="-0.00889252 0 0.024432">
+          <joint class="roller" name="fl_roller4" axis="-0.664463 -0.707107 -0.241845"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="fl_roller5" pos="-3.30655e-18 0 0.027">
-          <joint class="roller" name="fl_roller5" axis="-0.707107 -0.707107 -8.65956e-17"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="fl_roller5" pos="0.00889252 0 0.024432">
+          <joint class="roller" name="fl_roller5" axis="-0.664463 -0.707107 0.241845"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="fl_roller6" pos="0.0158702 0 0.0218435">
-          <joint class="roller" name="fl_roller6" axis="-0.572061 -0.707107 0.415627"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="fl_roller6" pos="0.0225167 0 0.013">
+          <joint class="roller" name="fl_roller6" axis="-0.353553 -0.707107 0.612372"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="fl_roller7" pos="0.0256785 0 0.00834346">
-          <joint class="roller" name="fl_roller7" axis="-0.218508 -0.707107 0.672499"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="fl_roller7" pos="0.025605 0 -0.00451485">
+          <joint class="roller" name="fl_roller7" axis="0.122788 -0.707107 0.696364"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="fl_roller8" pos="0.0256785 0 -0.00834346">
-          <joint class="roller" name="fl_roller8" axis="0.218508 -0.707107 0.672499"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
-        </body>
-        <body name="fl_roller9" pos="0.0158702 0 -0.0218435">
-          <joint class="roller" name="fl_roller9" axis="0.572061 -0.707107 0.415627"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="fl_roller8" pos="0.0167125 0 -0.0199172">
+          <joint class="roller" name="fl_roller8" axis="0.541675 -0.707107 0.454519"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
       </body>
       <body name="fr_hub" pos="0.1 -0.145 0">
         <joint name="fr_hub" type="hinge" axis="0 1 0" damping="0.002" armature="0.0005"/>
         <inertial pos="0 0 0" mass="0.12" diaginertia="6e-05 0.0001 6e-05"/>
-        <geom class="hub_visual" size="0.0243 0.012"/>
-        <body name="fr_roller0" pos="0 0 -0.027">
+        <geom class="hub_visual" size="0.0234 0.012"/>
+        <body name="fr_roller0" pos="0 0 -0.026">
           <joint class="roller" name="fr_roller0" axis="0.707107 0.707107 0"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="fr_roller1" pos="-0.0158702 0 -0.0218435">
-          <joint class="roller" name="fr_roller1" axis="0.572061 0.707107 -0.415627"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="fr_roller1" pos="-0.0167125 0 -0.0199172">
+          <joint class="roller" name="fr_roller1" axis="0.541675 0.707107 -0.454519"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="fr_roller2" pos="-0.0256785 0 -0.00834346">
-          <joint class="roller" name="fr_roller2" axis="0.218508 0.707107 -0.672499"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="fr_roller2" pos="-0.025605 0 -0.00451485">
+          <joint class="roller" name="fr_roller2" axis="0.122788 0.707107 -0.696364"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="fr_roller3" pos="-0.0256785 0 0.00834346">
-          <joint class="roller" name="fr_roller3" axis="-0.218508 0.707107 -0.672499"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="fr_roller3" pos="-0.0225167 0 0.013">
+          <joint class="roller" name="fr_roller3" axis="-0.353553 0.707107 -0.612372"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="fr_roller4" pos="-0.0158702 0 0.0218435">
-          <joint class="roller" name="fr_roller4" axis="-0.572061 0.707107 -0.415627"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="fr_roller4" pos="-0.00889252 0 0.024432">
+          <joint class="roller" name="fr_roller4" axis="-0.664463 0.707107 -0.241845"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="fr_roller5" pos="-3.30655e-18 0 0.027">
-          <joint class="roller" name="fr_roller5" axis="-0.707107 0.707107 -8.65956e-17"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="fr_roller5" pos="0.00889252 0 0.024432">
+          <joint class="roller" name="fr_roller5" axis="-0.664463 0.707107 0.241845"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="fr_roller6" pos="0.0158702 0 0.0218435">
-          <joint class="roller" name="fr_roller6" axis="-0.572061 0.707107 0.415627"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="fr_roller6" pos="0.0225167 0 0.013">
+          <joint class="roller" name="fr_roller6" axis="-0.353553 0.707107 0.612372"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="fr_roller7" pos="0.0256785 0 0.00834346">
-          <joint class="roller" name="fr_roller7" axis="-0.218508 0.707107 0.672499"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="fr_roller7" pos="0.025605 0 -0.00451485">
+          <joint class="roller" name="fr_roller7" axis="0.122788 0.707107 0.696364"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="fr_roller8" pos="0.0256785 0 -0.00834346">
-          <joint class="roller" name="fr_roller8" axis="0.218508 0.707107 0.672499"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
-        </body>
-        <body name="fr_roller9" pos="0.0158702 0 -0.0218435">
-          <joint class="roller" name="fr_roller9" axis="0.572061 0.707107 0.415627"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="fr_roller8" pos="0.0167125 0 -0.0199172">
+          <joint class="roller" name="fr_roller8" axis="0.541675 0.707107 0.454519"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
       </body>
       <body name="rl_hub" pos="-0.1 0.145 0">
         <joint name="rl_hub" type="hinge" axis="0 1 0" damping="0.002" armature="0.0005"/>
         <inertial pos="0 0 0" mass="0.12" diaginertia="6e-05 0.0001 6e-05"/>
-        <geom class="hub_visual" size="0.0243 0.012"/>
-        <body name="rl_roller0" pos="0 0 -0.027">
+        <geom class="hub_visual" size="0.0234 0.012"/>
+        <body name="rl_roller0" pos="0 0 -0.026">
           <joint class="roller" name="rl_roller0" axis="0.707107 0.707107 0"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="rl_roller1" pos="-0.0158702 0 -0.0218435">
-          <joint class="roller" name="rl_roller1" axis="0.572061 0.707107 -0.415627"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="rl_roller1" pos="-0.0167125 0 -0.0199172">
+          <joint class="roller" name="rl_roller1" axis="0.541675 0.707107 -0.454519"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="rl_roller2" pos="-0.0256785 0 -0.00834346">
-          <joint class="roller" name="rl_roller2" axis="0.218508 0.707107 -0.672499"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="rl_roller2" pos="-0.025605 0 -0.00451485">
+          <joint class="roller" name="rl_roller2" axis="0.122788 0.707107 -0.696364"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="rl_roller3" pos="-0.0256785 0 0.00834346">
-          <joint class="roller" name="rl_roller3" axis="-0.218508 0.707107 -0.672499"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="rl_roller3" pos="-0.0225167 0 0.013">
+          <joint class="roller" name="rl_roller3" axis="-0.353553 0.707107 -0.612372"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="rl_roller4" pos="-0.0158702 0 0.0218435">
-          <joint class="roller" name="rl_roller4" axis="-0.572061 0.707107 -0.415627"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="rl_roller4" pos="-0.00889252 0 0.024432">
+          <joint class="roller" name="rl_roller4" axis="-0.664463 0.707107 -0.241845"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="rl_roller5" pos="-3.30655e-18 0 0.027">
-          <joint class="roller" name="rl_roller5" axis="-0.707107 0.707107 -8.65956e-17"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="rl_roller5" pos="0.00889252 0 0.024432">
+          <joint class="roller" name="rl_roller5" axis="-0.664463 0.707107 0.241845"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="rl_roller6" pos="0.0158702 0 0.0218435">
-          <joint class="roller" name="rl_roller6" axis="-0.572061 0.707107 0.415627"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="rl_roller6" pos="0.0225167 0 0.013">
+          <joint class="roller" name="rl_roller6" axis="-0.353553 0.707107 0.612372"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="rl_roller7" pos="0.0256785 0 0.00834346">
-          <joint class="roller" name="rl_roller7" axis="-0.218508 0.707107 0.672499"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="rl_roller7" pos="0.025605 0 -0.00451485">
+          <joint class="roller" name="rl_roller7" axis="0.122788 0.707107 0.696364"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="rl_roller8" pos="0.0256785 0 -0.00834346">
-          <joint class="roller" name="rl_roller8" axis="0.218508 0.707107 0.672499"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
-        </body>
-        <body name="rl_roller9" pos="0.0158702 0 -0.0218435">
-          <joint class="roller" name="rl_roller9" axis="0.572061 0.707107 0.415627"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="rl_roller8" pos="0.0167125 0 -0.0199172">
+          <joint class="roller" name="rl_roller8" axis="0.541675 0.707107 0.454519"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
       </body>
       <body name="rr_hub" pos="-0.1 -0.145 0">
         <joint name="rr_hub" type="hinge" axis="0 1 0" damping="0.002" armature="0.0005"/>
         <inertial pos="0 0 0" mass="0.12" diaginertia="6e-05 0.0001 6e-05"/>
-        <geom class="hub_visual" size="0.0243 0.012"/>
-        <body name="rr_roller0" pos="0 0 -0.027">
+        <geom class="hub_visual" size="0.0234 0.012"/>
+        <body name="rr_roller0" pos="0 0 -0.026">
           <joint class="roller" name="rr_roller0" axis="0.707107 -0.707107 0"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="rr_roller1" pos="-0.0158702 0 -0.0218435">
-          <joint class="roller" name="rr_roller1" axis="0.572061 -0.707107 -0.415627"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="rr_roller1" pos="-0.0167125 0 -0.0199172">
+          <joint class="roller" name="rr_roller1" axis="0.541675 -0.707107 -0.454519"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="rr_roller2" pos="-0.0256785 0 -0.00834346">
-          <joint class="roller" name="rr_roller2" axis="0.218508 -0.707107 -0.672499"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="rr_roller2" pos="-0.025605 0 -0.00451485">
+          <joint class="roller" name="rr_roller2" axis="0.122788 -0.707107 -0.696364"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="rr_roller3" pos="-0.0256785 0 0.00834346">
-          <joint class="roller" name="rr_roller3" axis="-0.218508 -0.707107 -0.672499"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="rr_roller3" pos="-0.0225167 0 0.013">
+          <joint class="roller" name="rr_roller3" axis="-0.353553 -0.707107 -0.612372"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="rr_roller4" pos="-0.0158702 0 0.0218435">
-          <joint class="roller" name="rr_roller4" axis="-0.572061 -0.707107 -0.415627"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="rr_roller4" pos="-0.00889252 0 0.024432">
+          <joint class="roller" name="rr_roller4" axis="-0.664463 -0.707107 -0.241845"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="rr_roller5" pos="-3.30655e-18 0 0.027">
-          <joint class="roller" name="rr_roller5" axis="-0.707107 -0.707107 -8.65956e-17"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="rr_roller5" pos="0.00889252 0 0.024432">
+          <joint class="roller" name="rr_roller5" axis="-0.664463 -0.707107 0.241845"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="rr_roller6" pos="0.0158702 0 0.0218435">
-          <joint class="roller" name="rr_roller6" axis="-0.572061 -0.707107 0.415627"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="rr_roller6" pos="0.0225167 0 0.013">
+          <joint class="roller" name="rr_roller6" axis="-0.353553 -0.707107 0.612372"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="rr_roller7" pos="0.0256785 0 0.00834346">
-          <joint class="roller" name="rr_roller7" axis="-0.218508 -0.707107 0.672499"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="rr_roller7" pos="0.025605 0 -0.00451485">
+          <joint class="roller" name="rr_roller7" axis="0.122788 -0.707107 0.696364"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
-        <body name="rr_roller8" pos="0.0256785 0 -0.00834346">
-          <joint class="roller" name="rr_roller8" axis="0.218508 -0.707107 0.672499"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
-        </body>
-        <body name="rr_roller9" pos="0.0158702 0 -0.0218435">
-          <joint class="roller" name="rr_roller9" axis="0.572061 -0.707107 0.415627"/>
-          <inertial pos="0 0 0" mass="0.006" diaginertia="4.056e-07 4.056e-07 4.056e-07"/>
-          <geom class="roller" size="0.013"/>
+        <body name="rr_roller8" pos="0.0167125 0 -0.0199172">
+          <joint class="roller" name="rr_roller8" axis="0.541675 -0.707107 0.454519"/>
+          <inertial pos="0 0 0" mass="0.006" diaginertia="4.704e-07 4.704e-07 4.704e-07"/>
+          <geom class="roller" size="0.014"/>
         </body>
       </body>
     </body>

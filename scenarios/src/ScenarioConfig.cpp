@@ -23,6 +23,8 @@ void readPhysics(const ConfigNode& node, sim::PhysicsSettings& physics) {
       static_cast<int>(node.getInt("solver_iterations", physics.solver_iterations, {1, 1000}));
   physics.solver = node.getString("solver", physics.solver, {"newton", "cg", "pgs"});
   physics.tolerance = node.getDouble("tolerance", physics.tolerance, {0.0, 1e-2, true, false});
+  physics.elliptic_cones = node.getString("cone", physics.elliptic_cones ? "elliptic" : "pyramidal",
+                                          {"pyramidal", "elliptic"}) == "elliptic";
   node.done();
 }
 
@@ -145,7 +147,8 @@ nlohmann::ordered_json ScenarioConfig::toJson() const {
                   {"integrator", physics.implicit ? "implicit" : "euler"},
                   {"solver_iterations", physics.solver_iterations},
                   {"solver", physics.solver},
-                  {"tolerance", physics.tolerance}};
+                  {"tolerance", physics.tolerance},
+                  {"cone", physics.elliptic_cones ? "elliptic" : "pyramidal"}};
   j["start"] = {{"x", start.x}, {"y", start.y}, {"yaw", start.yaw}};
   nlohmann::ordered_json waypoints = nlohmann::ordered_json::array();
   for (const auto& w : route.waypoints) waypoints.push_back({w.x(), w.y()});

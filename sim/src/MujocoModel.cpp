@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "sim/MujocoAllocator.h"
+
 namespace slamsim::sim {
 namespace {
 
@@ -15,6 +17,7 @@ MujocoModel::MujocoModel(mjModel* model) : model_(model), data_(mj_makeData(mode
 }
 
 MujocoModel MujocoModel::fromXmlString(const std::string& xml) {
+  installMujocoAllocator();
   mjVFS vfs;
   mj_defaultVFS(&vfs);
   if (mj_makeEmptyFileVFS(&vfs, kVirtualName, static_cast<int>(xml.size())) != 0) {
@@ -30,6 +33,7 @@ MujocoModel MujocoModel::fromXmlString(const std::string& xml) {
 }
 
 MujocoModel MujocoModel::fromFile(const std::string& path) {
+  installMujocoAllocator();
   char error[1024] = "";
   mjModel* model = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
   if (model == nullptr) throw SimError(path + ": MuJoCo cannot load it: " + error);

@@ -36,6 +36,7 @@ Scene Scene::create(const std::string& world_xml, const RobotDescription& robot,
   m->opt.integrator = physics.implicit ? mjINT_IMPLICIT : mjINT_EULER;
   m->opt.iterations = physics.solver_iterations;
   m->opt.tolerance = physics.tolerance;
+  m->opt.cone = physics.elliptic_cones ? mjCONE_ELLIPTIC : mjCONE_PYRAMIDAL;
   m->opt.solver = physics.solver == "pgs"  ? mjSOL_PGS
                   : physics.solver == "cg" ? mjSOL_CG
                                            : mjSOL_NEWTON;

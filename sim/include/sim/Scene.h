@@ -16,6 +16,7 @@ struct PhysicsSettings {
   int solver_iterations = 50;
   std::string solver = "newton";  // newton | cg | pgs
   double tolerance = 1e-8;        // solver early-exit tolerance
+  bool elliptic_cones = false;    // friction cones: pyramidal (MuJoCo's default) or elliptic
 };
 
 // Geom group of every robot geom, so sensors' ray casts can leave the robot out.
