@@ -39,6 +39,8 @@ if(SLAMSIM_WITH_SIM)
            COMMAND ${CMAKE_COMMAND} -E env SLAMSIM=$<TARGET_FILE:slamsim>
                    bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_scenarios_test.sh
                    ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)
+  add_test(NAME cli.basics
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/basics_test.sh $<TARGET_FILE:slamsim>)
   add_test(NAME cli.determinism
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism_test.sh $<TARGET_FILE:slamsim>
                    ${CMAKE_SOURCE_DIR}/scenarios/living_room_loop.yaml)
