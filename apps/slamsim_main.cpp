@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "scenario/OutputStaging.h"
 #include "scenario/ScenarioConfig.h"
 #include "scenario/ScenarioRunner.h"
 #include "sim/FloorPlanRasterizer.h"
@@ -27,6 +28,7 @@ struct RunArgs {
   std::string out;
   long long seed = -1;
   std::vector<std::string> overrides;
+  bool record_sensors = false;
 };
 
 int runCommand(const RunArgs& args) {
@@ -45,9 +47,14 @@ int runCommand(const RunArgs& args) {
       std::fflush(stderr);
     };
   }
-  const scenario::RunResult result = scenario::runScenario(config, progress);
+  scenario::OutputStaging staging(args.out);
+  scenario::RunOptions options;
+  options.progress = progress;
+  if (args.record_sensors) options.record_dir = staging.path() + "/sensors";
+  const scenario::RunResult result = scenario::runScenario(config, options);
   if (tty) std::fprintf(stderr, "\n");
-  scenario::writeRunOutputs(args.out, config, result);
+  scenario::writeRunOutputs(staging.path(), config, result);
+  staging.commit();
 
   std::printf("%s: %.1f s simulated in %.2f s wall (%.1fx real time), seed %llu\n",
               config.name.c_str(), result.sim_duration, result.wall_time,
@@ -59,7 +66,8 @@ int runCommand(const RunArgs& args) {
     std::printf("expect %-22s value %.4f threshold %.4f  %s\n", e.key.c_str(), e.value, e.threshold,
                 e.passed ? "ok" : "FAILED");
   }
-  std::printf("outputs: %s/{gt.tum,run.json,metrics.json}\n", args.out.c_str());
+  std::printf("outputs: %s/{gt.tum,run.json,metrics.json%s}\n", args.out.c_str(),
+              args.record_sensors ? ",sensors/" : "");
   return result.allExpectationsPassed() ? kExitOk : kExitExpectationFailed;
 }
 
@@ -105,6 +113,8 @@ int main(int argc, char** argv) {
   run->add_option("--seed", run_args.seed, "override the scenario's seed")
       ->check(CLI::NonNegativeNumber);
   run->add_option("--set", run_args.overrides, "override a key: key.path=value (repeatable)");
+  run->add_flag("--record-sensors", run_args.record_sensors,
+                "write every sensor stream to DIR/sensors/ (CARMEN log, CSV, PCD, PNG)");
 
   app.add_subcommand("list", "list scenarios, worlds and robots");
 

@@ -55,18 +55,43 @@ void readRoute(const ConfigNode& node, ScenarioConfig& config) {
   node.done();
 }
 
-void readSensors(const ConfigNode& node, ScenarioConfig& config) {
+void readSensors(const ConfigNode& node, ScenarioConfig& config,
+                 const sim::ResourceLocator& resources) {
   const auto& known = knownSensorNames();
+  const double physics_rate = 1.0 / config.physics.dt;
+  SensorsConfig& out = config.sensors;
   for (const std::string& name : node.keys()) {
     if (std::find(known.begin(), known.end(), name) == known.end()) {
       node.fail(name, "unknown sensor (expected one of: " + joined(known) + ")");
     }
     const ConfigNode sensor = node.child(name);
-    SensorConfig s;
-    s.enabled = sensor.getBool("enabled", true);
-    s.rate = sensor.requireDouble("rate", {0.0, 1.0 / config.physics.dt, true, false});
-    sensor.done();
-    config.sensors[name] = s;
+    const bool enabled = sensor.getBool("enabled", true);
+    // A disabled sensor is still validated, so a typo never hides behind enabled: false.
+    if (name == "lidar2d") {
+      const auto c = sensors::Lidar2dConfig::read(sensor, physics_rate);
+      if (enabled) out.lidar2d = c;
+    } else if (name == "imu") {
+      const auto c = sensors::ImuConfig::read(sensor, physics_rate);
+      if (enabled) out.imu = c;
+    } else if (name == "encoders") {
+      const auto c = sensors::WheelEncoderConfig::read(sensor, physics_rate);
+      if (enabled) out.encoders = c;
+    } else if (name == "total_station") {
+      const auto c = sensors::TotalStationConfig::read(sensor, physics_rate);
+      const std::string survey = resources.worldDir(config.world) + "/survey.yaml";
+      if (!sim::fileExists(survey)) {
+        node.fail(name, "world '" + config.world + "' has no survey.yaml for a total station");
+      }
+      const sensors::Survey parsed = sensors::Survey::load(survey);
+      if (!c.station.empty() && parsed.station(c.station) == nullptr) {
+        sensor.fail("station", "no station '" + c.station + "' in " + survey);
+      }
+      if (parsed.stations.empty()) node.fail(name, survey + " lists no station");
+      if (enabled) {
+        out.total_station = c;
+        out.survey_yaml = survey;
+      }
+    }
   }
   node.done();
 }
@@ -126,13 +151,68 @@ ScenarioConfig loadScenario(const std::string& path, const std::vector<std::stri
   config.ground_truth_rate =
       gt.getDouble("rate", config.ground_truth_rate, {0.0, 1.0 / config.physics.dt, true, false});
   gt.done();
-  readSensors(root.child("sensors"), config);
+  readSensors(root.child("sensors"), config, resources);
   const ConfigNode slam = root.child("slam");
   config.slam_pipeline = slam.getString("pipeline", "none", knownPipelineNames());
   slam.done();
   readExpect(root.child("expect"), config.expect);
   root.done();
   return config;
+}
+
+nlohmann::ordered_json SensorsConfig::toJson() const {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  if (lidar2d) {
+    const auto& c = *lidar2d;
+    j["lidar2d"] = {{"rate", c.rate},
+                    {"beams", c.beams},
+                    {"angle_min", c.angle_min},
+                    {"fov", c.fov},
+                    {"range_min", c.range_min},
+                    {"range_max", c.range_max},
+                    {"mount", c.mount},
+                    {"motion_distortion", c.motion_distortion},
+                    {"noise",
+                     {{"range_sigma", c.range_sigma},
+                      {"range_sigma_per_m", c.range_sigma_per_m},
+                      {"bias_mean", c.bias_mean},
+                      {"bias_stddev", c.bias_stddev},
+                      {"precision", c.precision},
+                      {"dropout", c.dropout},
+                      {"outlier", c.outlier}}}};
+  }
+  if (imu) {
+    const auto axis = [](const sensors::ImuAxisNoise& a, const std::string& p) {
+      return nlohmann::ordered_json{{p + "_noise_density", a.noise_density},
+                                    {p + "_random_walk", a.random_walk},
+                                    {p + "_turn_on_bias_sigma", a.turn_on_bias_sigma},
+                                    {p + "_scale_factor_sigma", a.scale_factor_sigma},
+                                    {p + "_quantization", a.quantization},
+                                    {p + "_saturation", a.saturation}};
+    };
+    nlohmann::ordered_json noise = axis(imu->accel, "accel");
+    noise.update(axis(imu->gyro, "gyro"));
+    j["imu"] = {{"rate", imu->rate}, {"mount", imu->mount}, {"noise", noise}};
+  }
+  if (encoders) {
+    j["encoders"] = {{"rate", encoders->rate},
+                     {"ticks_per_rev", encoders->ticks_per_rev},
+                     {"noise", {{"missed_tick", encoders->missed_tick}}}};
+  }
+  if (total_station) {
+    const auto& c = *total_station;
+    j["total_station"] = {{"station", c.station},
+                          {"mount", c.mount},
+                          {"rate", c.rate},
+                          {"latency", c.latency},
+                          {"max_range", c.max_range},
+                          {"survey_control_points", c.survey_control_points},
+                          {"noise",
+                           {{"angle_sigma_arcsec", c.angle_sigma_arcsec},
+                            {"distance_sigma_mm", c.distance_sigma_mm},
+                            {"distance_sigma_ppm", c.distance_sigma_ppm}}}};
+  }
+  return j;
 }
 
 nlohmann::ordered_json ScenarioConfig::toJson() const {
@@ -164,11 +244,7 @@ nlohmann::ordered_json ScenarioConfig::toJson() const {
                 {"control_rate", control_rate}};
   if (route.has_fixed_yaw) j["route"]["fixed_yaw"] = route.fixed_yaw;
   j["ground_truth"] = {{"rate", ground_truth_rate}};
-  nlohmann::ordered_json sensor_json = nlohmann::ordered_json::object();
-  for (const auto& [sensor, s] : sensors) {
-    sensor_json[sensor] = {{"enabled", s.enabled}, {"rate", s.rate}};
-  }
-  j["sensors"] = sensor_json;
+  j["sensors"] = sensors.toJson();
   j["slam"] = {{"pipeline", slam_pipeline}};
   nlohmann::ordered_json expect_json = nlohmann::ordered_json::object();
   if (expect.route_end_error_max) expect_json["route_end_error_max"] = *expect.route_end_error_max;

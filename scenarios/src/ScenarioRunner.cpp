@@ -5,11 +5,17 @@
 #include <chrono>
 #include <filesystem>
 
+#include "scenario/SensorRecorder.h"
+#include "sensors_sim/ImuSensor.h"
+#include "sensors_sim/Lidar2dSensor.h"
+#include "sensors_sim/TotalStationSensor.h"
+#include "sensors_sim/WheelEncoderSensor.h"
 #include "sim/LockstepScheduler.h"
 #include "sim/MecanumDrive.h"
 #include "sim/Scene.h"
 #include "slam_core/io/AtomicFile.h"
 #include "slam_core/io/TumTrajectory.h"
+#include "slam_core/odometry/WheelOdometry.h"
 
 #ifndef SLAMSIM_VERSION
 #define SLAMSIM_VERSION "unknown"
@@ -19,7 +25,6 @@
 #endif
 
 namespace slamsim::scenario {
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -58,6 +63,9 @@ nlohmann::ordered_json RunResult::metricsJson() const {
     list.push_back(
         {{"key", e.key}, {"value", e.value}, {"threshold", e.threshold}, {"passed", e.passed}});
   }
+  nlohmann::ordered_json counts = nlohmann::ordered_json::object();
+  for (const auto& [stream, n] : sensor_counts) counts[stream] = n;
+  j["sensors"] = counts;
   j["expectations"] = list;
   j["passed"] = allExpectationsPassed();
   j["timing"] = {{"wall_time_s", wall_time},
@@ -65,16 +73,33 @@ nlohmann::ordered_json RunResult::metricsJson() const {
   return j;
 }
 
-RunResult runScenario(const ScenarioConfig& config, const ProgressCallback& progress) {
+namespace {
+
+// The lidar site's pose in the base frame (planar part), for the laser pose of ROBOTLASER1.
+core::Pose2 lidarOffset(const sim::Scene& scene, const std::string& mount) {
+  const core::Pose2 base = scene.basePose2();
+  const int site = scene.mountSite(mount);
+  const mjtNum* p = scene.data()->site_xpos + 3 * site;
+  const mjtNum* R = scene.data()->site_xmat + 9 * site;
+  return base.between({p[0], p[1], std::atan2(R[3], R[0])});
+}
+
+}  // namespace
+
+RunResult runScenario(const ScenarioConfig& config, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   const sim::RobotDescription robot = sim::RobotDescription::load(config.robot_yaml);
   sim::Scene scene = sim::Scene::create(config.world_xml, robot, config.start, config.physics);
   sim::MecanumDrive drive(scene);
   sim::RouteFollower follower(config.route, config.start);
   sim::LockstepScheduler clock(config.physics.dt);
+  const double physics_rate = 1.0 / config.physics.dt;
 
   RunResult result;
   result.route_length = follower.length();
+  std::unique_ptr<SensorRecorder> recorder;
+  if (!options.record_dir.empty()) recorder = std::make_unique<SensorRecorder>(options.record_dir);
+
   const double control_period = 1.0 / config.control_rate;
   clock.addController("route_follower", config.control_rate, [&](double t) {
     const core::Twist2 twist = follower.update(scene.basePose2(), control_period);
@@ -83,19 +108,86 @@ RunResult runScenario(const ScenarioConfig& config, const ProgressCallback& prog
       result.route_completion_time = t;
     }
   });
+
+  // Observers, in this registration order (it decides the order within one step):
+  // ground truth, encoders (and wheel odometry), IMU, 2D lidar, total station.
   clock.addObserver("ground_truth", config.ground_truth_rate,
                     [&](double t) { result.ground_truth.push_back(scene.basePose(t)); });
+
+  const SensorsConfig& sc = config.sensors;
+  std::unique_ptr<sensors::WheelEncoderSensor> encoders;
+  core::WheelOdometry odometry(robot.kinematics(), config.start);
+  if (sc.encoders) {
+    encoders = std::make_unique<sensors::WheelEncoderSensor>(*sc.encoders, scene, config.seed);
+    clock.addObserver("encoders", sc.encoders->rate, [&](double t) {
+      const core::WheelEncoderSample sample = encoders->sample(t);
+      odometry.update(sample);
+      ++result.sensor_counts["encoder_samples"];
+      if (recorder) {
+        recorder->encoders(sample);
+        recorder->odometry(t, odometry.pose(), odometry.velocity());
+      }
+    });
+  }
+  std::unique_ptr<sensors::ImuSensor> imu;
+  if (sc.imu) {
+    imu = std::make_unique<sensors::ImuSensor>(*sc.imu, scene, config.seed);
+    clock.addObserver("imu", sc.imu->rate, [&](double t) {
+      const core::ImuSample sample = imu->sample(t);
+      ++result.sensor_counts["imu_samples"];
+      if (recorder) recorder->imu(sample);
+    });
+  }
+  std::unique_ptr<sensors::Lidar2dSensor> lidar;
+  struct ScanStart {
+    core::Pose2 odom, truth;
+    core::Twist2 velocity;
+  } scan_start;
+  core::Pose2 lidar_mount;
+  if (sc.lidar2d) {
+    lidar = std::make_unique<sensors::Lidar2dSensor>(*sc.lidar2d, scene, config.seed);
+    lidar_mount = lidarOffset(scene, sc.lidar2d->mount);
+    clock.addObserver("lidar2d", lidar->updateRate(physics_rate), [&](double t) {
+      // Poses for the CARMEN line are those of the step that measured the scan's first beam.
+      if (lidar->scanStartsBy(t)) {
+        scan_start = {odometry.pose(), scene.basePose2(), odometry.velocity()};
+      }
+      const std::optional<core::LidarScan> scan = lidar->update(t);
+      if (!scan) return;
+      ++result.sensor_counts["lidar2d_scans"];
+      if (recorder) {
+        recorder->laser(*scan, scan_start.odom.compose(lidar_mount), scan_start.odom,
+                        scan_start.velocity, scan_start.truth);
+      }
+    });
+  }
+  std::unique_ptr<sensors::TotalStationSensor> total_station;
+  if (sc.total_station) {
+    total_station = std::make_unique<sensors::TotalStationSensor>(
+        *sc.total_station, sensors::Survey::load(sc.survey_yaml), scene, config.seed);
+    clock.addObserver("total_station", physics_rate, [&](double t) {
+      for (const core::TotalStationObservation& o : total_station->update(t)) {
+        ++result.sensor_counts[o.target == "prism" ? "total_station_prism"
+                                                   : "total_station_control_points"];
+        if (recorder) recorder->totalStation(o);
+      }
+    });
+  }
 
   const std::int64_t total_steps = clock.stepsFor(config.duration);
   const std::int64_t steps_per_report = std::max<std::int64_t>(1, clock.stepsFor(1.0));
   for (std::int64_t done = 0; done < total_steps; done += steps_per_report) {
     clock.run(std::min(steps_per_report, total_steps - done), [&] { scene.step(); });
-    if (progress) {
+    if (options.progress) {
       const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-      progress(clock.time(), config.duration, wall);
+      options.progress(clock.time(), config.duration, wall);
     }
   }
+  if (total_station) {
+    result.sensor_counts["total_station_prism_lost"] = total_station->lost();
+  }
+  if (recorder) recorder->close();
 
   result.physics_steps = clock.stepCount();
   result.sim_duration = clock.time();
@@ -120,36 +212,11 @@ nlohmann::ordered_json runJson(const ScenarioConfig& config) {
   return j;
 }
 
-void writeRunOutputs(const std::string& out_dir, const ScenarioConfig& config,
+void writeRunOutputs(const std::string& dir, const ScenarioConfig& config,
                      const RunResult& result) {
-  const fs::path target(out_dir);
-  const fs::path staging = target.string() + ".partial-" + std::to_string(::getpid());
-  std::error_code ec;
-  fs::remove_all(staging, ec);
-  if (!fs::create_directories(staging, ec) && ec) {
-    throw core::IoError("cannot create " + staging.string() + ": " + ec.message());
-  }
-  try {
-    core::writeTum((staging / "gt.tum").string(), result.ground_truth);
-    core::writeFileAtomically((staging / "run.json").string(), runJson(config).dump(2) + "\n");
-    core::writeFileAtomically((staging / "metrics.json").string(),
-                              result.metricsJson().dump(2) + "\n");
-    if (!fs::exists(target)) {
-      fs::rename(staging, target);
-      return;
-    }
-    // An existing folder keeps whatever else it holds; each output replaces its old file.
-    for (const auto& entry : fs::directory_iterator(staging)) {
-      fs::rename(entry.path(), target / entry.path().filename());
-    }
-    fs::remove_all(staging);
-  } catch (const fs::filesystem_error& e) {
-    fs::remove_all(staging, ec);
-    throw core::IoError(std::string("cannot write outputs to ") + out_dir + ": " + e.what());
-  } catch (...) {
-    fs::remove_all(staging, ec);
-    throw;
-  }
+  core::writeTum(dir + "/gt.tum", result.ground_truth);
+  core::writeFileAtomically(dir + "/run.json", runJson(config).dump(2) + "\n");
+  core::writeFileAtomically(dir + "/metrics.json", result.metricsJson().dump(2) + "\n");
 }
 
 }  // namespace slamsim::scenario

@@ -63,6 +63,15 @@ Scene Scene::create(const std::string& world_xml, const RobotDescription& robot,
   q[5] = 0.0;
   q[6] = std::sin(start.yaw / 2.0);
   scene.mujoco_.reset();
+  // Let the robot settle onto its rollers with the motors holding still, so t = 0 starts
+  // from rest on the floor (an IMU then reads +g, not the free fall of the first contact).
+  mjData* d = scene.data();
+  const int settle_steps = static_cast<int>(std::lround(physics.settle_time / physics.dt));
+  for (int i = 0; i < settle_steps; ++i) {
+    for (int w = 0; w < 4; ++w) d->ctrl[scene.wheel_actuator_[w]] = 0.0;
+    scene.step();
+  }
+  d->time = 0.0;
   return scene;
 }
 

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "TestPaths.h"
 #include "sim/Scene.h"
 #include "slam_core/config/ConfigNode.h"
@@ -9,13 +12,29 @@ namespace {
 
 TEST(SceneTest, RobotStandsAtTheStartPoseInTheWorld) {
   const RobotDescription robot = RobotDescription::load(test::robotYaml());
-  Scene scene = Scene::create(test::worldXml("living_room"), robot, {1.0, 1.5, 0.5}, {});
+  PhysicsSettings no_settling;
+  no_settling.settle_time = 0.0;
+  Scene scene = Scene::create(test::worldXml("living_room"), robot, {1.0, 1.5, 0.5}, no_settling);
   const core::Pose2 pose = scene.basePose2();
   EXPECT_NEAR(pose.x, 1.0, 1e-9);
   EXPECT_NEAR(pose.y, 1.5, 1e-9);
   EXPECT_NEAR(pose.yaw, 0.5, 1e-9);
   EXPECT_NEAR(scene.basePose(0.0).position.z(), robot.wheel_radius, 1e-9);
   EXPECT_DOUBLE_EQ(scene.model()->opt.timestep, 0.002);
+}
+
+TEST(SceneTest, SettlingLeavesTheRobotAtRestWhereItWasPut) {
+  const RobotDescription robot = RobotDescription::load(test::robotYaml());
+  Scene scene = Scene::create(test::worldXml("living_room"), robot, {1.0, 1.5, 0.5}, {});
+  const core::Pose2 pose = scene.basePose2();
+  EXPECT_NEAR(pose.x, 1.0, 1e-3);
+  EXPECT_NEAR(pose.y, 1.5, 1e-3);
+  EXPECT_NEAR(pose.yaw, 0.5, 1e-3);
+  // On its rollers: the axle sinks below R by the gap between two sphere rollers at most.
+  EXPECT_NEAR(scene.basePose(0.0).position.z(), robot.wheel_radius, 2e-3);
+  double speed = 0.0;
+  for (int i = 0; i < 6; ++i) speed = std::max(speed, std::abs(scene.data()->qvel[i]));
+  EXPECT_LT(speed, 1e-3);
 }
 
 TEST(SceneTest, EveryRobotGeomIsInTheRobotGroup) {

@@ -7,6 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "sensors_sim/ImuSensor.h"
+#include "sensors_sim/Lidar2dSensor.h"
+#include "sensors_sim/TotalStationSensor.h"
+#include "sensors_sim/WheelEncoderSensor.h"
 #include "sim/ResourceLocator.h"
 #include "sim/RouteFollower.h"
 #include "sim/Scene.h"
@@ -14,11 +18,15 @@
 
 namespace slamsim::scenario {
 
-// A sensor's section of `sensors:`. Issue-by-issue the sensors grow their own keys; until a
-// sensor is implemented only these are accepted.
-struct SensorConfig {
-  bool enabled = true;
-  double rate = 0.0;  // Hz
+// The enabled sensors of `sensors:`, each validated by its own reader.
+struct SensorsConfig {
+  std::optional<sensors::Lidar2dConfig> lidar2d;
+  std::optional<sensors::ImuConfig> imu;
+  std::optional<sensors::WheelEncoderConfig> encoders;
+  std::optional<sensors::TotalStationConfig> total_station;
+  std::string survey_yaml;  // the world's survey.yaml, when a total station is enabled
+
+  nlohmann::ordered_json toJson() const;
 };
 
 struct ExpectConfig {
@@ -43,7 +51,7 @@ struct ScenarioConfig {
   std::string heading_name;  // as written, for run.json
   double control_rate = 100.0;
   double ground_truth_rate = 50.0;
-  std::map<std::string, SensorConfig> sensors;
+  SensorsConfig sensors;
   std::string slam_pipeline = "none";
   ExpectConfig expect;
 

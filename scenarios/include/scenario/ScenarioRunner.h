@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -28,6 +29,7 @@ struct RunResult {
   double route_completion_time = -1.0;  // s, negative when not reached
   double route_end_error = 0.0;         // m, final position vs route goal
   std::vector<ExpectationResult> expectations;
+  std::map<std::string, std::int64_t> sensor_counts;  // messages per stream, for metrics.json
   double wall_time = 0.0;  // s, measured only for reporting; never feeds back into the run
 
   bool allExpectationsPassed() const;
@@ -38,14 +40,16 @@ struct RunResult {
 // Called every simulated second with (simulated time, duration, wall seconds so far).
 using ProgressCallback = std::function<void(double, double, double)>;
 
-// Runs simulation (and, later, sensors and SLAM) in lockstep for the scenario's duration.
-RunResult runScenario(const ScenarioConfig& config, const ProgressCallback& progress = {});
+struct RunOptions {
+  ProgressCallback progress;
+  std::string record_dir;  // when set, sensor streams are recorded there (SensorRecorder)
+};
 
-// Writes gt.tum, run.json and metrics.json into `out_dir`. The files are first written to a
-// staging folder beside it and then renamed into place, so an interrupted run leaves either
-// the previous outputs or none.
-void writeRunOutputs(const std::string& out_dir, const ScenarioConfig& config,
-                     const RunResult& result);
+// Runs simulation and sensors (and, later, SLAM) in lockstep for the scenario's duration.
+RunResult runScenario(const ScenarioConfig& config, const RunOptions& options = {});
+
+// Writes gt.tum, run.json and metrics.json into `dir` (each file atomically).
+void writeRunOutputs(const std::string& dir, const ScenarioConfig& config, const RunResult& result);
 
 // run.json content: effective configuration, seed and versions.
 nlohmann::ordered_json runJson(const ScenarioConfig& config);

@@ -17,6 +17,7 @@ struct PhysicsSettings {
   std::string solver = "newton";  // newton | cg | pgs
   double tolerance = 1e-8;        // solver early-exit tolerance
   bool elliptic_cones = false;    // friction cones: pyramidal (MuJoCo's default) or elliptic
+  double settle_time = 0.5;       // s of physics before t = 0, motors holding still
 };
 
 // Geom group of every robot geom, so sensors' ray casts can leave the robot out.

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "slam_core/geometry/Pose2.h"
+#include "slam_core/messages/ImuSample.h"
+#include "slam_core/messages/LidarScan.h"
+#include "slam_core/messages/TotalStationObservation.h"
+#include "slam_core/messages/WheelEncoderSample.h"
+
+namespace slamsim::scenario {
+
+// Writes the sensor streams of one run into DIR/sensors/ as they arrive (docs/RECORDING.md):
+// log.clf (CARMEN ODOM / ROBOTLASER1 / TRUEPOS), imu.csv, encoders.csv, total_station.csv.
+class SensorRecorder {
+ public:
+  explicit SensorRecorder(const std::string& sensors_dir);
+  ~SensorRecorder();
+  SensorRecorder(const SensorRecorder&) = delete;
+  SensorRecorder& operator=(const SensorRecorder&) = delete;
+
+  void odometry(double time, const core::Pose2& odom, const core::Twist2& velocity);
+  void laser(const core::LidarScan& scan, const core::Pose2& laser_odom,
+             const core::Pose2& robot_odom, const core::Twist2& velocity, const core::Pose2& truth);
+  void imu(const core::ImuSample& sample);
+  void encoders(const core::WheelEncoderSample& sample);
+  void totalStation(const core::TotalStationObservation& o);
+  // Flushes and closes every file; throws IoError when a write failed.
+  void close();
+  const std::string& directory() const { return dir_; }
+
+ private:
+  std::FILE* open(std::unique_ptr<std::FILE, int (*)(std::FILE*)>& file, const char* name,
+                  const char* header);
+
+  std::string dir_;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> clf_{nullptr, &std::fclose};
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> imu_{nullptr, &std::fclose};
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> encoders_{nullptr, &std::fclose};
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> total_station_{nullptr, &std::fclose};
+  bool failed_ = false;
+};
+
+}  // namespace slamsim::scenario

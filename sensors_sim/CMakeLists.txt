@@ -1,0 +1,14 @@
+# slamsim_sensors: simulated sensors. Read mjData, return slam_core message types.
+add_library(slamsim_sensors
+  src/ImuSensor.cpp
+  src/Lidar2dSensor.cpp
+  src/RayCaster.cpp
+  src/Survey.cpp
+  src/TotalStationSensor.cpp
+  src/WheelEncoderSensor.cpp
+  src/noise/NoiseRng.cpp
+  src/noise/ScalarNoise.cpp
+)
+target_include_directories(slamsim_sensors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+find_package(Threads REQUIRED)
+target_link_libraries(slamsim_sensors PUBLIC slamsim_sim slam_core PRIVATE Threads::Threads)

@@ -1,0 +1,69 @@
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "sensors_sim/RayCaster.h"
+#include "sensors_sim/Survey.h"
+#include "sensors_sim/noise/NoiseRng.h"
+#include "sim/Scene.h"
+#include "slam_core/messages/TotalStationObservation.h"
+
+namespace slamsim::core {
+class ConfigNode;
+}
+
+namespace slamsim::sensors {
+
+struct TotalStationConfig {
+  std::string station;          // a station of survey.yaml; default the first
+  std::string mount = "prism";  // the robot's 360-degree prism
+  double rate = 10.0;           // tracking rate, Hz
+  double latency = 0.0;         // s between measuring and delivering
+  double max_range = 500.0;     // m
+  double angle_sigma_arcsec = 1.0;
+  double distance_sigma_mm = 2.0;
+  double distance_sigma_ppm = 2.0;
+  bool survey_control_points = true;  // one-off measurement of every control point at t = 0
+
+  static TotalStationConfig read(const core::ConfigNode& node, double max_rate);
+};
+
+// A robotic total station at a surveyed setup tracking the robot's prism. Each measurement is
+// the true polar triple plus Gaussian noise (angles in arc-seconds, distance a mm + b ppm);
+// a ray cast from the instrument to the target that hits anything first (the robot's own
+// geoms aside) blocks the measurement, as does a target beyond max_range.
+class TotalStationSensor {
+ public:
+  TotalStationSensor(const TotalStationConfig& config, const Survey& survey,
+                     const sim::Scene& scene, std::uint64_t seed);
+
+  // Call after every physics step: measures when a tracking time has come and returns the
+  // observations whose latency has elapsed by `time` (control-point surveys come first).
+  std::vector<core::TotalStationObservation> update(double time);
+  // Polar measurement of a world point from the station; false when out of sight or range.
+  bool measure(const Eigen::Vector3d& target, const std::string& name, double time, bool add_noise,
+               core::TotalStationObservation& out);
+  Eigen::Vector3d prismPosition() const;
+  // Tracking attempts on the prism, and those lost to occlusion or range.
+  std::int64_t attempts() const { return attempts_; }
+  std::int64_t lost() const { return lost_; }
+
+ private:
+  TotalStationConfig config_;
+  Survey survey_;
+  Survey::Station station_;
+  const sim::Scene& scene_;
+  int prism_site_;
+  RayCaster rays_;
+  NoiseRng rng_;
+  std::int64_t next_index_ = 0;
+  bool surveyed_ = false;
+  std::int64_t attempts_ = 0;
+  std::int64_t lost_ = 0;
+  std::deque<core::TotalStationObservation> pending_;
+};
+
+}  // namespace slamsim::sensors

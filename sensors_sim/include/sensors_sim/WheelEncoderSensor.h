@@ -1,0 +1,44 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "sensors_sim/noise/NoiseRng.h"
+#include "sim/Scene.h"
+#include "slam_core/messages/WheelEncoderSample.h"
+
+namespace slamsim::core {
+class ConfigNode;
+}
+
+namespace slamsim::sensors {
+
+struct WheelEncoderConfig {
+  double rate = 50.0;
+  int ticks_per_rev = 0;     // 0 = robot.yaml's (a 520 gear motor's 1320)
+  double missed_tick = 0.0;  // probability that one tick is not counted
+
+  static WheelEncoderConfig read(const core::ConfigNode& node, double max_rate);
+};
+
+// Quadrature encoders on the four hubs: the tick count follows the hub joint angle (relative to
+// the chassis), so wheel slip on the floor shows up as odometry error, as on a real robot.
+class WheelEncoderSensor {
+ public:
+  WheelEncoderSensor(const WheelEncoderConfig& config, const sim::Scene& scene, std::uint64_t seed);
+
+  core::WheelEncoderSample sample(double time);
+  // Ticks the hub angles give, without missed ticks.
+  std::array<std::int64_t, 4> trueTicks() const;
+  int ticksPerRev() const { return ticks_per_rev_; }
+
+ private:
+  WheelEncoderConfig config_;
+  const sim::Scene& scene_;
+  NoiseRng rng_;
+  int ticks_per_rev_;
+  std::array<std::int64_t, 4> last_true_{};
+  std::array<std::int64_t, 4> counted_{};
+};
+
+}  // namespace slamsim::sensors

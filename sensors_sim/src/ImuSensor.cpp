@@ -1,0 +1,88 @@
+#include "sensors_sim/ImuSensor.h"
+
+#include <cmath>
+
+#include "slam_core/config/ConfigNode.h"
+
+namespace slamsim::sensors {
+namespace {
+
+using core::Range;
+
+ImuAxisNoise readAxis(const core::ConfigNode& noise, const std::string& prefix,
+                      const ImuAxisNoise& defaults) {
+  ImuAxisNoise a = defaults;
+  a.noise_density =
+      noise.getDouble(prefix + "_noise_density", a.noise_density, Range::nonNegative());
+  a.random_walk = noise.getDouble(prefix + "_random_walk", a.random_walk, Range::nonNegative());
+  a.turn_on_bias_sigma =
+      noise.getDouble(prefix + "_turn_on_bias_sigma", a.turn_on_bias_sigma, Range::nonNegative());
+  a.scale_factor_sigma =
+      noise.getDouble(prefix + "_scale_factor_sigma", a.scale_factor_sigma, {0.0, 0.1});
+  a.quantization = noise.getDouble(prefix + "_quantization", a.quantization, Range::nonNegative());
+  a.saturation = noise.getDouble(prefix + "_saturation", a.saturation, Range::nonNegative());
+  return a;
+}
+
+std::unique_ptr<ScalarNoise> makeAxis(const ImuAxisNoise& a, double rate, NoiseRng& rng) {
+  ScalarNoiseSpec spec;
+  spec.stddev = a.noise_density * std::sqrt(rate);
+  spec.random_walk = a.random_walk;
+  spec.bias_stddev = a.turn_on_bias_sigma;
+  spec.scale_factor = a.scale_factor_sigma * rng.gaussian();
+  spec.precision = a.quantization;
+  if (a.saturation > 0.0) {
+    spec.min = -a.saturation;
+    spec.max = a.saturation;
+  }
+  return std::make_unique<ScalarNoise>(spec, rng);
+}
+
+}  // namespace
+
+ImuConfig ImuConfig::read(const core::ConfigNode& node, double max_rate) {
+  ImuConfig c;
+  c.rate = node.getDouble("rate", c.rate, {0.0, max_rate, true, false});
+  c.mount = node.getString("mount", c.mount);
+  node.getBool("enabled", true);
+  const core::ConfigNode noise = node.child("noise");
+  c.accel = readAxis(noise, "accel", c.accel);
+  c.gyro = readAxis(noise, "gyro", c.gyro);
+  noise.done();
+  node.done();
+  return c;
+}
+
+ImuSensor::ImuSensor(const ImuConfig& config, const sim::Scene& scene, std::uint64_t seed)
+    : config_(config), scene_(scene), site_(scene.mountSite(config.mount)), rng_(seed, "imu") {
+  for (int i = 0; i < 3; ++i) accel_noise_[i] = makeAxis(config.accel, config.rate, rng_);
+  for (int i = 0; i < 3; ++i) gyro_noise_[i] = makeAxis(config.gyro, config.rate, rng_);
+}
+
+core::ImuSample ImuSensor::truth(double time) const {
+  const mjModel* m = scene_.model();
+  mjData* d = scene_.data();
+  // mj_step leaves body accelerations (cacc) stale unless the model has acceleration sensors;
+  // this fills them from the current qacc. The world's acceleration is -gravity, so a resting
+  // IMU reads +g up, as a real accelerometer does.
+  mj_rnePostConstraint(m, d);
+  mjtNum acc[6];
+  mjtNum vel[6];
+  mj_objectAcceleration(m, d, mjOBJ_SITE, site_, acc, 1);
+  mj_objectVelocity(m, d, mjOBJ_SITE, site_, vel, 1);
+  core::ImuSample s;
+  s.time = time;
+  s.accel = Eigen::Vector3d(acc[3], acc[4], acc[5]);
+  s.gyro = Eigen::Vector3d(vel[0], vel[1], vel[2]);
+  return s;
+}
+
+core::ImuSample ImuSensor::sample(double time) {
+  core::ImuSample s = truth(time);
+  const double dt = 1.0 / config_.rate;
+  for (int i = 0; i < 3; ++i) s.accel[i] = accel_noise_[i]->apply(s.accel[i], dt);
+  for (int i = 0; i < 3; ++i) s.gyro[i] = gyro_noise_[i]->apply(s.gyro[i], dt);
+  return s;
+}
+
+}  // namespace slamsim::sensors

@@ -1,0 +1,113 @@
+#include "sensors_sim/Lidar2dSensor.h"
+
+#include <cmath>
+
+#include "sensors_sim/SiteFrame.h"
+#include "sensors_sim/noise/ScalarNoise.h"
+#include "slam_core/config/ConfigNode.h"
+
+namespace slamsim::sensors {
+
+using core::Range;
+
+Lidar2dConfig Lidar2dConfig::read(const core::ConfigNode& node, double max_rate) {
+  Lidar2dConfig c;
+  c.rate = node.getDouble("rate", c.rate, {0.0, max_rate, true, false});
+  c.beams = static_cast<int>(node.getInt("beams", c.beams, {1, 100000}));
+  c.angle_min = node.getDouble("angle_min", c.angle_min, Range::closed(-M_PI, M_PI));
+  c.fov = node.getDouble("fov", c.fov, {0.0, 2.0 * M_PI, true, false});
+  c.range_min = node.getDouble("range_min", c.range_min, Range::nonNegative());
+  c.range_max = node.getDouble("range_max", c.range_max, Range::positive());
+  if (c.range_max <= c.range_min) node.fail("range_max", "must be greater than range_min");
+  c.mount = node.getString("mount", c.mount);
+  c.motion_distortion = node.getBool("motion_distortion", c.motion_distortion);
+  node.getBool("enabled", true);
+  const core::ConfigNode noise = node.child("noise");
+  c.range_sigma = noise.getDouble("range_sigma", c.range_sigma, Range::nonNegative());
+  c.range_sigma_per_m =
+      noise.getDouble("range_sigma_per_m", c.range_sigma_per_m, Range::nonNegative());
+  c.bias_mean = noise.getDouble("bias_mean", c.bias_mean);
+  c.bias_stddev = noise.getDouble("bias_stddev", c.bias_stddev, Range::nonNegative());
+  c.precision = noise.getDouble("precision", c.precision, Range::nonNegative());
+  c.dropout = noise.getDouble("dropout", c.dropout, Range::closed(0.0, 1.0));
+  c.outlier = noise.getDouble("outlier", c.outlier, Range::closed(0.0, 1.0));
+  noise.done();
+  node.done();
+  return c;
+}
+
+Lidar2dSensor::Lidar2dSensor(const Lidar2dConfig& config, const sim::Scene& scene,
+                             std::uint64_t seed)
+    : config_(config),
+      scene_(scene),
+      site_(scene.mountSite(config.mount)),
+      rays_(scene.model(), scene.data()),
+      rng_(seed, "lidar2d"),
+      increment_(config.fov / config.beams) {
+  bias_ = config.bias_mean + config.bias_stddev * rng_.gaussian();
+  startScan(0);
+}
+
+double Lidar2dSensor::updateRate(double physics_rate) const {
+  return config_.motion_distortion ? physics_rate : config_.rate;
+}
+
+void Lidar2dSensor::startScan(std::int64_t index) {
+  scan_index_ = index;
+  next_beam_ = 0;
+  scan_ = core::LidarScan();
+  scan_.time = static_cast<double>(index) / config_.rate;
+  scan_.angle_min = config_.angle_min;
+  scan_.angle_increment = increment_;
+  scan_.range_min = config_.range_min;
+  scan_.range_max = config_.range_max;
+  scan_.ranges.assign(config_.beams, core::LidarScan::kNoReturn);
+  scan_.beam_time.resize(config_.beams);
+  for (int i = 0; i < config_.beams; ++i) {
+    scan_.beam_time[i] = config_.motion_distortion ? i / (config_.beams * config_.rate) : 0.0;
+  }
+}
+
+double Lidar2dSensor::trueRange(int beam) const {
+  const SiteFrame frame = SiteFrame::of(scene_.data(), site_);
+  const double a = beamAngle(beam);
+  const Eigen::Vector3d direction = frame.rotation * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+  return rays_.cast(frame.position, direction);
+}
+
+std::vector<double> Lidar2dSensor::instantaneousRanges() const {
+  std::vector<double> ranges(config_.beams);
+  for (int i = 0; i < config_.beams; ++i) {
+    const double r = trueRange(i);
+    ranges[i] = (r < config_.range_min || r > config_.range_max) ? core::LidarScan::kNoReturn : r;
+  }
+  return ranges;
+}
+
+double Lidar2dSensor::measured(double r) {
+  // No return (nothing hit, or out of range) is +inf and never gets noise.
+  if (r < config_.range_min || r > config_.range_max) return core::LidarScan::kNoReturn;
+  if (rng_.bernoulli(config_.dropout)) return core::LidarScan::kNoReturn;
+  if (rng_.bernoulli(config_.outlier)) {
+    return config_.range_min + rng_.uniform() * (r - config_.range_min);
+  }
+  const double sigma = config_.range_sigma + config_.range_sigma_per_m * r;
+  double value = r + bias_;
+  if (sigma > 0.0) value += sigma * rng_.gaussian();
+  value = quantize(value, config_.precision);
+  return std::max(config_.range_min, std::min(config_.range_max, value));
+}
+
+std::optional<core::LidarScan> Lidar2dSensor::update(double time) {
+  const double eps = 1e-9;
+  while (next_beam_ < config_.beams && scan_.time + scan_.beam_time[next_beam_] <= time + eps) {
+    scan_.ranges[next_beam_] = measured(trueRange(next_beam_));
+    ++next_beam_;
+  }
+  if (next_beam_ < config_.beams) return std::nullopt;
+  core::LidarScan done = std::move(scan_);
+  startScan(scan_index_ + 1);
+  return done;
+}
+
+}  // namespace slamsim::sensors

@@ -1,0 +1,62 @@
+#include "sensors_sim/noise/ScalarNoise.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "slam_core/config/ConfigNode.h"
+
+namespace slamsim::sensors {
+
+using core::Range;
+
+bool ScalarNoiseSpec::isZero() const {
+  return mean == 0.0 && stddev == 0.0 && bias_mean == 0.0 && bias_stddev == 0.0 &&
+         dynamic_bias_stddev == 0.0 && random_walk == 0.0 && scale_factor == 0.0 &&
+         precision == 0.0;
+}
+
+ScalarNoiseSpec ScalarNoiseSpec::read(const core::ConfigNode& node,
+                                      const ScalarNoiseSpec& defaults) {
+  ScalarNoiseSpec s = defaults;
+  s.mean = node.getDouble("mean", s.mean);
+  s.stddev = node.getDouble("stddev", s.stddev, Range::nonNegative());
+  s.bias_mean = node.getDouble("bias_mean", s.bias_mean);
+  s.bias_stddev = node.getDouble("bias_stddev", s.bias_stddev, Range::nonNegative());
+  s.dynamic_bias_stddev =
+      node.getDouble("dynamic_bias_stddev", s.dynamic_bias_stddev, Range::nonNegative());
+  s.dynamic_bias_correlation_time = node.getDouble(
+      "dynamic_bias_correlation_time", s.dynamic_bias_correlation_time, Range::nonNegative());
+  s.random_walk = node.getDouble("random_walk", s.random_walk, Range::nonNegative());
+  s.scale_factor = node.getDouble("scale_factor", s.scale_factor, {-0.5, 0.5});
+  s.precision = node.getDouble("precision", s.precision, Range::nonNegative());
+  return s;
+}
+
+ScalarNoise::ScalarNoise(const ScalarNoiseSpec& spec, NoiseRng& rng) : spec_(spec), rng_(rng) {
+  constant_bias_ = spec.bias_mean + spec.bias_stddev * rng_.gaussian();
+  if (spec.dynamic_bias_correlation_time > 0.0) {
+    dynamic_bias_ = spec.dynamic_bias_stddev * rng_.gaussian();  // start in steady state
+  }
+}
+
+double ScalarNoise::apply(double truth, double dt) {
+  if (spec_.dynamic_bias_correlation_time > 0.0 && spec_.dynamic_bias_stddev > 0.0 && dt > 0.0) {
+    // Exact discretisation of a first-order Gauss-Markov process with stationary sigma.
+    const double phi = std::exp(-dt / spec_.dynamic_bias_correlation_time);
+    dynamic_bias_ = phi * dynamic_bias_ +
+                    spec_.dynamic_bias_stddev * std::sqrt(1.0 - phi * phi) * rng_.gaussian();
+  }
+  if (spec_.random_walk > 0.0 && dt > 0.0) {
+    walk_bias_ += spec_.random_walk * std::sqrt(dt) * rng_.gaussian();
+  }
+  double value = (1.0 + spec_.scale_factor) * truth + spec_.mean + bias();
+  if (spec_.stddev > 0.0) value += spec_.stddev * rng_.gaussian();
+  value = quantize(value, spec_.precision);
+  return std::clamp(value, spec_.min, spec_.max);
+}
+
+double quantize(double value, double step) {
+  return step > 0.0 ? std::round(value / step) * step : value;
+}
+
+}  // namespace slamsim::sensors
