@@ -16,6 +16,8 @@ packages=(
   libbenchmark-dev
   libpng-dev             # map.png / overlay.png
   libbz2-dev             # CARMEN .clf.bz2 logs
+  libegl-dev libgl-dev   # headless OpenGL through EGL for the RGB-D camera
+  libegl-mesa0 libgl1-mesa-dri libglx-mesa0   # Mesa's surfaceless EGL and llvmpipe
 )
 
 missing=()

@@ -21,6 +21,17 @@ sensors:
     range_min: 0.15
     range_max: 12.0
     noise: {range_sigma: 0.01, range_sigma_per_m: 0.001, dropout: 0.005, outlier: 0.001}
+  lidar3d:
+    pattern: spinning
+    rate: 10
+    rings: 16
+    azimuth_steps: 1800
+    noise: {range_sigma: 0.02}
+  rgbd:
+    rate: 30
+    width: 640
+    height: 480
+    noise: {depth_sigma_b: 1.425e-3, edge_threshold: 0.05, grazing_angle_deg: 80, dropout: 0.001}
   imu:
     rate: 250
     noise:

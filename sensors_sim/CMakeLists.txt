@@ -1,8 +1,11 @@
 # slamsim_sensors: simulated sensors. Read mjData, return slam_core message types.
 add_library(slamsim_sensors
+  src/EglContext.cpp
   src/ImuSensor.cpp
   src/Lidar2dSensor.cpp
+  src/Lidar3dSensor.cpp
   src/RayCaster.cpp
+  src/RgbdCamera.cpp
   src/Survey.cpp
   src/TotalStationSensor.cpp
   src/WheelEncoderSensor.cpp
@@ -11,4 +14,5 @@ add_library(slamsim_sensors
 )
 target_include_directories(slamsim_sensors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
-target_link_libraries(slamsim_sensors PUBLIC slamsim_sim slam_core PRIVATE Threads::Threads)
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+target_link_libraries(slamsim_sensors PUBLIC slamsim_sim slam_core PRIVATE Threads::Threads OpenGL::EGL)

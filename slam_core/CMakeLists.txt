@@ -5,10 +5,12 @@ add_library(slam_core
   src/io/AtomicFile.cpp
   src/io/CarmenLog.cpp
   src/io/MapServerFormat.cpp
+  src/io/PcdFile.cpp
+  src/io/PngImage.cpp
   src/io/TumTrajectory.cpp
   src/mapping/OccupancyRaster.cpp
   src/odometry/MecanumKinematics.cpp
   src/odometry/WheelOdometry.cpp
 )
 target_include_directories(slam_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(slam_core PUBLIC Eigen3::Eigen yaml-cpp)
+target_link_libraries(slam_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE PNG::PNG)

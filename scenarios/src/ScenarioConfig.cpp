@@ -70,6 +70,12 @@ void readSensors(const ConfigNode& node, ScenarioConfig& config,
     if (name == "lidar2d") {
       const auto c = sensors::Lidar2dConfig::read(sensor, physics_rate);
       if (enabled) out.lidar2d = c;
+    } else if (name == "lidar3d") {
+      const auto c = sensors::Lidar3dConfig::read(sensor, physics_rate);
+      if (enabled) out.lidar3d = c;
+    } else if (name == "rgbd") {
+      const auto c = sensors::RgbdConfig::read(sensor, physics_rate);
+      if (enabled) out.rgbd = c;
     } else if (name == "imu") {
       const auto c = sensors::ImuConfig::read(sensor, physics_rate);
       if (enabled) out.imu = c;
@@ -180,6 +186,43 @@ nlohmann::ordered_json SensorsConfig::toJson() const {
                       {"precision", c.precision},
                       {"dropout", c.dropout},
                       {"outlier", c.outlier}}}};
+  }
+  if (lidar3d) {
+    const auto& c = *lidar3d;
+    j["lidar3d"] = {
+        {"pattern",
+         c.pattern == sensors::Lidar3dConfig::Pattern::kRosette ? "rosette" : "spinning"},
+        {"rate", c.rate},
+        {"mount", c.mount},
+        {"range_min", c.range_min},
+        {"range_max", c.range_max},
+        {"rings", c.rings},
+        {"vertical_min_deg", c.vertical_min_deg},
+        {"vertical_max_deg", c.vertical_max_deg},
+        {"azimuth_steps", c.azimuth_steps},
+        {"fov_horizontal_deg", c.fov_horizontal_deg},
+        {"fov_vertical_deg", c.fov_vertical_deg},
+        {"points_per_scan", c.points_per_scan},
+        {"noise",
+         {{"range_sigma", c.range_sigma},
+          {"range_sigma_per_m", c.range_sigma_per_m},
+          {"dropout", c.dropout}}}};
+  }
+  if (rgbd) {
+    const auto& c = *rgbd;
+    j["rgbd"] = {{"rate", c.rate},
+                 {"width", c.width},
+                 {"height", c.height},
+                 {"camera", c.camera},
+                 {"fovy_deg", c.fovy_deg},
+                 {"range_min", c.range_min},
+                 {"range_max", c.range_max},
+                 {"noise",
+                  {{"depth_sigma_a", c.depth_sigma_a},
+                   {"depth_sigma_b", c.depth_sigma_b},
+                   {"edge_threshold", c.edge_threshold},
+                   {"grazing_angle_deg", c.grazing_angle_deg},
+                   {"dropout", c.dropout}}}};
   }
   if (imu) {
     const auto axis = [](const sensors::ImuAxisNoise& a, const std::string& p) {

@@ -8,6 +8,8 @@
 #include "scenario/SensorRecorder.h"
 #include "sensors_sim/ImuSensor.h"
 #include "sensors_sim/Lidar2dSensor.h"
+#include "sensors_sim/Lidar3dSensor.h"
+#include "sensors_sim/RgbdCamera.h"
 #include "sensors_sim/TotalStationSensor.h"
 #include "sensors_sim/WheelEncoderSensor.h"
 #include "sim/LockstepScheduler.h"
@@ -110,7 +112,7 @@ RunResult runScenario(const ScenarioConfig& config, const RunOptions& options) {
   });
 
   // Observers, in this registration order (it decides the order within one step):
-  // ground truth, encoders (and wheel odometry), IMU, 2D lidar, total station.
+  // ground truth, encoders (and wheel odometry), IMU, 2D lidar, 3D lidar, RGB-D, total station.
   clock.addObserver("ground_truth", config.ground_truth_rate,
                     [&](double t) { result.ground_truth.push_back(scene.basePose(t)); });
 
@@ -159,6 +161,25 @@ RunResult runScenario(const ScenarioConfig& config, const RunOptions& options) {
         recorder->laser(*scan, scan_start.odom.compose(lidar_mount), scan_start.odom,
                         scan_start.velocity, scan_start.truth);
       }
+    });
+  }
+  std::unique_ptr<sensors::Lidar3dSensor> lidar3d;
+  if (sc.lidar3d) {
+    lidar3d = std::make_unique<sensors::Lidar3dSensor>(*sc.lidar3d, scene, config.seed);
+    clock.addObserver("lidar3d", physics_rate, [&](double t) {
+      const std::optional<core::PointCloud> cloud = lidar3d->update(t);
+      if (!cloud) return;
+      ++result.sensor_counts["lidar3d_scans"];
+      if (recorder) recorder->lidar3d(*cloud);
+    });
+  }
+  std::unique_ptr<sensors::RgbdCamera> rgbd;
+  if (sc.rgbd) {
+    rgbd = std::make_unique<sensors::RgbdCamera>(*sc.rgbd, scene, config.seed);
+    clock.addObserver("rgbd", sc.rgbd->rate, [&](double t) {
+      const core::RgbdFrame frame = rgbd->capture(t);
+      ++result.sensor_counts["rgbd_frames"];
+      if (recorder) recorder->rgbd(frame);
     });
   }
   std::unique_ptr<sensors::TotalStationSensor> total_station;

@@ -4,6 +4,8 @@
 
 #include "slam_core/io/AtomicFile.h"
 #include "slam_core/io/CarmenLog.h"
+#include "slam_core/io/PcdFile.h"
+#include "slam_core/io/PngImage.h"
 
 namespace slamsim::scenario {
 
@@ -64,8 +66,36 @@ void SensorRecorder::totalStation(const core::TotalStationObservation& o) {
                           o.position.y(), o.position.z()) < 0;
 }
 
+void SensorRecorder::lidar3d(const core::PointCloud& cloud) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%06lld.pcd", lidar3d_count_);
+  if (lidar3d_count_ == 0) std::filesystem::create_directories(dir_ + "/lidar3d");
+  core::writeFileAtomically(dir_ + "/lidar3d/" + name, core::encodePcd(cloud));
+  std::FILE* f = open(lidar3d_index_, "lidar3d.csv", "t,file,points\n");
+  failed_ |= std::fprintf(f, "%.6f,lidar3d/%s,%zu\n", cloud.time, name, cloud.points.size()) < 0;
+  ++lidar3d_count_;
+}
+
+void SensorRecorder::rgbd(const core::RgbdFrame& frame) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%06lld.png", rgbd_count_);
+  if (rgbd_count_ == 0) {
+    std::filesystem::create_directories(dir_ + "/depth");
+    std::filesystem::create_directories(dir_ + "/rgb");
+  }
+  const core::CameraIntrinsics& k = frame.intrinsics;
+  core::writeFileAtomically(dir_ + "/depth/" + name,
+                            core::encodePngGray16(k.width, k.height, frame.depth));
+  core::writeFileAtomically(dir_ + "/rgb/" + name,
+                            core::encodePngRgb8(k.width, k.height, frame.rgb));
+  std::FILE* f = open(rgbd_index_, "rgbd.csv", "t,depth,rgb,width,height,fx,fy,cx,cy\n");
+  failed_ |= std::fprintf(f, "%.6f,depth/%s,rgb/%s,%d,%d,%.6f,%.6f,%.6f,%.6f\n", frame.time, name,
+                          name, k.width, k.height, k.fx, k.fy, k.cx, k.cy) < 0;
+  ++rgbd_count_;
+}
+
 void SensorRecorder::close() {
-  for (auto* file : {&clf_, &imu_, &encoders_, &total_station_}) {
+  for (auto* file : {&clf_, &imu_, &encoders_, &total_station_, &lidar3d_index_, &rgbd_index_}) {
     if (*file) failed_ |= std::fclose(file->release()) != 0;
   }
   if (failed_) throw core::IoError("cannot write the sensor recording in " + dir_);

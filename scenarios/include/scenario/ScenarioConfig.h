@@ -9,6 +9,8 @@
 
 #include "sensors_sim/ImuSensor.h"
 #include "sensors_sim/Lidar2dSensor.h"
+#include "sensors_sim/Lidar3dSensor.h"
+#include "sensors_sim/RgbdCamera.h"
 #include "sensors_sim/TotalStationSensor.h"
 #include "sensors_sim/WheelEncoderSensor.h"
 #include "sim/ResourceLocator.h"
@@ -21,6 +23,8 @@ namespace slamsim::scenario {
 // The enabled sensors of `sensors:`, each validated by its own reader.
 struct SensorsConfig {
   std::optional<sensors::Lidar2dConfig> lidar2d;
+  std::optional<sensors::Lidar3dConfig> lidar3d;
+  std::optional<sensors::RgbdConfig> rgbd;
   std::optional<sensors::ImuConfig> imu;
   std::optional<sensors::WheelEncoderConfig> encoders;
   std::optional<sensors::TotalStationConfig> total_station;

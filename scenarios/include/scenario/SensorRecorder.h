@@ -7,13 +7,16 @@
 #include "slam_core/geometry/Pose2.h"
 #include "slam_core/messages/ImuSample.h"
 #include "slam_core/messages/LidarScan.h"
+#include "slam_core/messages/PointCloud.h"
+#include "slam_core/messages/RgbdFrame.h"
 #include "slam_core/messages/TotalStationObservation.h"
 #include "slam_core/messages/WheelEncoderSample.h"
 
 namespace slamsim::scenario {
 
 // Writes the sensor streams of one run into DIR/sensors/ as they arrive (docs/RECORDING.md):
-// log.clf (CARMEN ODOM / ROBOTLASER1 / TRUEPOS), imu.csv, encoders.csv, total_station.csv.
+// log.clf (CARMEN ODOM / ROBOTLASER1 / TRUEPOS), imu.csv, encoders.csv, total_station.csv,
+// lidar3d/NNNNNN.pcd with lidar3d.csv, depth/ and rgb/ NNNNNN.png with rgbd.csv.
 class SensorRecorder {
  public:
   explicit SensorRecorder(const std::string& sensors_dir);
@@ -27,6 +30,8 @@ class SensorRecorder {
   void imu(const core::ImuSample& sample);
   void encoders(const core::WheelEncoderSample& sample);
   void totalStation(const core::TotalStationObservation& o);
+  void lidar3d(const core::PointCloud& cloud);
+  void rgbd(const core::RgbdFrame& frame);
   // Flushes and closes every file; throws IoError when a write failed.
   void close();
   const std::string& directory() const { return dir_; }
@@ -40,6 +45,10 @@ class SensorRecorder {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> imu_{nullptr, &std::fclose};
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> encoders_{nullptr, &std::fclose};
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> total_station_{nullptr, &std::fclose};
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> lidar3d_index_{nullptr, &std::fclose};
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> rgbd_index_{nullptr, &std::fclose};
+  long long lidar3d_count_ = 0;
+  long long rgbd_count_ = 0;
   bool failed_ = false;
 };
 

@@ -1,0 +1,72 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sensors_sim/RayCaster.h"
+#include "sensors_sim/noise/NoiseRng.h"
+#include "sim/Scene.h"
+#include "slam_core/messages/PointCloud.h"
+
+namespace slamsim::core {
+class ConfigNode;
+}
+
+namespace slamsim::sensors {
+
+struct Lidar3dConfig {
+  enum class Pattern { kSpinning, kRosette };
+  Pattern pattern = Pattern::kSpinning;
+  double rate = 10.0;  // scans per second
+  std::string mount = "lidar";
+  double range_min = 0.3;
+  double range_max = 100.0;
+  // Spinning multi-ring pattern (VLP-16-like): rings evenly spread over the vertical field,
+  // azimuth_steps firings per rotation, all rings of one firing at the same time.
+  int rings = 16;
+  double vertical_min_deg = -15.0;
+  double vertical_max_deg = 15.0;
+  int azimuth_steps = 1800;
+  // Non-repetitive rosette (Livox-Horizon-like): two counter-rotating Risley prisms trace a
+  // rose inside an elliptic field of view that never retraces itself.
+  double fov_horizontal_deg = 81.7;
+  double fov_vertical_deg = 25.1;
+  int points_per_scan = 24000;
+  // Noise: range sigma = range_sigma + range_sigma_per_m * r, and lost returns.
+  double range_sigma = 0.0;
+  double range_sigma_per_m = 0.0;
+  double dropout = 0.0;
+
+  int pointsPerScan() const {
+    return pattern == Pattern::kSpinning ? rings * azimuth_steps : points_per_scan;
+  }
+  static Lidar3dConfig read(const core::ConfigNode& node, double max_rate);
+};
+
+// A 3D lidar whose rays are cast at the physics step in which each one falls, so a moving
+// robot sees the motion distortion a real scanner does; every point keeps its own time.
+class Lidar3dSensor {
+ public:
+  Lidar3dSensor(const Lidar3dConfig& config, const sim::Scene& scene, std::uint64_t seed);
+
+  // Call after every physics step; returns the scan that completed, if one did.
+  std::optional<core::PointCloud> update(double time);
+  // Direction (sensor frame) and time offset within its scan of the n-th point overall.
+  Eigen::Vector3d direction(std::int64_t n, std::uint16_t* ring) const;
+  double pointTime(std::int64_t n) const;  // absolute time
+
+ private:
+  Lidar3dConfig config_;
+  const sim::Scene& scene_;
+  int site_;
+  RayCaster rays_;
+  NoiseRng rng_;
+  std::int64_t next_point_ = 0;  // index of the next point overall
+  core::PointCloud cloud_;
+  std::vector<Eigen::Vector3d> batch_dirs_;
+  std::vector<double> batch_ranges_;
+};
+
+}  // namespace slamsim::sensors

@@ -1,0 +1,71 @@
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sensors_sim/EglContext.h"
+#include "sensors_sim/noise/NoiseRng.h"
+#include "sim/Scene.h"
+#include "slam_core/messages/RgbdFrame.h"
+
+namespace slamsim::core {
+class ConfigNode;
+}
+
+namespace slamsim::sensors {
+
+struct RgbdConfig {
+  double rate = 30.0;
+  int width = 640;
+  int height = 480;
+  std::string camera = "rgbd";  // MuJoCo camera of the robot MJCF
+  double fovy_deg = 0.0;        // 0 = the camera's own fovy
+  double range_min = 0.2;       // m; nearer or farther pixels read 0
+  double range_max = 8.0;
+  // Depth noise sigma = depth_sigma_a + depth_sigma_b * z^2 (structured-light / stereo-like;
+  // b = 1.425e-3 per m is Khoshelham & Elberink's Kinect figure).
+  double depth_sigma_a = 0.0;
+  double depth_sigma_b = 0.0;
+  double edge_threshold = 0.0;  // m; a jump to a neighbour larger than this (+1 % of z) is a hole
+  double grazing_angle_deg = 0.0;  // surfaces seen more obliquely than this are holes; 0 = off
+  double dropout = 0.0;            // probability a valid pixel is lost
+
+  static RgbdConfig read(const core::ConfigNode& node, double max_rate);
+};
+
+// An RGB-D camera rendered offscreen by MuJoCo through a headless EGL context: metric z-depth
+// from the depth buffer, then noise and holes, as uint16 millimetres; and the RGB image.
+class RgbdCamera {
+ public:
+  RgbdCamera(const RgbdConfig& config, sim::Scene& scene, std::uint64_t seed);
+  ~RgbdCamera();
+
+  core::RgbdFrame capture(double time);
+  // Noise-free metric depth (m) of the last render, row 0 at the top, 0 where out of range.
+  const std::vector<float>& trueDepth() const { return metric_; }
+  const core::CameraIntrinsics& intrinsics() const { return intrinsics_; }
+  const std::string& backend() const { return egl_.description(); }
+
+ private:
+  void render(double time);
+
+  RgbdConfig config_;
+  sim::Scene& scene_;
+  EglContext egl_;
+  NoiseRng rng_;
+  int camera_id_;
+  core::CameraIntrinsics intrinsics_;
+  mjvScene vscene_;
+  mjvCamera vcamera_;
+  mjvOption voption_;
+  mjrContext context_;
+  std::vector<std::uint8_t> rgb_flipped_;
+  std::vector<float> depth_buffer_;
+  std::vector<float> metric_;
+};
+
+}  // namespace slamsim::sensors

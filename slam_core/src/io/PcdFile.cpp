@@ -1,0 +1,56 @@
+#include "slam_core/io/PcdFile.h"
+
+#include <cstring>
+#include <sstream>
+
+#include "slam_core/io/AtomicFile.h"
+
+namespace slamsim::core {
+
+std::string encodePcd(const PointCloud& cloud) {
+  const size_t n = cloud.points.size();
+  std::ostringstream header;
+  header << "# .PCD v0.7 - slamsim 3D lidar scan, time in s after the scan start\n"
+         << "VERSION 0.7\nFIELDS x y z time ring\nSIZE 4 4 4 4 2\nTYPE F F F F U\n"
+         << "COUNT 1 1 1 1 1\nWIDTH " << n << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << n
+         << "\nDATA binary\n";
+  std::string out = header.str();
+  const size_t record = 18;
+  const size_t start = out.size();
+  out.resize(start + n * record);
+  char* p = &out[start];
+  for (const PointCloud::Point& q : cloud.points) {
+    std::memcpy(p, &q.x, 4);
+    std::memcpy(p + 4, &q.y, 4);
+    std::memcpy(p + 8, &q.z, 4);
+    std::memcpy(p + 12, &q.time, 4);
+    std::memcpy(p + 16, &q.ring, 2);
+    p += record;
+  }
+  return out;
+}
+
+PointCloud decodePcd(const std::string& bytes) {
+  const size_t data = bytes.find("DATA binary\n");
+  const size_t points_at = bytes.find("\nPOINTS ");
+  if (data == std::string::npos || points_at == std::string::npos) {
+    throw IoError("PCD: not a binary slamsim PCD");
+  }
+  const size_t n = std::stoul(bytes.substr(points_at + 8));
+  const size_t start = data + 12;
+  if (bytes.size() < start + n * 18) throw IoError("PCD: truncated point data");
+  PointCloud cloud;
+  cloud.points.resize(n);
+  const char* p = bytes.data() + start;
+  for (PointCloud::Point& q : cloud.points) {
+    std::memcpy(&q.x, p, 4);
+    std::memcpy(&q.y, p + 4, 4);
+    std::memcpy(&q.z, p + 8, 4);
+    std::memcpy(&q.time, p + 12, 4);
+    std::memcpy(&q.ring, p + 16, 2);
+    p += 18;
+  }
+  return cloud;
+}
+
+}  // namespace slamsim::core
