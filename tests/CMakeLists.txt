@@ -29,6 +29,16 @@ if(SLAMSIM_WITH_SIM)
       sim/RouteFollowerTest.cpp
       sim/SceneTest.cpp
     LIBS slamsim_sim)
+  slamsim_test(sensors_tests
+    SOURCES
+      sensors/ImuSensorTest.cpp
+      sensors/Lidar2dSensorTest.cpp
+      sensors/Lidar3dSensorTest.cpp
+      sensors/NoiseTest.cpp
+      sensors/RgbdCameraTest.cpp
+      sensors/TotalStationSensorTest.cpp
+      sensors/WheelEncoderSensorTest.cpp
+    LIBS slamsim_sensors)
   slamsim_test(scenario_tests
     SOURCES
       scenario/ScenarioConfigTest.cpp

@@ -12,6 +12,9 @@ inline std::string flatWorldXml() { return sourceDir() + "/tests/data/worlds/fla
 inline std::string worldXml(const std::string& name) {
   return sourceDir() + "/worlds/" + name + "/world.xml";
 }
+inline std::string testWorldDir(const std::string& name) {
+  return sourceDir() + "/tests/data/worlds/" + name;
+}
 inline std::string slamsimBinary() { return binaryDir() + "/bin/slamsim"; }
 
 }  // namespace slamsim::test

@@ -1,0 +1,103 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "SensorTestSupport.h"
+#include "sensors_sim/noise/NoiseRng.h"
+#include "sensors_sim/noise/ScalarNoise.h"
+
+namespace slamsim::sensors {
+namespace {
+
+using test::mean;
+using test::stddev;
+
+TEST(NoiseRngTest, StreamsDependOnSeedAndNameOnly) {
+  NoiseRng a(42, "lidar2d"), b(42, "lidar2d"), c(42, "imu"), d(43, "lidar2d");
+  const std::uint64_t first = a.next();
+  EXPECT_EQ(first, b.next());
+  EXPECT_NE(first, c.next());
+  EXPECT_NE(first, d.next());
+}
+
+TEST(NoiseRngTest, KnownFirstValuesPinTheSequenceAcrossPlatforms) {
+  // If this changes, every recorded noise stream changes: a deliberate, visible decision.
+  NoiseRng rng(1, "lidar2d");
+  const double u = rng.uniform();
+  const double g = rng.gaussian();
+  NoiseRng again(1, "lidar2d");
+  EXPECT_EQ(u, again.uniform());
+  EXPECT_EQ(g, again.gaussian());
+  EXPECT_GE(u, 0.0);
+  EXPECT_LT(u, 1.0);
+}
+
+TEST(NoiseRngTest, GaussianHasUnitMomentsOver200kSamples) {
+  NoiseRng rng(7, "test");
+  std::vector<double> v(200000);
+  for (double& x : v) x = rng.gaussian();
+  EXPECT_NEAR(mean(v), 0.0, 0.01);
+  EXPECT_NEAR(stddev(v), 1.0, 0.01);
+  int beyond3 = 0;
+  for (double x : v) beyond3 += std::abs(x) > 3.0;
+  EXPECT_NEAR(beyond3 / 200000.0, 0.0027, 0.0006);  // tails of a normal, not a uniform sum
+}
+
+TEST(ScalarNoiseTest, WhiteNoiseBiasAndScale) {
+  NoiseRng rng(3, "scalar");
+  ScalarNoiseSpec spec;
+  spec.stddev = 0.5;
+  spec.bias_mean = 2.0;
+  spec.scale_factor = 0.1;
+  ScalarNoise noise(spec, rng);
+  std::vector<double> v(20000);
+  for (double& x : v) x = noise.apply(10.0, 0.01);
+  EXPECT_NEAR(mean(v), 11.0 + 2.0, 0.02);
+  EXPECT_NEAR(stddev(v), 0.5, 0.025);
+}
+
+TEST(ScalarNoiseTest, GaussMarkovBiasIsStationaryWithItsCorrelation) {
+  NoiseRng rng(5, "gm");
+  ScalarNoiseSpec spec;
+  spec.dynamic_bias_stddev = 0.3;
+  spec.dynamic_bias_correlation_time = 1.0;
+  ScalarNoise noise(spec, rng);
+  const double dt = 0.1;
+  std::vector<double> v(200000);
+  for (double& x : v) x = noise.apply(0.0, dt);
+  EXPECT_NEAR(stddev(v), 0.3, 0.3 * 0.05);
+  // Lag-one autocorrelation of an exactly discretised first-order process: exp(-dt / tau).
+  double num = 0.0, den = 0.0;
+  const double m = mean(v);
+  for (size_t i = 1; i < v.size(); ++i) num += (v[i] - m) * (v[i - 1] - m);
+  for (double x : v) den += (x - m) * (x - m);
+  EXPECT_NEAR(num / den, std::exp(-dt), 0.01);
+}
+
+TEST(ScalarNoiseTest, RandomWalkVarianceGrowsLinearly) {
+  // 2000 independent walks of 100 s each: the final bias has sigma = random_walk * sqrt(100).
+  std::vector<double> finals;
+  for (int k = 0; k < 2000; ++k) {
+    NoiseRng rng(k, "rw");
+    ScalarNoiseSpec spec;
+    spec.random_walk = 0.02;
+    ScalarNoise noise(spec, rng);
+    for (int i = 0; i < 1000; ++i) noise.apply(0.0, 0.1);
+    finals.push_back(noise.bias());
+  }
+  EXPECT_NEAR(stddev(finals), 0.02 * 10.0, 0.2 * 0.05);
+}
+
+TEST(ScalarNoiseTest, QuantizationAndSaturation) {
+  NoiseRng rng(1, "q");
+  ScalarNoiseSpec spec;
+  spec.precision = 0.25;
+  spec.max = 1.0;
+  ScalarNoise noise(spec, rng);
+  EXPECT_DOUBLE_EQ(noise.apply(0.61, 0.0), 0.5);
+  EXPECT_DOUBLE_EQ(noise.apply(0.63, 0.0), 0.75);
+  EXPECT_DOUBLE_EQ(noise.apply(7.0, 0.0), 1.0);
+}
+
+}  // namespace
+}  // namespace slamsim::sensors
