@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "SensorTestSupport.h"
 #include "sensors_sim/ImuSensor.h"
@@ -60,7 +61,9 @@ TEST(ImuSensorTest, AllanDeviationRecoversNoiseDensityAndRandomWalk) {
     const double bias = imu.truth(0.0).gyro.x();
     std::vector<double> gx(1000000);
     for (size_t i = 0; i < gx.size(); ++i) gx[i] = imu.sample(i / rate).gyro.x() - bias;
-    EXPECT_NEAR(allanDeviation(gx, 1.0 / rate, 100), density, 0.05 * density);  // tau = 1 s
+    const double at_1s = allanDeviation(gx, 1.0 / rate, 100);  // tau = 1 s
+    std::printf("gyro Allan deviation at 1 s: %.4e (noise density %.4e)\n", at_1s, density);
+    EXPECT_NEAR(at_1s, density, 0.05 * density);
   }
   // Random walk alone: sigma_A(tau) = K sqrt(tau / 3).
   {
@@ -71,6 +74,8 @@ TEST(ImuSensorTest, AllanDeviationRecoversNoiseDensityAndRandomWalk) {
     std::vector<double> gx(1000000);
     for (size_t i = 0; i < gx.size(); ++i) gx[i] = imu.sample(i / rate).gyro.x();
     const double tau = 10.0;
+    std::printf("gyro Allan deviation at 10 s: %.4e (K sqrt(tau/3) = %.4e)\n",
+                allanDeviation(gx, 1.0 / rate, 1000), walk * std::sqrt(tau / 3.0));
     EXPECT_NEAR(allanDeviation(gx, 1.0 / rate, 1000), walk * std::sqrt(tau / 3.0),
                 0.05 * walk * std::sqrt(tau / 3.0));
   }

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "SensorTestSupport.h"
 #include "sensors_sim/Lidar2dSensor.h"
@@ -62,6 +63,9 @@ TEST(Lidar2dSensorTest, RangeSigmaMatchesConfigurationAtAKnownRange) {
     samples.push_back(scan->ranges[2]);
   }
   const double expected_sigma = 0.01 + 0.002 * truth;
+  std::printf("lidar2d at %.4f m: sigma %.6f m (configured %.6f), mean error %.6f m, n = %zu\n",
+              truth, test::stddev(samples), expected_sigma, test::mean(samples) - truth,
+              samples.size());
   EXPECT_NEAR(test::stddev(samples), expected_sigma, 0.05 * expected_sigma);
   EXPECT_NEAR(test::mean(samples), truth, 0.001);
 }

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "SensorTestSupport.h"
 #include "sensors_sim/RgbdCamera.h"
@@ -36,6 +37,7 @@ TEST(RgbdCameraTest, CentreDepthOfAWallAt2_5mIsExactWithinOneMillimetre) {
   EXPECT_NEAR(expected, 2.5, 0.01);
   const int w = frame.intrinsics.width;
   const double centre = frame.depth[(frame.intrinsics.height / 2) * w + w / 2] / 1000.0;
+  std::printf("centre depth %.4f m, geometry %.6f m\n", centre, expected);
   EXPECT_NEAR(centre, expected, 0.001);
   EXPECT_NEAR(camera.trueDepth()[(frame.intrinsics.height / 2) * w + w / 2], expected, 1e-4);
   // fx = fy = (H/2) / tan(fovy/2) with the robot camera's 45 degrees.
@@ -56,6 +58,10 @@ TEST(RgbdCameraTest, DepthSigmaGrowsWithTheSquareOfDepth) {
     const double expected = 1.425e-3 * z * z;
     // The uint16 millimetre rounding adds a uniform 1 mm step: variance 1/12 mm^2.
     const double with_rounding = std::sqrt(expected * expected + 1e-6 / 12.0);
+    std::printf(
+        "depth at z = %.4f m: sigma %.5f m (configured %.5f, with 1 mm rounding %.5f), "
+        "mean error %.5f m, n = %zu\n",
+        z, sigma, expected, with_rounding, mean - z, n);
     EXPECT_GT(n, 10000u);
     EXPECT_NEAR(sigma, with_rounding, 0.05 * with_rounding) << "at z = " << z;
     EXPECT_NEAR(mean, z, 0.002);

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "SensorTestSupport.h"
 #include "sensors_sim/TotalStationSensor.h"
@@ -59,6 +60,11 @@ TEST(TotalStationSensorTest, AngleAndDistanceSigmaMatchConfiguration) {
     }
   }
   ASSERT_EQ(hz.size(), 12000u);
+  std::printf(
+      "total station at %.3f m: hz sigma %.4f\", v sigma %.4f\", distance sigma %.4f mm "
+      "(configured 1\", 1\", %.4f mm), n = %zu\n",
+      t.slope_distance, test::stddev(hz) / kArcsec, test::stddev(v) / kArcsec,
+      1e3 * test::stddev(s), 1e3 * (2e-3 + 2e-6 * t.slope_distance), hz.size());
   EXPECT_NEAR(test::stddev(hz), 1.0 * kArcsec, 0.05 * kArcsec);
   EXPECT_NEAR(test::stddev(v), 1.0 * kArcsec, 0.05 * kArcsec);
   const double sigma_s = 2e-3 + 2e-6 * t.slope_distance;

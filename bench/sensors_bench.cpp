@@ -1,0 +1,122 @@
+// Cost of each simulated sensor in the living room, and of one ray against the number of geoms
+// in a world (MuJoCo 2.2.2's mj_ray tests every geom). docs/PERFORMANCE.md records the figures.
+#include <benchmark/benchmark.h>
+
+#include <sstream>
+
+#include "sensors_sim/ImuSensor.h"
+#include "sensors_sim/Lidar2dSensor.h"
+#include "sensors_sim/Lidar3dSensor.h"
+#include "sensors_sim/RayCaster.h"
+#include "sensors_sim/RgbdCamera.h"
+#include "sim/Scene.h"
+
+namespace {
+
+using namespace slamsim;
+
+const std::string kRoot = SLAMSIM_BENCH_SOURCE_DIR;
+
+sim::Scene livingRoom() {
+  const sim::RobotDescription robot =
+      sim::RobotDescription::load(kRoot + "/robots/mecanum/robot.yaml");
+  return sim::Scene::create(kRoot + "/worlds/living_room/world.xml", robot, {3.0, 2.0, 0.3}, {});
+}
+
+void BM_Lidar2dScan(benchmark::State& state) {
+  sim::Scene scene = livingRoom();
+  sensors::Lidar2dConfig config;  // 360 beams, RPLIDAR-A1-like
+  config.motion_distortion = false;
+  config.range_sigma = 0.01;
+  sensors::Lidar2dSensor lidar(config, scene, 1);
+  std::int64_t k = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(lidar.update(static_cast<double>(k++) / config.rate));
+  state.counters["rays_per_s"] =
+      benchmark::Counter(static_cast<double>(k) * config.beams, benchmark::Counter::kIsRate);
+}
+
+void lidar3dScan(benchmark::State& state, sensors::Lidar3dConfig::Pattern pattern) {
+  sim::Scene scene = livingRoom();
+  sensors::Lidar3dConfig config;
+  config.pattern = pattern;
+  sensors::Lidar3dSensor lidar(config, scene, 1);
+  double t = 0.0;
+  std::int64_t scans = 0;
+  for (auto _ : state) {
+    // One scan: the sensor is driven step by step as in the lockstep loop.
+    std::optional<core::PointCloud> cloud;
+    while (!cloud) cloud = lidar.update(t += 0.002);
+    benchmark::DoNotOptimize(cloud->points.data());
+    ++scans;
+  }
+  state.counters["rays_per_s"] = benchmark::Counter(
+      static_cast<double>(scans) * config.pointsPerScan(), benchmark::Counter::kIsRate);
+}
+void BM_Lidar3dScanSpinning16x1800(benchmark::State& state) {
+  lidar3dScan(state, sensors::Lidar3dConfig::Pattern::kSpinning);
+}
+void BM_Lidar3dScanRosette24k(benchmark::State& state) {
+  lidar3dScan(state, sensors::Lidar3dConfig::Pattern::kRosette);
+}
+
+void BM_RgbdFrame640x480(benchmark::State& state) {
+  sim::Scene scene = livingRoom();
+  sensors::RgbdConfig config;
+  config.depth_sigma_b = 1.425e-3;
+  config.edge_threshold = 0.05;
+  config.grazing_angle_deg = 80.0;
+  sensors::RgbdCamera camera(config, scene, 1);
+  for (auto _ : state) benchmark::DoNotOptimize(camera.capture(0.0).depth.data());
+}
+
+void BM_ImuSample(benchmark::State& state) {
+  sim::Scene scene = livingRoom();
+  sensors::ImuConfig config;
+  config.accel.noise_density = 2e-3;
+  config.gyro.noise_density = 1.7e-4;
+  config.gyro.random_walk = 2e-5;
+  sensors::ImuSensor imu(config, scene, 1);
+  double t = 0.0;
+  for (auto _ : state) benchmark::DoNotOptimize(imu.sample(t += 0.005));
+}
+
+// A room of `n` boxes on a grid; rays are cast horizontally in all directions from its centre.
+void BM_RayVsGeomCount(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  std::ostringstream xml;
+  xml << "<mujoco><worldbody><geom type=\"plane\" size=\"50 50 .1\"/>";
+  const int side = static_cast<int>(std::ceil(std::sqrt(n)));
+  for (int i = 0; i < n; ++i) {
+    const double x = (i % side - side / 2.0) * 1.0 + 0.5, y = (i / side - side / 2.0) * 1.0 + 0.5;
+    if (std::abs(x) < 0.6 && std::abs(y) < 0.6) continue;
+    xml << "<geom type=\"box\" pos=\"" << x << " " << y << " 0.5\" size=\"0.2 0.2 0.5\"/>";
+  }
+  xml << "</worldbody></mujoco>";
+  const sim::MujocoModel world = sim::MujocoModel::fromXmlString(xml.str());
+  const sensors::RayCaster rays(world.model(), world.data());
+  const Eigen::Vector3d origin(0.0, 0.0, 0.3);
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    const double a = 0.001 * static_cast<double>(k++);
+    benchmark::DoNotOptimize(rays.cast(origin, Eigen::Vector3d(std::cos(a), std::sin(a), 0.0)));
+  }
+  state.counters["geoms"] = world.model()->ngeom;
+}
+
+}  // namespace
+
+BENCHMARK(BM_Lidar2dScan)->MinTime(1.0);
+BENCHMARK(BM_Lidar3dScanSpinning16x1800)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Lidar3dScanRosette24k)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_RgbdFrame640x480)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_ImuSample)->MinTime(1.0);
+BENCHMARK(BM_RayVsGeomCount)
+    ->Arg(10)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Arg(400)
+    ->Arg(800)
+    ->MinTime(0.5);
+BENCHMARK_MAIN();
