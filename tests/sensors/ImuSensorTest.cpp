@@ -65,6 +65,31 @@ TEST(ImuSensorTest, AllanDeviationRecoversNoiseDensityAndRandomWalk) {
     std::printf("gyro Allan deviation at 1 s: %.4e (noise density %.4e)\n", at_1s, density);
     EXPECT_NEAR(at_1s, density, 0.05 * density);
   }
+  // The accelerometer follows the same model (its truth at rest is +g on z).
+  {
+    ImuConfig config;
+    config.rate = rate;
+    config.accel.noise_density = 2.0e-3;
+    ImuSensor imu(config, scene, 13);
+    const double truth = imu.truth(0.0).accel.y();
+    std::vector<double> ay(1000000);
+    for (size_t i = 0; i < ay.size(); ++i) ay[i] = imu.sample(i / rate).accel.y() - truth;
+    const double at_1s = allanDeviation(ay, 1.0 / rate, 100);
+    std::printf("accel Allan deviation at 1 s: %.4e (noise density 2.0e-3)\n", at_1s);
+    EXPECT_NEAR(at_1s, 2.0e-3, 0.05 * 2.0e-3);
+  }
+  {
+    ImuConfig config;
+    config.rate = rate;
+    config.accel.random_walk = 3.0e-3;
+    ImuSensor imu(config, scene, 14);
+    std::vector<double> ay(1000000);
+    for (size_t i = 0; i < ay.size(); ++i) ay[i] = imu.sample(i / rate).accel.y();
+    const double expected = 3.0e-3 * std::sqrt(10.0 / 3.0);
+    const double at_10s = allanDeviation(ay, 1.0 / rate, 1000);
+    std::printf("accel Allan deviation at 10 s: %.4e (K sqrt(tau/3) = %.4e)\n", at_10s, expected);
+    EXPECT_NEAR(at_10s, expected, 0.05 * expected);
+  }
   // Random walk alone: sigma_A(tau) = K sqrt(tau / 3).
   {
     ImuConfig config;
