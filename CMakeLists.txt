@@ -21,6 +21,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(BZip2 REQUIRED)
+find_package(nanoflann REQUIRED)
 
 # Where the binaries find robots/, worlds/ and scenarios/ unless SLAMSIM_ROOT says otherwise.
 set(SLAMSIM_RESOURCE_ROOT ${CMAKE_SOURCE_DIR})

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "scenario/DatasetRun.h"
 #include "scenario/OutputStaging.h"
 #include "scenario/ScenarioConfig.h"
 #include "scenario/ScenarioRunner.h"
@@ -14,6 +15,7 @@
 #include "slam_core/config/ConfigNode.h"
 #include "slam_core/io/AtomicFile.h"
 #include "slam_core/io/MapServerFormat.h"
+#include "slam_core/io/TumTrajectory.h"
 
 namespace {
 
@@ -71,6 +73,29 @@ int runCommand(const RunArgs& args) {
   return result.allExpectationsPassed() ? kExitOk : kExitExpectationFailed;
 }
 
+int datasetCommand(const scenario::DatasetOptions& options, const std::string& out) {
+  const scenario::DatasetResult result = scenario::runDataset(options);
+  scenario::OutputStaging staging(out);
+  core::writeTum(staging.path() + "/estimate.tum", result.estimate);
+  core::writeFileAtomically(staging.path() + "/metrics.json",
+                            result.metricsJson(options).dump(2) + "\n");
+  staging.commit();
+  std::printf("%s: %d scans, %.0f s of data in %.2f s wall (%.0fx real time), pipeline %s\n",
+              options.log_path.c_str(), result.scans, result.data_duration, result.wall_time,
+              result.wall_time > 0 ? result.data_duration / result.wall_time : 0.0,
+              options.pipeline.c_str());
+  if (result.relations) {
+    const core::RelationsResult& r = *result.relations;
+    std::printf(
+        "relations (%zu used, %zu missing): translation %.4f +- %.4f m, rotation %.3f +- "
+        "%.3f deg (raw odometry %.4f m)\n",
+        r.used, r.missing, r.trans_mean, r.trans_std, r.rot_mean * 180 / M_PI,
+        r.rot_std * 180 / M_PI, result.odometry_relations->trans_mean);
+  }
+  std::printf("outputs: %s/{estimate.tum,metrics.json}\n", out.c_str());
+  return kExitOk;
+}
+
 int listCommand() {
   const sim::ResourceLocator resources;
   std::printf("resources: %s\n", resources.root().c_str());
@@ -116,6 +141,16 @@ int main(int argc, char** argv) {
   run->add_flag("--record-sensors", run_args.record_sensors,
                 "write every sensor stream to DIR/sensors/ (CARMEN log, CSV, PCD, PNG)");
 
+  scenario::DatasetOptions dataset_options;
+  std::string dataset_out;
+  CLI::App* dataset = app.add_subcommand(
+      "dataset", "run a SLAM pipeline on a CARMEN log (.clf or .clf.bz2) without physics");
+  dataset->add_option("log", dataset_options.log_path, "CARMEN log")->required();
+  dataset->add_option("--relations", dataset_options.relations_path,
+                      "ground-truth relations file (t1 t2 x y z roll pitch yaw)");
+  dataset->add_option("--pipeline", dataset_options.pipeline, "pipeline (lidar_odom)");
+  dataset->add_option("--out", dataset_out, "output directory")->required();
+
   app.add_subcommand("list", "list scenarios, worlds and robots");
 
   std::string world;
@@ -145,6 +180,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) return runCommand(run_args);
     if (app.got_subcommand("list")) return listCommand();
+    if (*dataset) return datasetCommand(dataset_options, dataset_out);
     if (*floorplan) return floorplanCommand(world, out_stem, settings);
   } catch (const slamsim::core::ConfigError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

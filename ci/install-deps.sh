@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config git clang-format python3
+  build-essential cmake pkg-config git clang-format python3 curl bzip2
   libmujoco-dev          # physics (2.2.2 in bookworm)
   libqhull-dev           # its CMake target names /usr/include/libqhull_r
   libeigen3-dev          # linear algebra, SE(2)/SE(3)
@@ -16,6 +16,7 @@ packages=(
   libbenchmark-dev
   libpng-dev             # map.png / overlay.png
   libbz2-dev             # CARMEN .clf.bz2 logs
+  libnanoflann-dev       # k-d trees for scan matching
   libegl-dev libgl-dev   # headless OpenGL through EGL for the RGB-D camera
   libegl-mesa0 libgl1-mesa-dri libglx-mesa0   # Mesa's surfaceless EGL and llvmpipe
 )

@@ -1,6 +1,7 @@
 # slamsim_scenario: scenario files (load, validate) and the lockstep run of one scenario.
 add_library(slamsim_scenario
   src/ScenarioConfig.cpp
+  src/DatasetRun.cpp
   src/OutputStaging.cpp
   src/ScenarioRunner.cpp
   src/SensorRecorder.cpp

@@ -1,9 +1,11 @@
 # slam_core: the SLAM side. Never links MuJoCo or includes simulator types.
 add_library(slam_core
   src/config/ConfigNode.cpp
+  src/eval/RelationsMetric.cpp
   src/geometry/Pose2.cpp
   src/io/AtomicFile.cpp
   src/io/CarmenLog.cpp
+  src/io/CarmenLogReader.cpp
   src/io/MapServerFormat.cpp
   src/io/PcdFile.cpp
   src/io/PngImage.cpp
@@ -11,6 +13,9 @@ add_library(slam_core
   src/mapping/OccupancyRaster.cpp
   src/odometry/MecanumKinematics.cpp
   src/odometry/WheelOdometry.cpp
+  src/pipelines/LidarOdometry.cpp
+  src/scan_matching/LocalMap2d.cpp
+  src/scan_matching/PointToLineIcp.cpp
 )
 target_include_directories(slam_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(slam_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE PNG::PNG)
+target_link_libraries(slam_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE PNG::PNG BZip2::BZip2 nanoflann::nanoflann)

@@ -13,10 +13,13 @@ endfunction()
 
 slamsim_test(slam_core_tests
   SOURCES
+    slam_core/CarmenLogReaderTest.cpp
     slam_core/ConfigNodeTest.cpp
     slam_core/MapServerFormatTest.cpp
     slam_core/MecanumKinematicsMathTest.cpp
+    slam_core/PointToLineIcpTest.cpp
     slam_core/Pose2Test.cpp
+    slam_core/RelationsMetricTest.cpp
     slam_core/TumTrajectoryTest.cpp
   LIBS slam_core)
 
@@ -57,6 +60,10 @@ if(SLAMSIM_WITH_SIM)
   add_test(NAME cli.recording
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/recording_test.sh $<TARGET_FILE:slamsim>
                    ${CMAKE_SOURCE_DIR}/scenarios/all_sensors.yaml)
+  add_test(NAME cli.dataset_freiburg
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/dataset_test.sh $<TARGET_FILE:slamsim>
+                   ${CMAKE_SOURCE_DIR})
+  set_tests_properties(cli.dataset_freiburg PROPERTIES SKIP_RETURN_CODE 77)
   add_test(NAME cli.floorplans_up_to_date
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/floorplan_test.sh $<TARGET_FILE:slamsim>
                    ${CMAKE_SOURCE_DIR})

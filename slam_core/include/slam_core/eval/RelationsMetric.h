@@ -1,0 +1,37 @@
+#pragma once
+
+#include <cstddef>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "slam_core/geometry/Pose2.h"
+
+namespace slamsim::core {
+
+// One ground-truth relation of the Freiburg benchmark: the motion from the pose at t1 to the
+// pose at t2, expressed in the t1 frame (file line `t1 t2 x y z roll pitch yaw`).
+struct Relation {
+  double t1 = 0.0;
+  double t2 = 0.0;
+  Pose2 motion;
+};
+
+// Reads a relations file; throws IoError naming file and line.
+std::vector<Relation> readRelations(const std::string& path);
+
+struct RelationsResult {
+  size_t used = 0;     // relations whose two stamps are both in the trajectory
+  size_t missing = 0;  // relations skipped because a stamp has no estimate
+  // Mean and standard deviation (n - 1) of the absolute and the squared errors.
+  double trans_mean = 0.0, trans_std = 0.0, trans_sq_mean = 0.0, trans_sq_std = 0.0;  // m, m^2
+  double rot_mean = 0.0, rot_std = 0.0, rot_sq_mean = 0.0, rot_sq_std = 0.0;          // rad, rad^2
+};
+
+// The relations metric of Kuemmerle et al. (2009) as Hess et al. (2016) report it: for each
+// relation, E = (P1^-1 P2) * R^-1; translational error |t(E)|, rotational error |angle(E)|.
+// `trajectory` maps a scan's original timestamp to the estimated pose at that scan.
+RelationsResult evaluateRelations(const std::map<double, Pose2>& trajectory,
+                                  const std::vector<Relation>& relations);
+
+}  // namespace slamsim::core

@@ -1,0 +1,55 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "slam_core/geometry/Pose2.h"
+#include "slam_core/messages/LidarScan.h"
+#include "slam_core/scan_matching/LocalMap2d.h"
+#include "slam_core/scan_matching/PointToLineIcp.h"
+
+namespace slamsim::core {
+
+struct LidarOdometrySettings {
+  double key_distance = 0.5;    // m travelled before a scan becomes a key scan of the local map
+  double key_angle = 0.2;       // rad turned, likewise (fewer key scans: less drift per metre)
+  size_t key_scans = 25;        // key scans in the local map
+  double voxel = 0.04;          // m, map and scan down-sampling
+  double range_min = 0.05;      // m; nearer readings are dropped
+  double range_max = 40.0;      // m; farther readings are dropped (sparse and noisy)
+  double revisit_radius = 0.0;  // m; > 0 also matches against older key scans near the robot
+  IcpSettings icp;
+};
+
+// `lidar_odom`: scan-to-local-map matching. Each scan's pose is predicted from the previous
+// estimate and the odometry increment since then (when odometry is given), then refined by
+// point-to-line ICP against the points of the last key scans; the scan joins the local map
+// when the robot has moved enough since the last key scan. No loop closure: drift is kept
+// small, not removed.
+class LidarOdometry {
+ public:
+  explicit LidarOdometry(const LidarOdometrySettings& settings = {});
+
+  // Processes one scan. `odometry` is the robot's odometry pose at the scan (any frame; only
+  // increments are used); `laser_in_base` the laser mount. Returns the base pose in the map
+  // frame, whose origin is the first scan's base pose.
+  Pose2 process(const LidarScan& scan, const std::optional<Pose2>& odometry,
+                const Pose2& laser_in_base);
+
+  const Pose2& pose() const { return pose_; }
+  int failedMatches() const { return failed_; }
+  // Scan points in the sensor frame after range filtering and down-sampling.
+  std::vector<Eigen::Vector2d> scanPoints(const LidarScan& scan) const;
+
+ private:
+  LidarOdometrySettings settings_;
+  LocalMap2d map_;
+  bool initialised_ = false;
+  Pose2 pose_;
+  std::optional<Pose2> last_odometry_;
+  Pose2 last_key_;
+  int failed_ = 0;
+};
+
+}  // namespace slamsim::core

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+namespace slamsim::core {
+
+// The points of the last few key scans in the map frame, with a surface normal per point and
+// a k-d tree for nearest-neighbour queries; what a new scan is matched against.
+class LocalMap2d {
+ public:
+  explicit LocalMap2d(size_t max_key_scans = 20, double voxel = 0.05);
+  ~LocalMap2d();
+  LocalMap2d(LocalMap2d&&) noexcept;
+  LocalMap2d& operator=(LocalMap2d&&) noexcept;
+
+  // Adds a key scan (points already in the map frame) taken at `origin`. The map then holds
+  // the newest `max_key_scans` key scans plus, when `revisit_radius` > 0, every older key scan
+  // taken within that radius of `origin`: coming back to a place, the robot matches against
+  // what it saw there before (no pose-graph optimisation, only a larger map).
+  void addKeyScan(std::vector<Eigen::Vector2d> points, const Eigen::Vector2d& origin = {0, 0});
+  void setRevisitRadius(double radius) { revisit_radius_ = radius; }
+  bool empty() const { return points_.empty(); }
+  size_t size() const { return points_.size(); }
+
+  // Nearest map point within max_distance: its index, or -1.
+  long nearest(const Eigen::Vector2d& query, double max_distance) const;
+  const Eigen::Vector2d& point(size_t i) const { return points_[i]; }
+  const Eigen::Vector2d& normal(size_t i) const { return normals_[i]; }
+  // False for points whose neighbourhood is not line-like (isolated or a blob).
+  bool hasNormal(size_t i) const { return has_normal_[i]; }
+
+ private:
+  void rebuild();
+
+  struct Index;
+  size_t max_key_scans_;
+  double voxel_;
+  double revisit_radius_ = 0.0;
+  std::vector<std::vector<Eigen::Vector2d>> key_scans_;
+  std::vector<Eigen::Vector2d> key_origins_;
+  std::vector<Eigen::Vector2d> points_;
+  std::vector<Eigen::Vector2d> normals_;
+  std::vector<bool> has_normal_;
+  std::unique_ptr<Index> index_;
+};
+
+// Keeps one point per voxel (the first, in input order: deterministic).
+std::vector<Eigen::Vector2d> voxelDownsample(const std::vector<Eigen::Vector2d>& points,
+                                             double voxel);
+
+}  // namespace slamsim::core

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "slam_core/geometry/Pose2.h"
+#include "slam_core/scan_matching/LocalMap2d.h"
+
+namespace slamsim::core {
+
+struct IcpSettings {
+  int max_iterations = 30;
+  double max_correspondence = 0.5;   // m, first iteration
+  double min_correspondence = 0.15;  // m, reached linearly by the last third of the iterations
+  double huber = 0.03;               // m, robust loss scale (scans carry clutter and dynamics)
+  double convergence = 1e-5;         // stop when the update is below this (m and rad)
+  int min_matches = 25;              // fewer correspondences: the match is not trusted
+};
+
+struct IcpResult {
+  Pose2 pose;  // sensor pose in the map frame
+  int matches = 0;
+  int iterations = 0;
+  double rms = 0.0;  // m, robust residual of the last iteration
+  bool ok = false;   // enough matches
+};
+
+// Point-to-line ICP (Censi 2008 style, Gauss-Newton with a Huber loss): each scan point (sensor
+// frame) is paired with its nearest map point, and the residual is the distance along that
+// point's normal (point-to-point where the map is clutter without a line-like normal). Starts from
+// `guess` (the sensor pose predicted by odometry).
+IcpResult matchPointToLine(const std::vector<Eigen::Vector2d>& scan_points, const LocalMap2d& map,
+                           const Pose2& guess, const IcpSettings& settings = {});
+
+}  // namespace slamsim::core

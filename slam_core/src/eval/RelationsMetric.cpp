@@ -1,0 +1,73 @@
+#include "slam_core/eval/RelationsMetric.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "slam_core/io/AtomicFile.h"
+
+namespace slamsim::core {
+namespace {
+
+void meanAndStd(const std::vector<double>& v, double* mean, double* stddev) {
+  *mean = 0.0;
+  *stddev = 0.0;
+  if (v.empty()) return;
+  for (double x : v) *mean += x;
+  *mean /= static_cast<double>(v.size());
+  if (v.size() < 2) return;
+  double s = 0.0;
+  for (double x : v) s += (x - *mean) * (x - *mean);
+  *stddev = std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
+}  // namespace
+
+std::vector<Relation> readRelations(const std::string& path) {
+  std::istringstream in(readFile(path));
+  std::vector<Relation> relations;
+  std::string text;
+  int line = 0;
+  while (std::getline(in, text)) {
+    ++line;
+    if (text.empty() || text[0] == '#') continue;
+    std::istringstream fields(text);
+    Relation r;
+    double z, roll, pitch;
+    if (!(fields >> r.t1 >> r.t2 >> r.motion.x >> r.motion.y >> z >> roll >> pitch >>
+          r.motion.yaw)) {
+      throw IoError(path + ":" + std::to_string(line) + ": expected `t1 t2 x y z roll pitch yaw`");
+    }
+    relations.push_back(r);
+  }
+  return relations;
+}
+
+RelationsResult evaluateRelations(const std::map<double, Pose2>& trajectory,
+                                  const std::vector<Relation>& relations) {
+  RelationsResult result;
+  std::vector<double> trans, rot, trans_sq, rot_sq;
+  for (const Relation& r : relations) {
+    const auto a = trajectory.find(r.t1);
+    const auto b = trajectory.find(r.t2);
+    if (a == trajectory.end() || b == trajectory.end()) {
+      ++result.missing;
+      continue;
+    }
+    const Pose2 estimated = a->second.between(b->second);
+    const Pose2 error = estimated.compose(r.motion.inverse());
+    const double t = std::hypot(error.x, error.y);
+    const double w = std::abs(normalizeAngle(error.yaw));
+    trans.push_back(t);
+    rot.push_back(w);
+    trans_sq.push_back(t * t);
+    rot_sq.push_back(w * w);
+  }
+  result.used = trans.size();
+  meanAndStd(trans, &result.trans_mean, &result.trans_std);
+  meanAndStd(trans_sq, &result.trans_sq_mean, &result.trans_sq_std);
+  meanAndStd(rot, &result.rot_mean, &result.rot_std);
+  meanAndStd(rot_sq, &result.rot_sq_mean, &result.rot_sq_std);
+  return result;
+}
+
+}  // namespace slamsim::core

@@ -1,0 +1,188 @@
+#include "slam_core/io/CarmenLogReader.h"
+
+#include <bzlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+
+#include "slam_core/io/AtomicFile.h"
+
+namespace slamsim::core {
+namespace {
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string readBzip2(const std::string& path) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) throw IoError("cannot read " + path);
+  int error = BZ_OK;
+  BZFILE* bz = BZ2_bzReadOpen(&error, file, 0, 0, nullptr, 0);
+  std::string out;
+  char buffer[1 << 16];
+  while (error == BZ_OK) {
+    const int n = BZ2_bzRead(&error, bz, buffer, sizeof(buffer));
+    if (n > 0) out.append(buffer, static_cast<size_t>(n));
+  }
+  const bool ok = error == BZ_STREAM_END;
+  BZ2_bzReadClose(&error, bz);
+  std::fclose(file);
+  if (!ok) throw IoError(path + ": corrupt or truncated bzip2 data");
+  return out;
+}
+
+// Splits a line into whitespace-separated tokens without copying.
+std::vector<std::pair<const char*, size_t>> tokens(const char* begin, const char* end) {
+  std::vector<std::pair<const char*, size_t>> out;
+  const char* p = begin;
+  while (p < end) {
+    while (p < end && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
+    const char* start = p;
+    while (p < end && *p != ' ' && *p != '\t' && *p != '\r') ++p;
+    if (p > start) out.emplace_back(start, static_cast<size_t>(p - start));
+  }
+  return out;
+}
+
+class LineParser {
+ public:
+  LineParser(const std::vector<std::pair<const char*, size_t>>& t, const std::string& where)
+      : t_(t), where_(where) {}
+  double number(size_t i) const {
+    if (i >= t_.size()) throw IoError(where_ + ": line too short");
+    char* end = nullptr;
+    const std::string text(t_[i].first, t_[i].second);
+    const double v = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || *end != '\0' || !std::isfinite(v)) {
+      throw IoError(where_ + ": expected a number, got '" + text + "'");
+    }
+    return v;
+  }
+  size_t size() const { return t_.size(); }
+
+ private:
+  const std::vector<std::pair<const char*, size_t>>& t_;
+  const std::string& where_;
+};
+
+void setFlaserAngles(LidarScan& scan, size_t n) {
+  const bool inclusive = n == 181 || n == 361;
+  scan.angle_min = -M_PI / 2.0;
+  scan.angle_increment =
+      inclusive ? M_PI / static_cast<double>(n - 1) : M_PI / static_cast<double>(n);
+}
+
+}  // namespace
+
+CarmenLog parseCarmenLog(const std::string& text, const std::string& source_name) {
+  CarmenLog log;
+  int line_number = 0;
+  double last_time = -std::numeric_limits<double>::infinity();
+  const char* p = text.data();
+  const char* end = p + text.size();
+  while (p < end) {
+    const char* eol = static_cast<const char*>(std::memchr(p, '\n', static_cast<size_t>(end - p)));
+    if (eol == nullptr) eol = end;
+    ++line_number;
+    const auto t = tokens(p, eol);
+    p = eol + 1;
+    if (t.empty() || t[0].first[0] == '#') continue;
+    const std::string kind(t[0].first, t[0].second);
+    const std::string where = source_name + ":" + std::to_string(line_number);
+    const LineParser f(t, where);
+    CarmenMessage m;
+    m.line = line_number;
+    size_t i = 1;
+    if (kind == "ODOM") {
+      if (f.size() < 10) throw IoError(where + ": ODOM needs 9 fields");
+      m.kind = CarmenMessage::Kind::kOdometry;
+      m.odometry = {f.number(1), f.number(2), f.number(3)};
+      m.velocity = {f.number(4), 0.0, f.number(5)};
+      i = 7;
+      ++log.odometry;
+    } else if (kind == "FLASER" || kind == "RLASER") {
+      if (kind == "RLASER") continue;  // rear lasers are not used
+      const size_t n = static_cast<size_t>(f.number(1));
+      if (f.size() < 2 + n + 6 + 1)
+        throw IoError(where + ": FLASER shorter than its " + std::to_string(n) + " readings");
+      m.kind = CarmenMessage::Kind::kLaser;
+      m.scan.ranges.resize(n);
+      for (size_t k = 0; k < n; ++k) m.scan.ranges[k] = f.number(2 + k);
+      setFlaserAngles(m.scan, n);
+      i = 2 + n;
+      m.laser = {f.number(i), f.number(i + 1), f.number(i + 2)};
+      m.odometry = {f.number(i + 3), f.number(i + 4), f.number(i + 5)};
+      i += 6;
+      ++log.lasers;
+    } else if (kind == "ROBOTLASER1") {
+      m.kind = CarmenMessage::Kind::kLaser;
+      m.scan.angle_min = f.number(2);
+      m.scan.angle_increment = f.number(4);
+      m.scan.range_max = f.number(5);
+      const size_t n = static_cast<size_t>(f.number(8));
+      m.scan.ranges.resize(n);
+      for (size_t k = 0; k < n; ++k) m.scan.ranges[k] = f.number(9 + k);
+      i = 9 + n;
+      const size_t remissions = static_cast<size_t>(f.number(i));
+      i += 1 + remissions;
+      m.laser = {f.number(i), f.number(i + 1), f.number(i + 2)};
+      m.odometry = {f.number(i + 3), f.number(i + 4), f.number(i + 5)};
+      m.velocity = {f.number(i + 6), 0.0, f.number(i + 7)};
+      i += 11;
+      ++log.lasers;
+    } else if (kind == "TRUEPOS") {
+      m.kind = CarmenMessage::Kind::kTruePos;
+      m.truth = {f.number(1), f.number(2), f.number(3)};
+      m.odometry = {f.number(4), f.number(5), f.number(6)};
+      i = 7;
+    } else {
+      continue;  // PARAM, SYNC, NMEA, ...
+    }
+    m.time = f.number(i);
+    last_time = std::max(last_time, m.time);
+    m.monotonic_time = last_time;
+    log.messages.push_back(std::move(m));
+  }
+
+  // The no-return value: the largest reading, if it is a repeated sentinel rather than a range.
+  double largest = 0.0;
+  size_t readings = 0;
+  for (const CarmenMessage& m : log.messages) {
+    for (double r : m.scan.ranges) largest = std::max(largest, r), ++readings;
+  }
+  size_t at_largest = 0;
+  for (const CarmenMessage& m : log.messages) {
+    for (double r : m.scan.ranges) at_largest += r == largest;
+  }
+  const bool sentinel = readings > 0 && at_largest * 1000 >= readings;
+  log.no_return_range = sentinel ? largest : 0.0;
+  for (CarmenMessage& m : log.messages) {
+    if (m.kind != CarmenMessage::Kind::kLaser) continue;
+    double usable_max = 0.0;
+    for (double& r : m.scan.ranges) {
+      if (r <= 0.0 || (sentinel && r >= largest) ||
+          (m.scan.range_max > 0 && r >= m.scan.range_max)) {
+        r = LidarScan::kNoReturn;
+      } else {
+        usable_max = std::max(usable_max, r);
+      }
+    }
+    if (m.scan.range_max <= 0.0) m.scan.range_max = sentinel ? largest : usable_max;
+    m.scan.time = m.time;
+    m.scan.beam_time.assign(m.scan.ranges.size(), 0.0);
+  }
+  return log;
+}
+
+CarmenLog readCarmenLog(const std::string& path) {
+  const std::string text = endsWith(path, ".bz2") ? readBzip2(path) : readFile(path);
+  return parseCarmenLog(text, path);
+}
+
+}  // namespace slamsim::core

@@ -1,0 +1,116 @@
+#include "slam_core/scan_matching/LocalMap2d.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <map>
+#include <nanoflann.hpp>
+
+namespace slamsim::core {
+
+namespace {
+
+struct PointsAdaptor {
+  const std::vector<Eigen::Vector2d>* points;
+  size_t kdtree_get_point_count() const { return points->size(); }
+  double kdtree_get_pt(size_t i, size_t dim) const { return (*points)[i][static_cast<int>(dim)]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
+};
+
+using KdTree =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>,
+                                        PointsAdaptor, 2, size_t>;
+
+}  // namespace
+
+struct LocalMap2d::Index {
+  PointsAdaptor adaptor;
+  KdTree tree;
+  explicit Index(const std::vector<Eigen::Vector2d>* points)
+      : adaptor{points}, tree(2, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {
+    tree.buildIndex();
+  }
+};
+
+std::vector<Eigen::Vector2d> voxelDownsample(const std::vector<Eigen::Vector2d>& points,
+                                             double voxel) {
+  std::map<std::pair<long, long>, bool> seen;  // ordered: no hash-order dependence
+  std::vector<Eigen::Vector2d> out;
+  for (const Eigen::Vector2d& p : points) {
+    const std::pair<long, long> key{static_cast<long>(std::floor(p.x() / voxel)),
+                                    static_cast<long>(std::floor(p.y() / voxel))};
+    if (seen.emplace(key, true).second) out.push_back(p);
+  }
+  return out;
+}
+
+LocalMap2d::LocalMap2d(size_t max_key_scans, double voxel)
+    : max_key_scans_(max_key_scans), voxel_(voxel) {}
+LocalMap2d::~LocalMap2d() = default;
+LocalMap2d::LocalMap2d(LocalMap2d&&) noexcept = default;
+LocalMap2d& LocalMap2d::operator=(LocalMap2d&&) noexcept = default;
+
+void LocalMap2d::addKeyScan(std::vector<Eigen::Vector2d> points, const Eigen::Vector2d& origin) {
+  key_scans_.push_back(std::move(points));
+  key_origins_.push_back(origin);
+  if (revisit_radius_ <= 0.0 && key_scans_.size() > max_key_scans_) {
+    key_scans_.erase(key_scans_.begin());
+    key_origins_.erase(key_origins_.begin());
+  }
+  rebuild();
+}
+
+void LocalMap2d::rebuild() {
+  std::vector<Eigen::Vector2d> all;
+  const size_t n = key_scans_.size();
+  const size_t recent_begin = n > max_key_scans_ ? n - max_key_scans_ : 0;
+  const Eigen::Vector2d here = key_origins_.back();
+  // Newest scans first, so the voxel filter keeps the most recent evidence.
+  for (size_t k = n; k-- > 0;) {
+    const bool recent = k >= recent_begin;
+    if (!recent && (key_origins_[k] - here).norm() > revisit_radius_) continue;
+    all.insert(all.end(), key_scans_[k].begin(), key_scans_[k].end());
+  }
+  points_ = voxelDownsample(all, voxel_);
+  index_ = std::make_unique<Index>(&points_);
+  normals_.assign(points_.size(), Eigen::Vector2d::Zero());
+  has_normal_.assign(points_.size(), false);
+  // Normal of each point: the minor axis of its neighbourhood within 0.25 m (least squares line).
+  const double radius2 = 0.25 * 0.25;
+  std::vector<std::pair<size_t, double>> found;
+  for (size_t i = 0; i < points_.size(); ++i) {
+    found.clear();
+    const double query[2] = {points_[i].x(), points_[i].y()};
+    index_->tree.radiusSearch(query, radius2, found, nanoflann::SearchParams(32, 0.0f, false));
+    if (found.size() < 3) continue;
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    for (const auto& f : found) mean += points_[f.first];
+    mean /= static_cast<double>(found.size());
+    Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+    for (const auto& f : found) {
+      const Eigen::Vector2d d = points_[f.first] - mean;
+      cov += d * d.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+    // Line-like: the spread across the line is much smaller than along it.
+    if (eig.eigenvalues()(0) > 0.1 * eig.eigenvalues()(1)) continue;
+    normals_[i] = eig.eigenvectors().col(0).normalized();
+    has_normal_[i] = true;
+  }
+}
+
+long LocalMap2d::nearest(const Eigen::Vector2d& query, double max_distance) const {
+  if (!index_ || points_.empty()) return -1;
+  size_t index = 0;
+  double distance2 = 0.0;
+  nanoflann::KNNResultSet<double, size_t> result(1);
+  result.init(&index, &distance2);
+  const double q[2] = {query.x(), query.y()};
+  index_->tree.findNeighbors(result, q, nanoflann::SearchParams());
+  if (distance2 > max_distance * max_distance) return -1;
+  return static_cast<long>(index);
+}
+
+}  // namespace slamsim::core

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# `slamsim dataset` on the Freiburg logs: lidar_odom (no loop closure) must beat the published
+# scan-matching baseline of Kuemmerle et al. on the relations metric (Intel < 0.220 m, ACES
+# < 0.173 m mean absolute translational error); bad input gives exit 2 and no output.
+# Logs: $SLAMSIM_CARMEN_DIR, else ../shared/data/carmen beside the source tree.
+set -u
+bin=$1
+root=$2
+data=${SLAMSIM_CARMEN_DIR:-$root/../shared/data/carmen}
+if [ ! -f "$data/intel.clf.bz2" ]; then
+  echo "no Freiburg logs in $data (run ci/fetch-carmen-logs.sh or set SLAMSIM_CARMEN_DIR)"
+  exit 77
+fi
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+passed=0
+for spec in intel:0.220 aces:0.173; do
+  name=${spec%%:*}
+  bar=${spec##*:}
+  if ! "$bin" dataset "$data/$name.clf.bz2" --relations "$data/$name.relations" --out "$work/$name" >"$work/$name.txt"; then
+    echo "FAIL $name: exit $?"; failures=$((failures + 1)); continue
+  fi
+  cat "$work/$name.txt"
+  if python3 - "$work/$name/metrics.json" "$bar" "$work/$name/estimate.tum" <<'PY'
+import json, sys
+m = json.load(open(sys.argv[1]))
+bar = float(sys.argv[2])
+r = m["relations"]
+lines = sum(1 for _ in open(sys.argv[3]))
+ok = r["missing"] == 0 and r["trans_abs_mean_m"] < bar and lines == m["scans"]
+print(f"  relations {r['trans_abs_mean_m']:.4f} +- {r['trans_abs_std_m']:.4f} m (bar {bar}), {lines} poses")
+sys.exit(0 if ok else 1)
+PY
+  then passed=$((passed + 1)); else echo "FAIL $name above the bar"; failures=$((failures + 1)); fi
+done
+
+bad() {  # description, expected text, command...
+  local what=$1 text=$2
+  shift 2
+  "$@" >"$work/out.txt" 2>"$work/err.txt"
+  local code=$?
+  if [ "$code" -ne 2 ] || [ "$(wc -l <"$work/err.txt")" -ne 1 ] || ! grep -qF -- "$text" "$work/err.txt" || [ -e "$work/bad" ]; then
+    echo "FAIL $what (exit $code):"; cat "$work/err.txt"; failures=$((failures + 1))
+  else
+    echo "ok   $what: $(cat "$work/err.txt")"; passed=$((passed + 1))
+  fi
+}
+printf 'ODOM 0 0 0 0 0 0 1.0 host 0\nFLASER 180 1 2 3\n' >"$work/broken.clf"
+bad "missing log" "cannot read" "$bin" dataset "$work/none.clf" --out "$work/bad"
+bad "malformed log" "broken.clf:2" "$bin" dataset "$work/broken.clf" --out "$work/bad"
+bad "unknown pipeline" "unknown pipeline" "$bin" dataset "$data/aces.clf.bz2" --pipeline magic --out "$work/bad"
+bad "missing relations" "cannot read" "$bin" dataset "$data/aces.clf.bz2" --relations "$work/none" --out "$work/bad"
+echo "$passed passed, $failures failed"
+[ "$failures" -eq 0 ]

@@ -1,0 +1,88 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "slam_core/pipelines/LidarOdometry.h"
+#include "slam_core/scan_matching/PointToLineIcp.h"
+
+namespace slamsim::core {
+namespace {
+
+// Ray casting in a 6 x 4 m room with a 1 x 0.5 m box: the synthetic fixture of these tests.
+double castRoom(double x, double y, double angle) {
+  const double dx = std::cos(angle), dy = std::sin(angle);
+  double best = std::numeric_limits<double>::infinity();
+  auto segment = [&](double ax, double ay, double bx, double by) {
+    const double ex = bx - ax, ey = by - ay;
+    const double den = dx * ey - dy * ex;
+    if (std::abs(den) < 1e-12) return;
+    const double t = ((ax - x) * ey - (ay - y) * ex) / den;
+    const double u = ((ax - x) * dy - (ay - y) * dx) / den;
+    if (t > 0 && u >= 0 && u <= 1) best = std::min(best, t);
+  };
+  segment(0, 0, 6, 0);
+  segment(6, 0, 6, 4);
+  segment(6, 4, 0, 4);
+  segment(0, 4, 0, 0);
+  segment(4, 1, 5, 1);
+  segment(5, 1, 5, 1.5);
+  segment(5, 1.5, 4, 1.5);
+  segment(4, 1.5, 4, 1);
+  return best;
+}
+
+LidarScan scanAt(const Pose2& pose, int beams = 360) {
+  LidarScan scan;
+  scan.angle_min = -M_PI;
+  scan.angle_increment = 2 * M_PI / beams;
+  scan.range_max = 12.0;
+  for (int i = 0; i < beams; ++i) {
+    scan.ranges.push_back(
+        castRoom(pose.x, pose.y, pose.yaw + scan.angle_min + i * scan.angle_increment));
+  }
+  return scan;
+}
+
+TEST(PointToLineIcpTest, PerturbedStartConvergesToTheTruePose) {
+  LidarOdometry helper;
+  const Pose2 map_pose{2.0, 2.0, 0.0};
+  LocalMap2d map(1, 0.03);
+  std::vector<Eigen::Vector2d> world;
+  for (const Eigen::Vector2d& p : helper.scanPoints(scanAt(map_pose)))
+    world.push_back(p + Eigen::Vector2d(2, 2));
+  map.addKeyScan(world, {2, 2});
+  const Pose2 truth{2.3, 1.8, 0.15};
+  const std::vector<Eigen::Vector2d> points = helper.scanPoints(scanAt(truth));
+  const IcpResult r = matchPointToLine(points, map, {2.1, 2.0, 0.05});
+  ASSERT_TRUE(r.ok);
+  EXPECT_NEAR(r.pose.x, truth.x, 2e-3);
+  EXPECT_NEAR(r.pose.y, truth.y, 2e-3);
+  EXPECT_NEAR(r.pose.yaw, truth.yaw, 2e-3);
+}
+
+TEST(PointToLineIcpTest, EmptyMapOrTooFewPointsIsNotTrusted) {
+  LocalMap2d map;
+  const IcpResult r = matchPointToLine({{1.0, 0.0}}, map, {0, 0, 0});
+  EXPECT_FALSE(r.ok);
+}
+
+TEST(LidarOdometryTest, TracksAPathThroughTheRoomWithoutOdometry) {
+  LidarOdometry lo;
+  Pose2 truth{1.0, 1.0, 0.0};
+  Pose2 last;
+  for (int i = 0; i < 80; ++i) {
+    truth = truth.compose({0.04, 0.0, 0.01});  // a gentle arc, 3.2 m
+    last = lo.process(scanAt(truth), std::nullopt, {});
+  }
+  // The map frame is the first scan's pose.
+  const Pose2 first{1.04, 1.0, 0.01};
+  const Pose2 expected = first.between(truth);
+  EXPECT_NEAR(last.x, expected.x, 0.02);
+  EXPECT_NEAR(last.y, expected.y, 0.02);
+  EXPECT_NEAR(last.yaw, expected.yaw, 0.01);
+  EXPECT_EQ(lo.failedMatches(), 0);
+}
+
+}  // namespace
+}  // namespace slamsim::core
