@@ -14,6 +14,7 @@
 #include "sim/ResourceLocator.h"
 #include "slam_core/config/ConfigNode.h"
 #include "slam_core/io/AtomicFile.h"
+#include "slam_core/io/MapImage.h"
 #include "slam_core/io/MapServerFormat.h"
 #include "slam_core/io/TumTrajectory.h"
 
@@ -68,8 +69,19 @@ int runCommand(const RunArgs& args) {
     std::printf("expect %-22s value %.4f threshold %.4f  %s\n", e.key.c_str(), e.value, e.threshold,
                 e.passed ? "ok" : "FAILED");
   }
-  std::printf("outputs: %s/{gt.tum,run.json,metrics.json%s}\n", args.out.c_str(),
+  std::printf("outputs: %s/{gt.tum,run.json,metrics.json%s%s}\n", args.out.c_str(),
+              result.map ? ",estimate.tum,map.pgm,map.yaml,map.png,overlay.png" : "",
               args.record_sensors ? ",sensors/" : "");
+  if (result.trajectory_errors) {
+    std::printf("slam %s: ATE RMSE %.4f m (aligned %.4f), RPE %.4f m/m",
+                config.slam_pipeline.c_str(), result.trajectory_errors->ate_rmse,
+                result.trajectory_errors->ate_rmse_aligned, result.trajectory_errors->rpe_per_m);
+    if (result.map_agreement) {
+      std::printf(", map precision %.3f recall %.3f IoU %.3f", result.map_agreement->precision,
+                  result.map_agreement->recall, result.map_agreement->iou);
+    }
+    std::printf("\n");
+  }
   return result.allExpectationsPassed() ? kExitOk : kExitExpectationFailed;
 }
 
@@ -77,6 +89,8 @@ int datasetCommand(const scenario::DatasetOptions& options, const std::string& o
   const scenario::DatasetResult result = scenario::runDataset(options);
   scenario::OutputStaging staging(out);
   core::writeTum(staging.path() + "/estimate.tum", result.estimate);
+  core::writeMapServer(staging.path() + "/map", result.map);
+  core::writeFileAtomically(staging.path() + "/map.png", core::encodeMapPng(result.map));
   core::writeFileAtomically(staging.path() + "/metrics.json",
                             result.metricsJson(options).dump(2) + "\n");
   staging.commit();
@@ -92,7 +106,7 @@ int datasetCommand(const scenario::DatasetOptions& options, const std::string& o
         r.used, r.missing, r.trans_mean, r.trans_std, r.rot_mean * 180 / M_PI,
         r.rot_std * 180 / M_PI, result.odometry_relations->trans_mean);
   }
-  std::printf("outputs: %s/{estimate.tum,metrics.json}\n", out.c_str());
+  std::printf("outputs: %s/{estimate.tum,metrics.json,map.pgm,map.yaml,map.png}\n", out.c_str());
   return kExitOk;
 }
 

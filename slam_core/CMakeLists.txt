@@ -2,14 +2,17 @@
 add_library(slam_core
   src/config/ConfigNode.cpp
   src/eval/RelationsMetric.cpp
+  src/eval/TrajectoryMetrics.cpp
   src/geometry/Pose2.cpp
   src/io/AtomicFile.cpp
   src/io/CarmenLog.cpp
   src/io/CarmenLogReader.cpp
+  src/io/MapImage.cpp
   src/io/MapServerFormat.cpp
   src/io/PcdFile.cpp
   src/io/PngImage.cpp
   src/io/TumTrajectory.cpp
+  src/mapping/OccupancyGrid.cpp
   src/mapping/OccupancyRaster.cpp
   src/odometry/MecanumKinematics.cpp
   src/odometry/WheelOdometry.cpp

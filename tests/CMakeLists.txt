@@ -17,6 +17,7 @@ slamsim_test(slam_core_tests
     slam_core/ConfigNodeTest.cpp
     slam_core/MapServerFormatTest.cpp
     slam_core/MecanumKinematicsMathTest.cpp
+    slam_core/OccupancyGridTest.cpp
     slam_core/PointToLineIcpTest.cpp
     slam_core/Pose2Test.cpp
     slam_core/RelationsMetricTest.cpp

@@ -8,6 +8,7 @@
 #include "slam_core/config/ConfigNode.h"
 #include "slam_core/io/AtomicFile.h"
 #include "slam_core/io/CarmenLogReader.h"
+#include "slam_core/mapping/OccupancyGrid.h"
 #include "slam_core/pipelines/LidarOdometry.h"
 
 namespace slamsim::scenario {
@@ -64,13 +65,16 @@ DatasetResult runDataset(const DatasetOptions& options) {
   DatasetResult result;
   result.no_return_range = log.no_return_range;
   core::LidarOdometry pipeline;
+  core::OccupancyGrid grid;
   std::map<double, core::Pose2> trajectory, odometry;
   double first = 0.0, last = 0.0;
   for (const core::CarmenMessage& m : log.messages) {
     if (m.kind != core::CarmenMessage::Kind::kLaser) continue;
     if (result.scans == 0) first = m.time;
     last = m.time;
-    const core::Pose2 pose = pipeline.process(m.scan, m.odometry, m.odometry.between(m.laser));
+    const core::Pose2 laser_in_base = m.odometry.between(m.laser);
+    const core::Pose2 pose = pipeline.process(m.scan, m.odometry, laser_in_base);
+    grid.insert(m.scan, pose.compose(laser_in_base));
     core::StampedPose3 p;
     p.time = m.time;  // the original stamp: relations refer to it
     p.position = Eigen::Vector3d(pose.x, pose.y, 0.0);
@@ -81,6 +85,7 @@ DatasetResult runDataset(const DatasetOptions& options) {
     ++result.scans;
   }
   result.failed_matches = pipeline.failedMatches();
+  result.map = grid.toRaster();
   result.data_duration = last - first;
   if (!relations.empty()) {
     result.relations = core::evaluateRelations(trajectory, relations);

@@ -107,6 +107,13 @@ void readExpect(const ConfigNode& node, ExpectConfig& expect) {
     expect.route_end_error_max = node.getDouble("route_end_error_max", 0.0, Range::positive());
   }
   if (node.has("route_complete")) expect.route_complete = node.getBool("route_complete", true);
+  if (node.has("ate_rmse_max"))
+    expect.ate_rmse_max = node.getDouble("ate_rmse_max", 0.0, Range::positive());
+  if (node.has("map_iou_min"))
+    expect.map_iou_min = node.getDouble("map_iou_min", 0.0, Range::closed(0.0, 1.0));
+  if (node.has("map_precision_min")) {
+    expect.map_precision_min = node.getDouble("map_precision_min", 0.0, Range::closed(0.0, 1.0));
+  }
   node.done();
 }
 
@@ -119,7 +126,7 @@ const std::vector<std::string>& knownSensorNames() {
 }
 
 const std::vector<std::string>& knownPipelineNames() {
-  static const std::vector<std::string> names = {"none"};
+  static const std::vector<std::string> names = {"none", "lidar_odom"};
   return names;
 }
 
@@ -161,7 +168,21 @@ ScenarioConfig loadScenario(const std::string& path, const std::vector<std::stri
   const ConfigNode slam = root.child("slam");
   config.slam_pipeline = slam.getString("pipeline", "none", knownPipelineNames());
   slam.done();
-  readExpect(root.child("expect"), config.expect);
+  const ConfigNode expect = root.child("expect");
+  readExpect(expect, config.expect);
+  const bool slam_expected =
+      config.expect.ate_rmse_max || config.expect.map_iou_min || config.expect.map_precision_min;
+  if (slam_expected && config.slam_pipeline == "none") {
+    root.fail("expect", "SLAM expectations (ate_rmse_max, map_*) need a slam.pipeline");
+  }
+  if (config.slam_pipeline != "none" && !config.sensors.lidar2d) {
+    slam.fail("pipeline", config.slam_pipeline + " needs sensors.lidar2d");
+  }
+  config.floorplan_yaml = resources.worldDir(config.world) + "/floorplan.yaml";
+  if ((config.expect.map_iou_min || config.expect.map_precision_min) &&
+      !sim::fileExists(config.floorplan_yaml)) {
+    expect.fail("map_iou_min", "world '" + config.world + "' has no floorplan.yaml");
+  }
   root.done();
   return config;
 }
@@ -292,6 +313,9 @@ nlohmann::ordered_json ScenarioConfig::toJson() const {
   nlohmann::ordered_json expect_json = nlohmann::ordered_json::object();
   if (expect.route_end_error_max) expect_json["route_end_error_max"] = *expect.route_end_error_max;
   if (expect.route_complete) expect_json["route_complete"] = *expect.route_complete;
+  if (expect.ate_rmse_max) expect_json["ate_rmse_max"] = *expect.ate_rmse_max;
+  if (expect.map_iou_min) expect_json["map_iou_min"] = *expect.map_iou_min;
+  if (expect.map_precision_min) expect_json["map_precision_min"] = *expect.map_precision_min;
   j["expect"] = expect_json;
   return j;
 }

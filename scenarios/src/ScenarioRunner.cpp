@@ -16,8 +16,12 @@
 #include "sim/MecanumDrive.h"
 #include "sim/Scene.h"
 #include "slam_core/io/AtomicFile.h"
+#include "slam_core/io/MapImage.h"
+#include "slam_core/io/MapServerFormat.h"
 #include "slam_core/io/TumTrajectory.h"
+#include "slam_core/mapping/OccupancyGrid.h"
 #include "slam_core/odometry/WheelOdometry.h"
+#include "slam_core/pipelines/LidarOdometry.h"
 
 #ifndef SLAMSIM_VERSION
 #define SLAMSIM_VERSION "unknown"
@@ -35,6 +39,21 @@ void evaluateExpectations(const ScenarioConfig& config, RunResult& result) {
     const double limit = *config.expect.route_end_error_max;
     result.expectations.push_back(
         {"route_end_error_max", result.route_end_error, limit, result.route_end_error <= limit});
+  }
+  if (config.expect.ate_rmse_max && result.trajectory_errors) {
+    const double v = result.trajectory_errors->ate_rmse;
+    result.expectations.push_back(
+        {"ate_rmse_max", v, *config.expect.ate_rmse_max, v <= *config.expect.ate_rmse_max});
+  }
+  if (config.expect.map_iou_min && result.map_agreement) {
+    const double v = result.map_agreement->iou;
+    result.expectations.push_back(
+        {"map_iou_min", v, *config.expect.map_iou_min, v >= *config.expect.map_iou_min});
+  }
+  if (config.expect.map_precision_min && result.map_agreement) {
+    const double v = result.map_agreement->precision;
+    result.expectations.push_back({"map_precision_min", v, *config.expect.map_precision_min,
+                                   v >= *config.expect.map_precision_min});
   }
   if (config.expect.route_complete) {
     const bool wanted = *config.expect.route_complete;
@@ -68,6 +87,23 @@ nlohmann::ordered_json RunResult::metricsJson() const {
   nlohmann::ordered_json counts = nlohmann::ordered_json::object();
   for (const auto& [stream, n] : sensor_counts) counts[stream] = n;
   j["sensors"] = counts;
+  if (trajectory_errors) {
+    const core::TrajectoryErrors& t = *trajectory_errors;
+    j["slam"] = {{"poses", t.poses},
+                 {"ate_rmse_m", t.ate_rmse},
+                 {"ate_rmse_aligned_m", t.ate_rmse_aligned},
+                 {"ate_max_m", t.ate_max},
+                 {"rpe_per_m", t.rpe_per_m},
+                 {"rpe_per_s_m", t.rpe_per_s},
+                 {"rpe_rot_per_s_rad", t.rpe_rot_per_s}};
+    if (map_agreement) {
+      j["slam"]["map"] = {{"precision", map_agreement->precision},
+                          {"recall", map_agreement->recall},
+                          {"iou", map_agreement->iou},
+                          {"estimated_occupied_cells", map_agreement->estimated_occupied},
+                          {"true_occupied_cells", map_agreement->true_occupied}};
+    }
+  }
   j["expectations"] = list;
   j["passed"] = allExpectationsPassed();
   j["timing"] = {{"wall_time_s", wall_time},
@@ -140,6 +176,14 @@ RunResult runScenario(const ScenarioConfig& config, const RunOptions& options) {
       if (recorder) recorder->imu(sample);
     });
   }
+  // The SLAM pipeline runs inside the 2D lidar's observer, right after each completed scan.
+  std::unique_ptr<core::LidarOdometry> slam;
+  if (config.slam_pipeline == "lidar_odom") {
+    slam = std::make_unique<core::LidarOdometry>();
+    slam->setInitialPose(config.start);  // the harness shares the start frame
+  }
+  std::vector<core::PosePair> pairs;
+  core::OccupancyGrid grid;
   std::unique_ptr<sensors::Lidar2dSensor> lidar;
   struct ScanStart {
     core::Pose2 odom, truth;
@@ -157,6 +201,19 @@ RunResult runScenario(const ScenarioConfig& config, const RunOptions& options) {
       const std::optional<core::LidarScan> scan = lidar->update(t);
       if (!scan) return;
       ++result.sensor_counts["lidar2d_scans"];
+      if (slam) {
+        const core::Pose2 pose = slam->process(
+            *scan, sc.encoders ? std::optional<core::Pose2>(scan_start.odom) : std::nullopt,
+            lidar_mount,
+            sc.encoders ? std::optional<core::Twist2>(scan_start.velocity) : std::nullopt);
+        core::StampedPose3 p;
+        p.time = scan->time;
+        p.position = Eigen::Vector3d(pose.x, pose.y, 0.0);
+        p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ()));
+        result.estimate.push_back(p);
+        pairs.push_back({scan->time, pose, scan_start.truth});
+        grid.insert(*scan, pose.compose(lidar_mount));
+      }
       if (recorder) {
         recorder->laser(*scan, scan_start.odom.compose(lidar_mount), scan_start.odom,
                         scan_start.velocity, scan_start.truth);
@@ -209,6 +266,14 @@ RunResult runScenario(const ScenarioConfig& config, const RunOptions& options) {
     result.sensor_counts["total_station_prism_lost"] = total_station->lost();
   }
   if (recorder) recorder->close();
+  if (slam) {
+    result.trajectory_errors = core::evaluateTrajectory(pairs);
+    result.map = grid.toRaster();
+    if (sim::fileExists(config.floorplan_yaml)) {
+      result.map_agreement =
+          core::compareMaps(*result.map, core::readMapServer(config.floorplan_yaml));
+    }
+  }
 
   result.physics_steps = clock.stepCount();
   result.sim_duration = clock.time();
@@ -238,6 +303,16 @@ void writeRunOutputs(const std::string& dir, const ScenarioConfig& config,
   core::writeTum(dir + "/gt.tum", result.ground_truth);
   core::writeFileAtomically(dir + "/run.json", runJson(config).dump(2) + "\n");
   core::writeFileAtomically(dir + "/metrics.json", result.metricsJson().dump(2) + "\n");
+  if (!result.estimate.empty()) core::writeTum(dir + "/estimate.tum", result.estimate);
+  if (result.map) {
+    core::writeMapServer(dir + "/map", *result.map);
+    core::writeFileAtomically(dir + "/map.png", core::encodeMapPng(*result.map));
+    if (sim::fileExists(config.floorplan_yaml)) {
+      core::writeFileAtomically(
+          dir + "/overlay.png",
+          core::encodeOverlayPng(*result.map, core::readMapServer(config.floorplan_yaml)));
+    }
+  }
 }
 
 }  // namespace slamsim::scenario

@@ -32,6 +32,19 @@ TEST(ScenarioRunTest, StrafingCorridorRunWithFixedHeading) {
   EXPECT_LE(r.route_end_error, 0.05);
 }
 
+// lidar_odom in lockstep with the simulation: two laps of the living room with default noise.
+TEST(ScenarioRunTest, LidarOdometryMapsTheLivingRoom) {
+  const ScenarioConfig c =
+      loadScenario(test::sourceDir() + "/scenarios/living_room_slam.yaml", {}, kResources);
+  const RunResult r = runScenario(c);
+  ASSERT_TRUE(r.trajectory_errors.has_value());
+  ASSERT_TRUE(r.map_agreement.has_value());
+  EXPECT_LE(r.trajectory_errors->ate_rmse, 0.05);
+  EXPECT_GE(r.map_agreement->iou, 0.8);
+  EXPECT_EQ(r.estimate.size(), static_cast<size_t>(r.sensor_counts.at("lidar2d_scans")));
+  EXPECT_TRUE(r.allExpectationsPassed());
+}
+
 TEST(ScenarioRunTest, ExpectationFailureIsReported) {
   const ScenarioConfig c = loadScenario(test::sourceDir() + "/scenarios/living_room_loop.yaml",
                                         {"duration=5"}, kResources);

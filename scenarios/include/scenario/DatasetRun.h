@@ -7,6 +7,7 @@
 
 #include "slam_core/eval/RelationsMetric.h"
 #include "slam_core/geometry/StampedPose3.h"
+#include "slam_core/mapping/OccupancyRaster.h"
 
 namespace slamsim::scenario {
 
@@ -19,6 +20,7 @@ struct DatasetOptions {
 
 struct DatasetResult {
   std::vector<core::StampedPose3> estimate;  // one base pose per processed scan, original stamps
+  core::OccupancyRaster map;                 // occupancy grid built along the estimate
   std::optional<core::RelationsResult> relations;
   std::optional<core::RelationsResult> odometry_relations;  // raw odometry, for reference
   int scans = 0;

@@ -36,6 +36,9 @@ struct SensorsConfig {
 struct ExpectConfig {
   std::optional<double> route_end_error_max;  // m, final ground-truth position vs route goal
   std::optional<bool> route_complete;         // the follower reached the goal in time
+  std::optional<double> ate_rmse_max;         // m, SLAM estimate vs ground truth (no alignment)
+  std::optional<double> map_iou_min;          // estimated map vs the floor plan
+  std::optional<double> map_precision_min;
 };
 
 // The validated, fully defaulted content of a scenario file after `--set` overrides.
@@ -46,7 +49,8 @@ struct ScenarioConfig {
   std::string world;
   std::string world_xml;  // resolved path
   std::string robot;
-  std::string robot_yaml;  // resolved path
+  std::string robot_yaml;      // resolved path
+  std::string floorplan_yaml;  // the world's ground-truth floor plan (may be missing)
   std::uint64_t seed = 0;
   double duration = 0.0;
   sim::PhysicsSettings physics;

@@ -4,11 +4,14 @@
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "scenario/ScenarioConfig.h"
+#include "slam_core/eval/TrajectoryMetrics.h"
 #include "slam_core/geometry/StampedPose3.h"
+#include "slam_core/mapping/OccupancyRaster.h"
 
 namespace slamsim::scenario {
 
@@ -29,7 +32,12 @@ struct RunResult {
   double route_completion_time = -1.0;  // s, negative when not reached
   double route_end_error = 0.0;         // m, final position vs route goal
   std::vector<ExpectationResult> expectations;
-  std::map<std::string, std::int64_t> sensor_counts;  // messages per stream, for metrics.json
+  std::map<std::string, std::int64_t> sensor_counts;
+  // SLAM (when slam.pipeline is set): one estimate per 2D scan, its errors and its map.
+  std::vector<core::StampedPose3> estimate;
+  std::optional<core::TrajectoryErrors> trajectory_errors;
+  std::optional<core::OccupancyRaster> map;
+  std::optional<core::MapAgreement> map_agreement;  // messages per stream, for metrics.json
   double wall_time = 0.0;  // s, measured only for reporting; never feeds back into the run
 
   bool allExpectationsPassed() const;
@@ -48,7 +56,8 @@ struct RunOptions {
 // Runs simulation and sensors (and, later, SLAM) in lockstep for the scenario's duration.
 RunResult runScenario(const ScenarioConfig& config, const RunOptions& options = {});
 
-// Writes gt.tum, run.json and metrics.json into `dir` (each file atomically).
+// Writes gt.tum, run.json and metrics.json into `dir` (each file atomically), and with SLAM
+// estimate.tum, map.pgm/map.yaml (ROS map_server), map.png and overlay.png.
 void writeRunOutputs(const std::string& dir, const ScenarioConfig& config, const RunResult& result);
 
 // run.json content: effective configuration, seed and versions.

@@ -35,12 +35,18 @@ class LidarOdometry {
   // increments are used); `laser_in_base` the laser mount. Returns the base pose in the map
   // frame, whose origin is the first scan's base pose.
   Pose2 process(const LidarScan& scan, const std::optional<Pose2>& odometry,
-                const Pose2& laser_in_base);
+                const Pose2& laser_in_base, const std::optional<Twist2>& base_velocity = {});
+  // The map frame's origin: the base pose given to the first scan (identity by default).
+  void setInitialPose(const Pose2& pose) { pose_ = pose; }
 
   const Pose2& pose() const { return pose_; }
   int failedMatches() const { return failed_; }
-  // Scan points in the sensor frame after range filtering and down-sampling.
-  std::vector<Eigen::Vector2d> scanPoints(const LidarScan& scan) const;
+  // Scan points in the sensor frame after range filtering and down-sampling. With a base
+  // velocity and per-beam times, each point is first moved to where the sensor was at beam 0
+  // (constant-velocity de-skew of a rotating scanner's motion distortion).
+  std::vector<Eigen::Vector2d> scanPoints(const LidarScan& scan,
+                                          const std::optional<Twist2>& base_velocity = {},
+                                          const Pose2& laser_in_base = {}) const;
 
  private:
   LidarOdometrySettings settings_;

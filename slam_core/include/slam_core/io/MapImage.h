@@ -1,0 +1,17 @@
+#pragma once
+
+#include <string>
+
+#include "slam_core/mapping/OccupancyRaster.h"
+
+namespace slamsim::core {
+
+// map.png: the raster as an 8-bit grey image (occupied black, free white, unknown grey),
+// first row = highest y, like the PGM.
+std::string encodeMapPng(const OccupancyRaster& raster);
+// overlay.png: the estimated map over the ground-truth floor plan on the floor plan's cells:
+// ground-truth walls grey, estimated occupied cells red where they hit a wall (within one
+// cell) and blue where they do not, estimated free space light.
+std::string encodeOverlayPng(const OccupancyRaster& estimate, const OccupancyRaster& truth);
+
+}  // namespace slamsim::core
