@@ -3,6 +3,7 @@ add_library(slam_core
   src/config/ConfigNode.cpp
   src/eval/RelationsMetric.cpp
   src/eval/TrajectoryMetrics.cpp
+  src/fusion/PoseEkf2d.cpp
   src/geometry/Pose2.cpp
   src/io/AtomicFile.cpp
   src/io/CarmenLog.cpp
@@ -16,6 +17,7 @@ add_library(slam_core
   src/mapping/OccupancyRaster.cpp
   src/odometry/MecanumKinematics.cpp
   src/odometry/WheelOdometry.cpp
+  src/pipelines/EkfOdometry.cpp
   src/pipelines/LidarOdometry.cpp
   src/scan_matching/LocalMap2d.cpp
   src/scan_matching/PointToLineIcp.cpp

@@ -19,6 +19,7 @@ slamsim_test(slam_core_tests
     slam_core/MecanumKinematicsMathTest.cpp
     slam_core/OccupancyGridTest.cpp
     slam_core/PointToLineIcpTest.cpp
+    slam_core/PoseEkf2dTest.cpp
     slam_core/Pose2Test.cpp
     slam_core/RelationsMetricTest.cpp
     slam_core/TumTrajectoryTest.cpp

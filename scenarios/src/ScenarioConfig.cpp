@@ -126,7 +126,7 @@ const std::vector<std::string>& knownSensorNames() {
 }
 
 const std::vector<std::string>& knownPipelineNames() {
-  static const std::vector<std::string> names = {"none", "lidar_odom"};
+  static const std::vector<std::string> names = {"none", "lidar_odom", "ekf_le", "ekf_lei"};
   return names;
 }
 
@@ -177,6 +177,13 @@ ScenarioConfig loadScenario(const std::string& path, const std::vector<std::stri
   }
   if (config.slam_pipeline != "none" && !config.sensors.lidar2d) {
     slam.fail("pipeline", config.slam_pipeline + " needs sensors.lidar2d");
+  }
+  if ((config.slam_pipeline == "ekf_le" || config.slam_pipeline == "ekf_lei") &&
+      !config.sensors.encoders) {
+    slam.fail("pipeline", config.slam_pipeline + " needs sensors.encoders");
+  }
+  if (config.slam_pipeline == "ekf_lei" && !config.sensors.imu) {
+    slam.fail("pipeline", "ekf_lei needs sensors.imu");
   }
   config.floorplan_yaml = resources.worldDir(config.world) + "/floorplan.yaml";
   if ((config.expect.map_iou_min || config.expect.map_precision_min) &&

@@ -21,6 +21,7 @@
 #include "slam_core/io/TumTrajectory.h"
 #include "slam_core/mapping/OccupancyGrid.h"
 #include "slam_core/odometry/WheelOdometry.h"
+#include "slam_core/pipelines/EkfOdometry.h"
 #include "slam_core/pipelines/LidarOdometry.h"
 
 #ifndef SLAMSIM_VERSION
@@ -153,13 +154,30 @@ RunResult runScenario(const ScenarioConfig& config, const RunOptions& options) {
                     [&](double t) { result.ground_truth.push_back(scene.basePose(t)); });
 
   const SensorsConfig& sc = config.sensors;
+  // The SLAM pipeline: lidar_odom runs in the 2D lidar's observer after each completed scan;
+  // the EKF pipelines also predict from the encoder (and IMU) observers.
+  std::unique_ptr<core::LidarOdometry> slam;
+  std::unique_ptr<core::EkfOdometry> ekf;
+  if (config.slam_pipeline == "lidar_odom") {
+    slam = std::make_unique<core::LidarOdometry>();
+    slam->setInitialPose(config.start);  // the harness shares the start frame
+  } else if (config.slam_pipeline == "ekf_le" || config.slam_pipeline == "ekf_lei") {
+    core::EkfOdometrySettings settings;
+    settings.use_gyro = config.slam_pipeline == "ekf_lei";
+    ekf = std::make_unique<core::EkfOdometry>(config.start, settings);
+  }
+  std::vector<core::PosePair> pairs;
+  core::OccupancyGrid grid;
+
   std::unique_ptr<sensors::WheelEncoderSensor> encoders;
   core::WheelOdometry odometry(robot.kinematics(), config.start);
   if (sc.encoders) {
     encoders = std::make_unique<sensors::WheelEncoderSensor>(*sc.encoders, scene, config.seed);
     clock.addObserver("encoders", sc.encoders->rate, [&](double t) {
       const core::WheelEncoderSample sample = encoders->sample(t);
+      const core::Pose2 before = odometry.pose();
       odometry.update(sample);
+      if (ekf) ekf->predictOdometry(before.between(odometry.pose()));
       ++result.sensor_counts["encoder_samples"];
       if (recorder) {
         recorder->encoders(sample);
@@ -172,18 +190,11 @@ RunResult runScenario(const ScenarioConfig& config, const RunOptions& options) {
     imu = std::make_unique<sensors::ImuSensor>(*sc.imu, scene, config.seed);
     clock.addObserver("imu", sc.imu->rate, [&](double t) {
       const core::ImuSample sample = imu->sample(t);
+      if (ekf) ekf->predictGyro(sample, 1.0 / sc.imu->rate);
       ++result.sensor_counts["imu_samples"];
       if (recorder) recorder->imu(sample);
     });
   }
-  // The SLAM pipeline runs inside the 2D lidar's observer, right after each completed scan.
-  std::unique_ptr<core::LidarOdometry> slam;
-  if (config.slam_pipeline == "lidar_odom") {
-    slam = std::make_unique<core::LidarOdometry>();
-    slam->setInitialPose(config.start);  // the harness shares the start frame
-  }
-  std::vector<core::PosePair> pairs;
-  core::OccupancyGrid grid;
   std::unique_ptr<sensors::Lidar2dSensor> lidar;
   struct ScanStart {
     core::Pose2 odom, truth;
@@ -213,6 +224,17 @@ RunResult runScenario(const ScenarioConfig& config, const RunOptions& options) {
         result.estimate.push_back(p);
         pairs.push_back({scan->time, pose, scan_start.truth});
         grid.insert(*scan, pose.compose(lidar_mount));
+      }
+      if (ekf) {
+        // The filter's time is the scan's last beam, this step: the scan is de-skewed to it.
+        const core::Pose2 pose = ekf->correct(*scan, lidar_mount, odometry.velocity());
+        core::StampedPose3 p;
+        p.time = t;
+        p.position = Eigen::Vector3d(pose.x, pose.y, 0.0);
+        p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ()));
+        result.estimate.push_back(p);
+        pairs.push_back({t, pose, scene.basePose2()});
+        grid.insert(*scan, pose.compose(lidar_mount));  // map points are de-skewed to the end
       }
       if (recorder) {
         recorder->laser(*scan, scan_start.odom.compose(lidar_mount), scan_start.odom,
@@ -266,7 +288,7 @@ RunResult runScenario(const ScenarioConfig& config, const RunOptions& options) {
     result.sensor_counts["total_station_prism_lost"] = total_station->lost();
   }
   if (recorder) recorder->close();
-  if (slam) {
+  if (slam || ekf) {
     result.trajectory_errors = core::evaluateTrajectory(pairs);
     result.map = grid.toRaster();
     if (sim::fileExists(config.floorplan_yaml)) {

@@ -45,6 +45,20 @@ TEST(ScenarioRunTest, LidarOdometryMapsTheLivingRoom) {
   EXPECT_TRUE(r.allExpectationsPassed());
 }
 
+// ekf_lei (laser + encoders + gyro) with default noise on the same run: the bar.
+TEST(ScenarioRunTest, EkfLeiMapsTheLivingRoom) {
+  const ScenarioConfig c = loadScenario(
+      test::sourceDir() + "/scenarios/living_room_slam.yaml",
+      {"slam.pipeline=ekf_lei",
+       "sensors.imu={rate: 200, noise: {gyro_noise_density: 1.7e-4, gyro_random_walk: 2.0e-5, "
+       "accel_noise_density: 2.0e-3, accel_random_walk: 3.0e-3}}"},
+      kResources);
+  const RunResult r = runScenario(c);
+  ASSERT_TRUE(r.trajectory_errors.has_value());
+  EXPECT_LE(r.trajectory_errors->ate_rmse, 0.05);
+  EXPECT_GE(r.map_agreement->iou, 0.8);
+}
+
 TEST(ScenarioRunTest, ExpectationFailureIsReported) {
   const ScenarioConfig c = loadScenario(test::sourceDir() + "/scenarios/living_room_loop.yaml",
                                         {"duration=5"}, kResources);

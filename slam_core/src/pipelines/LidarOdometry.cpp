@@ -11,7 +11,8 @@ LidarOdometry::LidarOdometry(const LidarOdometrySettings& settings)
 
 std::vector<Eigen::Vector2d> LidarOdometry::scanPoints(const LidarScan& scan,
                                                        const std::optional<Twist2>& velocity,
-                                                       const Pose2& laser_in_base) const {
+                                                       const Pose2& laser_in_base,
+                                                       double reference) const {
   std::vector<Eigen::Vector2d> points;
   points.reserve(scan.ranges.size());
   const bool deskew = velocity && scan.beam_time.size() == scan.ranges.size();
@@ -20,10 +21,10 @@ std::vector<Eigen::Vector2d> LidarOdometry::scanPoints(const LidarScan& scan,
     if (!std::isfinite(r) || r < settings_.range_min || r > settings_.range_max) continue;
     const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
     Eigen::Vector2d p(r * std::cos(a), r * std::sin(a));
-    if (deskew && scan.beam_time[i] > 0.0) {
-      // Sensor motion from beam 0 to beam i: the base's constant-velocity motion seen from the
-      // laser, L^-1 * B(tau) * L.
-      const double tau = scan.beam_time[i];
+    if (deskew && scan.beam_time[i] != reference) {
+      // Sensor motion from the reference time to beam i: the base's constant-velocity motion
+      // seen from the laser, L^-1 * B(tau) * L.
+      const double tau = scan.beam_time[i] - reference;
       const Pose2 base_motion{velocity->vx * tau, velocity->vy * tau, velocity->wz * tau};
       const Pose2 laser_motion =
           laser_in_base.inverse().compose(base_motion).compose(laser_in_base);
@@ -35,43 +36,61 @@ std::vector<Eigen::Vector2d> LidarOdometry::scanPoints(const LidarScan& scan,
   return voxelDownsample(points, settings_.voxel);
 }
 
-Pose2 LidarOdometry::process(const LidarScan& scan, const std::optional<Pose2>& odometry,
-                             const Pose2& laser_in_base,
-                             const std::optional<Twist2>& base_velocity) {
-  const std::vector<Eigen::Vector2d> points = scanPoints(scan, base_velocity, laser_in_base);
-  if (initialised_ && odometry && last_odometry_) {
-    pose_ = pose_.compose(last_odometry_->between(*odometry));
+void LidarOdometry::addKey(const std::vector<Eigen::Vector2d>& points, const Pose2& base_pose,
+                           const Pose2& laser_in_base) {
+  const Pose2 laser = base_pose.compose(laser_in_base);
+  std::vector<Eigen::Vector2d> world;
+  world.reserve(points.size());
+  const double c = std::cos(laser.yaw), s = std::sin(laser.yaw);
+  for (const Eigen::Vector2d& p : points) {
+    world.emplace_back(c * p.x() - s * p.y() + laser.x, s * p.x() + c * p.y() + laser.y);
   }
-  if (odometry) last_odometry_ = odometry;
-  const auto toMap = [&](const Pose2& laser_pose) {
-    std::vector<Eigen::Vector2d> world;
-    world.reserve(points.size());
-    const double c = std::cos(laser_pose.yaw), s = std::sin(laser_pose.yaw);
-    for (const Eigen::Vector2d& p : points) {
-      world.emplace_back(c * p.x() - s * p.y() + laser_pose.x,
-                         s * p.x() + c * p.y() + laser_pose.y);
-    }
-    return world;
-  };
+  map_.addKeyScan(std::move(world), {base_pose.x, base_pose.y});
+  last_key_ = base_pose;
+}
+
+IcpResult LidarOdometry::match(const LidarScan& scan, const Pose2& predicted_base,
+                               const Pose2& laser_in_base,
+                               const std::optional<Twist2>& base_velocity, double reference) {
+  pending_points_ = scanPoints(scan, base_velocity, laser_in_base, reference);
+  IcpResult result;
+  result.pose = predicted_base;
+  if (!initialised_) {
+    result.ok = false;
+    return result;
+  }
+  result =
+      matchPointToLine(pending_points_, map_, predicted_base.compose(laser_in_base), settings_.icp);
+  const Pose2 laser = result.pose;
+  result.pose = laser.compose(laser_in_base.inverse());
+  if (!result.ok) ++failed_;
+  return result;
+}
+
+void LidarOdometry::commit(const Pose2& base_pose, const Pose2& laser_in_base) {
+  pose_ = base_pose;
   if (!initialised_) {
     initialised_ = true;
-    map_.addKeyScan(toMap(pose_.compose(laser_in_base)), {pose_.x, pose_.y});
-    last_key_ = pose_;
-    return pose_;
-  }
-  const IcpResult match =
-      matchPointToLine(points, map_, pose_.compose(laser_in_base), settings_.icp);
-  if (match.ok) {
-    pose_ = match.pose.compose(laser_in_base.inverse());
-  } else {
-    ++failed_;  // keep the odometry prediction
+    addKey(pending_points_, pose_, laser_in_base);
+    return;
   }
   const Pose2 since_key = last_key_.between(pose_);
   if (std::hypot(since_key.x, since_key.y) > settings_.key_distance ||
       std::abs(since_key.yaw) > settings_.key_angle) {
-    map_.addKeyScan(toMap(pose_.compose(laser_in_base)), {pose_.x, pose_.y});
-    last_key_ = pose_;
+    addKey(pending_points_, pose_, laser_in_base);
   }
+}
+
+Pose2 LidarOdometry::process(const LidarScan& scan, const std::optional<Pose2>& odometry,
+                             const Pose2& laser_in_base,
+                             const std::optional<Twist2>& base_velocity) {
+  Pose2 predicted = pose_;
+  if (initialised_ && odometry && last_odometry_) {
+    predicted = pose_.compose(last_odometry_->between(*odometry));
+  }
+  if (odometry) last_odometry_ = odometry;
+  const IcpResult result = match(scan, predicted, laser_in_base, base_velocity);
+  commit(result.ok ? result.pose : predicted, laser_in_base);
   return pose_;
 }
 

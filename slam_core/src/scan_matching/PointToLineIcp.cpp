@@ -55,6 +55,8 @@ IcpResult matchPointToLine(const std::vector<Eigen::Vector2d>& scan_points, cons
     result.iterations = it + 1;
     if (matches < settings.min_matches) break;
     result.rms = std::sqrt(weighted_sq / weight_sum);
+    const double sigma2 = std::max(weighted_sq / std::max(1, matches - 3), 1e-6);
+    result.covariance = sigma2 * (H + 1e-9 * Eigen::Matrix3d::Identity()).inverse();
     const Eigen::Vector3d delta = -H.ldlt().solve(g);
     if (!delta.allFinite()) break;
     pose.x += delta.x();

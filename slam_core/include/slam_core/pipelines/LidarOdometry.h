@@ -39,14 +39,23 @@ class LidarOdometry {
   // The map frame's origin: the base pose given to the first scan (identity by default).
   void setInitialPose(const Pose2& pose) { pose_ = pose; }
 
+  // The two halves of process(), for filters that predict the pose themselves: match a scan
+  // from a predicted base pose (the result is the matched base pose and its covariance), then
+  // commit the pose the filter settled on, which updates the local map.
+  IcpResult match(const LidarScan& scan, const Pose2& predicted_base, const Pose2& laser_in_base,
+                  const std::optional<Twist2>& base_velocity = {}, double reference = 0.0);
+  void commit(const Pose2& base_pose, const Pose2& laser_in_base);
+
   const Pose2& pose() const { return pose_; }
   int failedMatches() const { return failed_; }
   // Scan points in the sensor frame after range filtering and down-sampling. With a base
   // velocity and per-beam times, each point is first moved to where the sensor was at beam 0
   // (constant-velocity de-skew of a rotating scanner's motion distortion).
+  // `reference` is the time (after beam 0) the points are de-skewed to.
   std::vector<Eigen::Vector2d> scanPoints(const LidarScan& scan,
                                           const std::optional<Twist2>& base_velocity = {},
-                                          const Pose2& laser_in_base = {}) const;
+                                          const Pose2& laser_in_base = {},
+                                          double reference = 0.0) const;
 
  private:
   LidarOdometrySettings settings_;
@@ -56,6 +65,9 @@ class LidarOdometry {
   std::optional<Pose2> last_odometry_;
   Pose2 last_key_;
   int failed_ = 0;
+  std::vector<Eigen::Vector2d> pending_points_;  // the scan of the last match(), for commit()
+  void addKey(const std::vector<Eigen::Vector2d>& points, const Pose2& base_pose,
+              const Pose2& laser_in_base);
 };
 
 }  // namespace slamsim::core

@@ -23,6 +23,10 @@ struct IcpResult {
   int iterations = 0;
   double rms = 0.0;  // m, robust residual of the last iteration
   bool ok = false;   // enough matches
+  // Covariance of (x, y, yaw) from the Gauss-Newton Hessian, sigma^2 H^-1 (Censi 2007's
+  // first-order estimate): large along directions the scene does not constrain, such as the
+  // axis of a featureless corridor.
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
 };
 
 // Point-to-line ICP (Censi 2008 style, Gauss-Newton with a Huber loss): each scan point (sensor
