@@ -29,6 +29,10 @@ cmp "$work/a/gt.tum" "$work/b/gt.tum"
 if diff -rq "$work/a/sensors" "$work/c/sensors" >/dev/null; then
   echo "FAIL another seed gave the same recording"; exit 1
 fi
+# The recorded CARMEN log replays through `slamsim dataset` without physics: one pose per scan.
+"$bin" dataset "$work/a/sensors/log.clf" --out "$work/replay" >/dev/null
+scans=$(grep -c '^ROBOTLASER1 ' "$work/a/sensors/log.clf")
+[ "$(wc -l <"$work/replay/estimate.tum")" -eq "$scans" ] || { echo "FAIL replay pose count"; exit 1; }
 # No EGL vendor: glvnd finds none when pointed at a file that does not exist.
 set +e
 __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json "$bin" run "$scenario" --out "$work/noegl" \
@@ -39,4 +43,4 @@ set -e
 [ "$(wc -l <"$work/stderr")" -eq 1 ] || { echo "FAIL without EGL: not one line"; cat "$work/stderr"; exit 1; }
 grep -q "rgbd: no EGL display" "$work/stderr"
 [ ! -e "$work/noegl" ] && ! ls "$work" | grep -q partial
-echo "4 passed, 0 failed"
+echo "5 passed, 0 failed"

@@ -1,6 +1,9 @@
 // End-to-end runs of the harness through the scenario library.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+
 #include "TestPaths.h"
 #include "scenario/ScenarioConfig.h"
 #include "scenario/ScenarioRunner.h"
@@ -57,6 +60,35 @@ TEST(ScenarioRunTest, EkfLeiMapsTheLivingRoom) {
   ASSERT_TRUE(r.trajectory_errors.has_value());
   EXPECT_LE(r.trajectory_errors->ate_rmse, 0.05);
   EXPECT_GE(r.map_agreement->iou, 0.8);
+}
+
+// RMSE of the estimate's x (the corridor axis) against ground truth at the nearest sample.
+double alongAxisRmse(const RunResult& r) {
+  double sum = 0.0;
+  size_t j = 0;
+  for (const core::StampedPose3& e : r.estimate) {
+    while (j + 1 < r.ground_truth.size() && std::abs(r.ground_truth[j + 1].time - e.time) <=
+                                                std::abs(r.ground_truth[j].time - e.time)) {
+      ++j;
+    }
+    const double dx = e.position.x() - r.ground_truth[j].position.x();
+    sum += dx * dx;
+  }
+  return std::sqrt(sum / r.estimate.size());
+}
+
+// Along a corridor whose scans look alike, ekf_lei (odometry and gyro carry the axis where the
+// ICP covariance says the scan cannot) beats scan matching alone.
+TEST(ScenarioRunTest, EkfLeiBeatsLidarOdometryAlongTheCorridorAxis) {
+  const std::string path = test::sourceDir() + "/scenarios/office_corridor_slam.yaml";
+  const RunResult fused = runScenario(loadScenario(path, {}, kResources));
+  const RunResult matched =
+      runScenario(loadScenario(path, {"slam.pipeline=lidar_odom"}, kResources));
+  const double fused_axis = alongAxisRmse(fused), matched_axis = alongAxisRmse(matched);
+  std::printf("along the corridor axis: ekf_lei %.4f m, lidar_odom %.4f m RMSE\n", fused_axis,
+              matched_axis);
+  EXPECT_LT(fused_axis, 0.7 * matched_axis);
+  EXPECT_TRUE(fused.allExpectationsPassed());
 }
 
 TEST(ScenarioRunTest, ExpectationFailureIsReported) {
