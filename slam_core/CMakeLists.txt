@@ -5,6 +5,7 @@ add_library(slam_core
   src/eval/TrajectoryMetrics.cpp
   src/fusion/PoseEkf2d.cpp
   src/geometry/Pose2.cpp
+  src/geometry/TrajectoryInterpolation.cpp
   src/io/AtomicFile.cpp
   src/io/CarmenLog.cpp
   src/io/CarmenLogReader.cpp

@@ -22,6 +22,7 @@ slamsim_test(slam_core_tests
     slam_core/PoseEkf2dTest.cpp
     slam_core/Pose2Test.cpp
     slam_core/RelationsMetricTest.cpp
+    slam_core/TrajectoryInterpolationTest.cpp
     slam_core/TumTrajectoryTest.cpp
   LIBS slam_core)
 

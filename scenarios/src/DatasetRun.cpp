@@ -6,6 +6,7 @@
 #include <map>
 
 #include "slam_core/config/ConfigNode.h"
+#include "slam_core/geometry/TrajectoryInterpolation.h"
 #include "slam_core/io/AtomicFile.h"
 #include "slam_core/io/CarmenLogReader.h"
 #include "slam_core/mapping/OccupancyGrid.h"
@@ -75,11 +76,7 @@ DatasetResult runDataset(const DatasetOptions& options) {
     const core::Pose2 laser_in_base = m.odometry.between(m.laser);
     const core::Pose2 pose = pipeline.process(m.scan, m.odometry, laser_in_base);
     grid.insert(m.scan, pose.compose(laser_in_base));
-    core::StampedPose3 p;
-    p.time = m.time;  // the original stamp: relations refer to it
-    p.position = Eigen::Vector3d(pose.x, pose.y, 0.0);
-    p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ()));
-    result.estimate.push_back(p);
+    result.estimate.push_back(core::toPose3(pose, m.time));
     trajectory[m.time] = pose;
     odometry[m.time] = m.odometry;
     ++result.scans;

@@ -15,6 +15,7 @@
 #include "sim/LockstepScheduler.h"
 #include "sim/MecanumDrive.h"
 #include "sim/Scene.h"
+#include "slam_core/geometry/TrajectoryInterpolation.h"
 #include "slam_core/io/AtomicFile.h"
 #include "slam_core/io/MapImage.h"
 #include "slam_core/io/MapServerFormat.h"
@@ -217,22 +218,14 @@ RunResult runScenario(const ScenarioConfig& config, const RunOptions& options) {
             *scan, sc.encoders ? std::optional<core::Pose2>(scan_start.odom) : std::nullopt,
             lidar_mount,
             sc.encoders ? std::optional<core::Twist2>(scan_start.velocity) : std::nullopt);
-        core::StampedPose3 p;
-        p.time = scan->time;
-        p.position = Eigen::Vector3d(pose.x, pose.y, 0.0);
-        p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ()));
-        result.estimate.push_back(p);
+        result.estimate.push_back(core::toPose3(pose, scan->time));
         pairs.push_back({scan->time, pose, scan_start.truth});
         grid.insert(*scan, pose.compose(lidar_mount));
       }
       if (ekf) {
         // The filter's time is the scan's last beam, this step: the scan is de-skewed to it.
         const core::Pose2 pose = ekf->correct(*scan, lidar_mount, odometry.velocity());
-        core::StampedPose3 p;
-        p.time = t;
-        p.position = Eigen::Vector3d(pose.x, pose.y, 0.0);
-        p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ()));
-        result.estimate.push_back(p);
+        result.estimate.push_back(core::toPose3(pose, t));
         pairs.push_back({t, pose, scene.basePose2()});
         grid.insert(*scan, pose.compose(lidar_mount));  // map points are de-skewed to the end
       }
