@@ -163,6 +163,9 @@ int main(int argc, char** argv) {
   dataset->add_option("--relations", dataset_options.relations_path,
                       "ground-truth relations file (t1 t2 x y z roll pitch yaw)");
   dataset->add_option("--pipeline", dataset_options.pipeline, "pipeline (lidar_odom)");
+  dataset->add_option(
+      "--matcher", dataset_options.matcher,
+      "scan matcher of lidar_odom: icp (default) or correlative (search, then ICP)");
   dataset->add_option("--out", dataset_out, "output directory")->required();
 
   app.add_subcommand("list", "list scenarios, worlds and robots");

@@ -20,6 +20,7 @@ add_library(slam_core
   src/odometry/WheelOdometry.cpp
   src/pipelines/EkfOdometry.cpp
   src/pipelines/LidarOdometry.cpp
+  src/scan_matching/CorrelativeScanMatcher.cpp
   src/scan_matching/LocalMap2d.cpp
   src/scan_matching/PointToLineIcp.cpp
 )

@@ -39,6 +39,7 @@ nlohmann::ordered_json DatasetResult::metricsJson(const DatasetOptions& options)
   nlohmann::ordered_json j;
   j["log"] = options.log_path;
   j["pipeline"] = options.pipeline;
+  j["matcher"] = options.matcher;
   j["scans"] = scans;
   j["failed_matches"] = failed_matches;
   j["no_return_range_m"] = no_return_range;
@@ -65,7 +66,15 @@ DatasetResult runDataset(const DatasetOptions& options) {
 
   DatasetResult result;
   result.no_return_range = log.no_return_range;
-  core::LidarOdometry pipeline;
+  if (options.matcher != "icp" && options.matcher != "correlative") {
+    throw core::ConfigError("--matcher " + options.matcher +
+                            ": unknown matcher (expected: icp, correlative)");
+  }
+  core::LidarOdometrySettings settings;
+  if (options.matcher == "correlative") {
+    settings.matcher = core::LidarOdometrySettings::Matcher::kCorrelativeIcp;
+  }
+  core::LidarOdometry pipeline(settings);
   core::OccupancyGrid grid;
   std::map<double, core::Pose2> trajectory, odometry;
   double first = 0.0, last = 0.0;

@@ -50,6 +50,7 @@ printf 'ODOM 0 0 0 0 0 0 1.0 host 0\nFLASER 180 1 2 3\n' >"$work/broken.clf"
 bad "missing log" "cannot read" "$bin" dataset "$work/none.clf" --out "$work/bad"
 bad "malformed log" "broken.clf:2" "$bin" dataset "$work/broken.clf" --out "$work/bad"
 bad "unknown pipeline" "unknown pipeline" "$bin" dataset "$data/aces.clf.bz2" --pipeline magic --out "$work/bad"
+bad "unknown matcher" "unknown matcher" "$bin" dataset "$data/aces.clf.bz2" --matcher magic --out "$work/bad"
 bad "missing relations" "cannot read" "$bin" dataset "$data/aces.clf.bz2" --relations "$work/none" --out "$work/bad"
 echo "$passed passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "slam_core/pipelines/LidarOdometry.h"
+#include "slam_core/scan_matching/CorrelativeScanMatcher.h"
 #include "slam_core/scan_matching/PointToLineIcp.h"
 
 namespace slamsim::core {
@@ -59,6 +60,29 @@ TEST(PointToLineIcpTest, PerturbedStartConvergesToTheTruePose) {
   EXPECT_NEAR(r.pose.x, truth.x, 2e-3);
   EXPECT_NEAR(r.pose.y, truth.y, 2e-3);
   EXPECT_NEAR(r.pose.yaw, truth.yaw, 2e-3);
+}
+
+TEST(CorrelativeScanMatcherTest, FindsThePoseFromAFarGuessOnItsGrid) {
+  LidarOdometry helper;
+  LocalMap2d map(1, 0.03);
+  std::vector<Eigen::Vector2d> world;
+  for (const Eigen::Vector2d& p : helper.scanPoints(scanAt({2.0, 2.0, 0.0}))) {
+    world.push_back(p + Eigen::Vector2d(2, 2));
+  }
+  map.addKeyScan(world, {2, 2});
+  CorrelativeScanMatcher matcher;
+  matcher.setMap(map);
+  const Pose2 truth{2.25, 1.8, 0.12};
+  double score = 0.0;
+  const Pose2 found = matcher.match(helper.scanPoints(scanAt(truth)), {2.0, 2.0, 0.0}, &score);
+  // Within one search step of the truth, then ICP from there lands on it.
+  EXPECT_NEAR(found.x, truth.x, 0.05);
+  EXPECT_NEAR(found.y, truth.y, 0.05);
+  EXPECT_NEAR(found.yaw, truth.yaw, 0.011);
+  EXPECT_GT(score, 0.5);
+  const IcpResult refined = matchPointToLine(helper.scanPoints(scanAt(truth)), map, found);
+  EXPECT_NEAR(refined.pose.x, truth.x, 2e-3);
+  EXPECT_NEAR(refined.pose.yaw, truth.yaw, 2e-3);
 }
 
 TEST(PointToLineIcpTest, EmptyMapOrTooFewPointsIsNotTrusted) {

@@ -16,6 +16,7 @@ struct DatasetOptions {
   std::string log_path;        // .clf or .clf.bz2 (also the log.clf of --record-sensors)
   std::string relations_path;  // optional ground-truth relations
   std::string pipeline = "lidar_odom";
+  std::string matcher = "icp";  // icp | correlative (correlative search, then ICP)
 };
 
 struct DatasetResult {

@@ -5,7 +5,9 @@
 namespace slamsim::core {
 
 LidarOdometry::LidarOdometry(const LidarOdometrySettings& settings)
-    : settings_(settings), map_(settings.key_scans, settings.voxel) {
+    : settings_(settings),
+      map_(settings.key_scans, settings.voxel),
+      correlative_(settings.correlative) {
   map_.setRevisitRadius(settings.revisit_radius);
 }
 
@@ -46,6 +48,7 @@ void LidarOdometry::addKey(const std::vector<Eigen::Vector2d>& points, const Pos
     world.emplace_back(c * p.x() - s * p.y() + laser.x, s * p.x() + c * p.y() + laser.y);
   }
   map_.addKeyScan(std::move(world), {base_pose.x, base_pose.y});
+  correlative_stale_ = true;
   last_key_ = base_pose;
 }
 
@@ -59,8 +62,15 @@ IcpResult LidarOdometry::match(const LidarScan& scan, const Pose2& predicted_bas
     result.ok = false;
     return result;
   }
-  result =
-      matchPointToLine(pending_points_, map_, predicted_base.compose(laser_in_base), settings_.icp);
+  Pose2 guess = predicted_base.compose(laser_in_base);
+  if (settings_.matcher == LidarOdometrySettings::Matcher::kCorrelativeIcp) {
+    if (correlative_stale_) {
+      correlative_.setMap(map_);
+      correlative_stale_ = false;
+    }
+    guess = correlative_.match(pending_points_, guess);
+  }
+  result = matchPointToLine(pending_points_, map_, guess, settings_.icp);
   const Pose2 laser = result.pose;
   result.pose = laser.compose(laser_in_base.inverse());
   if (!result.ok) ++failed_;

@@ -6,12 +6,19 @@
 
 #include "slam_core/geometry/Pose2.h"
 #include "slam_core/messages/LidarScan.h"
+#include "slam_core/scan_matching/CorrelativeScanMatcher.h"
 #include "slam_core/scan_matching/LocalMap2d.h"
 #include "slam_core/scan_matching/PointToLineIcp.h"
 
 namespace slamsim::core {
 
 struct LidarOdometrySettings {
+  enum class Matcher {
+    kIcp,             // point-to-line ICP from the predicted pose
+    kCorrelativeIcp,  // exhaustive correlative search in a window, then ICP refinement
+  };
+  Matcher matcher = Matcher::kIcp;
+  CorrelativeSettings correlative;
   double key_distance = 0.5;    // m travelled before a scan becomes a key scan of the local map
   double key_angle = 0.2;       // rad turned, likewise (fewer key scans: less drift per metre)
   size_t key_scans = 25;        // key scans in the local map
@@ -60,6 +67,8 @@ class LidarOdometry {
  private:
   LidarOdometrySettings settings_;
   LocalMap2d map_;
+  CorrelativeScanMatcher correlative_;
+  bool correlative_stale_ = true;  // the map changed since the likelihood grid was built
   bool initialised_ = false;
   Pose2 pose_;
   std::optional<Pose2> last_odometry_;
