@@ -16,6 +16,13 @@ cmp <(strip_timing "$work/a/metrics.json") <(strip_timing "$work/b/metrics.json"
 # Only the timing block may differ in the raw metrics file.
 diff <(grep -v -e wall_time_s -e real_time_factor "$work/a/metrics.json") \
      <(grep -v -e wall_time_s -e real_time_factor "$work/b/metrics.json")
+# SLAM outputs too: the estimate, the map files and the overlay.
+slam_scenario="$(dirname "$scenario")/living_room_slam.yaml"
+"$bin" run "$slam_scenario" --out "$work/s1" >/dev/null
+"$bin" run "$slam_scenario" --out "$work/s2" >/dev/null
+for f in estimate.tum map.pgm map.yaml map.png overlay.png gt.tum run.json; do
+  cmp "$work/s1/$f" "$work/s2/$f"
+done
 # The seed is echoed in run.json, so another seed gives another run.json.
 ! cmp -s "$work/a/run.json" "$work/c/run.json"
 echo "1 passed, 0 failed"
