@@ -52,7 +52,7 @@ TEST(PointToLineIcpTest, PerturbedStartConvergesToTheTruePose) {
   std::vector<Eigen::Vector2d> world;
   for (const Eigen::Vector2d& p : helper.scanPoints(scanAt(map_pose)))
     world.push_back(p + Eigen::Vector2d(2, 2));
-  map.addKeyScan(world, {2, 2});
+  map.addKeyScan(world);
   const Pose2 truth{2.3, 1.8, 0.15};
   const std::vector<Eigen::Vector2d> points = helper.scanPoints(scanAt(truth));
   const IcpResult r = matchPointToLine(points, map, {2.1, 2.0, 0.05});
@@ -69,7 +69,7 @@ TEST(CorrelativeScanMatcherTest, FindsThePoseFromAFarGuessOnItsGrid) {
   for (const Eigen::Vector2d& p : helper.scanPoints(scanAt({2.0, 2.0, 0.0}))) {
     world.push_back(p + Eigen::Vector2d(2, 2));
   }
-  map.addKeyScan(world, {2, 2});
+  map.addKeyScan(world);
   CorrelativeScanMatcher matcher;
   matcher.setMap(map);
   const Pose2 truth{2.25, 1.8, 0.12};

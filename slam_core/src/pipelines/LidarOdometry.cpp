@@ -7,9 +7,7 @@ namespace slamsim::core {
 LidarOdometry::LidarOdometry(const LidarOdometrySettings& settings)
     : settings_(settings),
       map_(settings.key_scans, settings.voxel),
-      correlative_(settings.correlative) {
-  map_.setRevisitRadius(settings.revisit_radius);
-}
+      correlative_(settings.correlative) {}
 
 std::vector<Eigen::Vector2d> LidarOdometry::scanPoints(const LidarScan& scan,
                                                        const std::optional<Twist2>& velocity,
@@ -47,7 +45,7 @@ void LidarOdometry::addKey(const std::vector<Eigen::Vector2d>& points, const Pos
   for (const Eigen::Vector2d& p : points) {
     world.emplace_back(c * p.x() - s * p.y() + laser.x, s * p.x() + c * p.y() + laser.y);
   }
-  map_.addKeyScan(std::move(world), {base_pose.x, base_pose.y});
+  map_.addKeyScan(std::move(world));
   correlative_stale_ = true;
   last_key_ = base_pose;
 }

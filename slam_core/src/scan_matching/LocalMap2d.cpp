@@ -52,26 +52,17 @@ LocalMap2d::~LocalMap2d() = default;
 LocalMap2d::LocalMap2d(LocalMap2d&&) noexcept = default;
 LocalMap2d& LocalMap2d::operator=(LocalMap2d&&) noexcept = default;
 
-void LocalMap2d::addKeyScan(std::vector<Eigen::Vector2d> points, const Eigen::Vector2d& origin) {
+void LocalMap2d::addKeyScan(std::vector<Eigen::Vector2d> points) {
   key_scans_.push_back(std::move(points));
-  key_origins_.push_back(origin);
-  if (revisit_radius_ <= 0.0 && key_scans_.size() > max_key_scans_) {
-    key_scans_.erase(key_scans_.begin());
-    key_origins_.erase(key_origins_.begin());
-  }
+  while (key_scans_.size() > max_key_scans_) key_scans_.pop_front();
   rebuild();
 }
 
 void LocalMap2d::rebuild() {
   std::vector<Eigen::Vector2d> all;
-  const size_t n = key_scans_.size();
-  const size_t recent_begin = n > max_key_scans_ ? n - max_key_scans_ : 0;
-  const Eigen::Vector2d here = key_origins_.back();
   // Newest scans first, so the voxel filter keeps the most recent evidence.
-  for (size_t k = n; k-- > 0;) {
-    const bool recent = k >= recent_begin;
-    if (!recent && (key_origins_[k] - here).norm() > revisit_radius_) continue;
-    all.insert(all.end(), key_scans_[k].begin(), key_scans_[k].end());
+  for (auto it = key_scans_.rbegin(); it != key_scans_.rend(); ++it) {
+    all.insert(all.end(), it->begin(), it->end());
   }
   points_ = voxelDownsample(all, voxel_);
   index_ = std::make_unique<Index>(&points_);

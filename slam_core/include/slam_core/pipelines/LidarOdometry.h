@@ -19,13 +19,12 @@ struct LidarOdometrySettings {
   };
   Matcher matcher = Matcher::kIcp;
   CorrelativeSettings correlative;
-  double key_distance = 0.5;    // m travelled before a scan becomes a key scan of the local map
-  double key_angle = 0.2;       // rad turned, likewise (fewer key scans: less drift per metre)
-  size_t key_scans = 25;        // key scans in the local map
-  double voxel = 0.04;          // m, map and scan down-sampling
-  double range_min = 0.05;      // m; nearer readings are dropped
-  double range_max = 40.0;      // m; farther readings are dropped (sparse and noisy)
-  double revisit_radius = 0.0;  // m; > 0 also matches against older key scans near the robot
+  double key_distance = 0.5;  // m travelled before a scan becomes a key scan of the local map
+  double key_angle = 0.2;     // rad turned, likewise (fewer key scans: less drift per metre)
+  size_t key_scans = 25;      // key scans in the local map
+  double voxel = 0.04;        // m, map and scan down-sampling
+  double range_min = 0.05;    // m; nearer readings are dropped
+  double range_max = 40.0;    // m; farther readings are dropped (sparse and noisy)
   IcpSettings icp;
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <deque>
 #include <memory>
 #include <vector>
 
@@ -15,12 +16,8 @@ class LocalMap2d {
   LocalMap2d(LocalMap2d&&) noexcept;
   LocalMap2d& operator=(LocalMap2d&&) noexcept;
 
-  // Adds a key scan (points already in the map frame) taken at `origin`. The map then holds
-  // the newest `max_key_scans` key scans plus, when `revisit_radius` > 0, every older key scan
-  // taken within that radius of `origin`: coming back to a place, the robot matches against
-  // what it saw there before (no pose-graph optimisation, only a larger map).
-  void addKeyScan(std::vector<Eigen::Vector2d> points, const Eigen::Vector2d& origin = {0, 0});
-  void setRevisitRadius(double radius) { revisit_radius_ = radius; }
+  // Adds a key scan (points already in the map frame); the oldest beyond the limit drops out.
+  void addKeyScan(std::vector<Eigen::Vector2d> points);
   bool empty() const { return points_.empty(); }
   size_t size() const { return points_.size(); }
 
@@ -37,9 +34,7 @@ class LocalMap2d {
   struct Index;
   size_t max_key_scans_;
   double voxel_;
-  double revisit_radius_ = 0.0;
-  std::vector<std::vector<Eigen::Vector2d>> key_scans_;
-  std::vector<Eigen::Vector2d> key_origins_;
+  std::deque<std::vector<Eigen::Vector2d>> key_scans_;
   std::vector<Eigen::Vector2d> points_;
   std::vector<Eigen::Vector2d> normals_;
   std::vector<bool> has_normal_;
