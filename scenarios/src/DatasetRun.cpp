@@ -57,6 +57,10 @@ DatasetResult runDataset(const DatasetOptions& options) {
     throw core::ConfigError("--pipeline " + options.pipeline +
                             ": unknown pipeline (expected: lidar_odom)");
   }
+  if (options.matcher != "icp" && options.matcher != "correlative") {
+    throw core::ConfigError("--matcher " + options.matcher +
+                            ": unknown matcher (expected: icp, correlative)");
+  }
   std::vector<core::Relation> relations;
   if (!options.relations_path.empty()) relations = core::readRelations(options.relations_path);
   const auto wall_start = std::chrono::steady_clock::now();
@@ -66,10 +70,6 @@ DatasetResult runDataset(const DatasetOptions& options) {
 
   DatasetResult result;
   result.no_return_range = log.no_return_range;
-  if (options.matcher != "icp" && options.matcher != "correlative") {
-    throw core::ConfigError("--matcher " + options.matcher +
-                            ": unknown matcher (expected: icp, correlative)");
-  }
   core::LidarOdometrySettings settings;
   if (options.matcher == "correlative") {
     settings.matcher = core::LidarOdometrySettings::Matcher::kCorrelativeIcp;

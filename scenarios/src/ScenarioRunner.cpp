@@ -285,8 +285,8 @@ RunResult runScenario(const ScenarioConfig& config, const RunOptions& options) {
     result.trajectory_errors = core::evaluateTrajectory(pairs);
     result.map = grid.toRaster();
     if (sim::fileExists(config.floorplan_yaml)) {
-      result.map_agreement =
-          core::compareMaps(*result.map, core::readMapServer(config.floorplan_yaml));
+      result.floor_plan = core::readMapServer(config.floorplan_yaml);
+      result.map_agreement = core::compareMaps(*result.map, *result.floor_plan);
     }
   }
 
@@ -322,10 +322,9 @@ void writeRunOutputs(const std::string& dir, const ScenarioConfig& config,
   if (result.map) {
     core::writeMapServer(dir + "/map", *result.map);
     core::writeFileAtomically(dir + "/map.png", core::encodeMapPng(*result.map));
-    if (sim::fileExists(config.floorplan_yaml)) {
-      core::writeFileAtomically(
-          dir + "/overlay.png",
-          core::encodeOverlayPng(*result.map, core::readMapServer(config.floorplan_yaml)));
+    if (result.floor_plan) {
+      core::writeFileAtomically(dir + "/overlay.png",
+                                core::encodeOverlayPng(*result.map, *result.floor_plan));
     }
   }
 }

@@ -106,11 +106,11 @@ std::optional<core::PointCloud> Lidar3dSensor::update(double time) {
     const SiteFrame frame = SiteFrame::of(scene_.data(), site_);
     const size_t count = static_cast<size_t>(last - next_point_);
     batch_dirs_.resize(count);
-    std::vector<std::uint16_t> rings(count);
-    std::vector<Eigen::Vector3d> local(count);
+    batch_rings_.resize(count);
+    batch_local_.resize(count);
     for (size_t i = 0; i < count; ++i) {
-      local[i] = direction(next_point_ + static_cast<std::int64_t>(i), &rings[i]);
-      batch_dirs_[i] = frame.rotation * local[i];
+      batch_local_[i] = direction(next_point_ + static_cast<std::int64_t>(i), &batch_rings_[i]);
+      batch_dirs_[i] = frame.rotation * batch_local_[i];
     }
     rays_.castAll(frame.position, batch_dirs_, batch_ranges_);
     for (size_t i = 0; i < count; ++i) {
@@ -119,14 +119,14 @@ std::optional<core::PointCloud> Lidar3dSensor::update(double time) {
       if (rng_.bernoulli(config_.dropout)) continue;
       const double sigma = config_.range_sigma + config_.range_sigma_per_m * r;
       const double measured = sigma > 0.0 ? r + sigma * rng_.gaussian() : r;
-      const Eigen::Vector3d p = measured * local[i];
+      const Eigen::Vector3d p = measured * batch_local_[i];
       core::PointCloud::Point point;
       point.x = static_cast<float>(p.x());
       point.y = static_cast<float>(p.y());
       point.z = static_cast<float>(p.z());
       point.time =
           static_cast<float>(pointTime(next_point_ + static_cast<std::int64_t>(i)) - cloud_.time);
-      point.ring = rings[i];
+      point.ring = batch_rings_[i];
       cloud_.points.push_back(point);
     }
     next_point_ = last;

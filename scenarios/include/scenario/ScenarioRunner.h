@@ -37,6 +37,7 @@ struct RunResult {
   std::vector<core::StampedPose3> estimate;
   std::optional<core::TrajectoryErrors> trajectory_errors;
   std::optional<core::OccupancyRaster> map;
+  std::optional<core::OccupancyRaster> floor_plan;  // the world's ground truth, when it has one
   std::optional<core::MapAgreement> map_agreement;  // messages per stream, for metrics.json
   double wall_time = 0.0;  // s, measured only for reporting; never feeds back into the run
 

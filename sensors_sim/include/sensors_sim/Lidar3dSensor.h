@@ -65,7 +65,10 @@ class Lidar3dSensor {
   NoiseRng rng_;
   std::int64_t next_point_ = 0;  // index of the next point overall
   core::PointCloud cloud_;
-  std::vector<Eigen::Vector3d> batch_dirs_;
+  // Per-step scratch, reused so the every-step call allocates nothing in steady state.
+  std::vector<Eigen::Vector3d> batch_local_;  // sensor frame
+  std::vector<Eigen::Vector3d> batch_dirs_;   // world frame
+  std::vector<std::uint16_t> batch_rings_;
   std::vector<double> batch_ranges_;
 };
 

@@ -38,6 +38,7 @@ void OccupancyGrid::ensure(int col, int row) {
 void OccupancyGrid::insert(const LidarScan& scan, const Pose2& sensor) {
   const float clamp = static_cast<float>(settings_.clamp);
   const int c0 = cellOf(sensor.x), r0 = cellOf(sensor.y);
+  ensure(c0, r0);
   for (size_t i = 0; i < scan.ranges.size(); ++i) {
     const double range = scan.ranges[i];
     const bool hit = std::isfinite(range);
@@ -46,7 +47,6 @@ void OccupancyGrid::insert(const LidarScan& scan, const Pose2& sensor) {
     const double a = sensor.yaw + scan.angle_min + static_cast<double>(i) * scan.angle_increment;
     const int c1 = cellOf(sensor.x + length * std::cos(a)),
               r1 = cellOf(sensor.y + length * std::sin(a));
-    ensure(c0, r0);
     ensure(c1, r1);
     // Bresenham from the sensor cell to the end cell, end excluded.
     int c = c0, r = r0;
