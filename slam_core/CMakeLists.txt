@@ -3,6 +3,7 @@ add_library(slam_core
   src/config/ConfigNode.cpp
   src/eval/RelationsMetric.cpp
   src/eval/TrajectoryMetrics.cpp
+  src/fusion/InertialOdometryEkf2d.cpp
   src/fusion/PoseEkf2d.cpp
   src/geometry/Pose2.cpp
   src/geometry/TrajectoryInterpolation.cpp

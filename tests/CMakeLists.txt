@@ -20,6 +20,8 @@ slamsim_test(slam_core_tests
     slam_core/OccupancyGridTest.cpp
     slam_core/PointToLineIcpTest.cpp
     slam_core/PoseEkf2dTest.cpp
+    slam_core/InertialOdometryEkf2dTest.cpp
+    slam_core/EkfOdometryTest.cpp
     slam_core/Pose2Test.cpp
     slam_core/RelationsMetricTest.cpp
     slam_core/TrajectoryInterpolationTest.cpp

@@ -167,6 +167,22 @@ ScenarioConfig loadScenario(const std::string& path, const std::vector<std::stri
   readSensors(root.child("sensors"), config, resources);
   const ConfigNode slam = root.child("slam");
   config.slam_pipeline = slam.getString("pipeline", "none", knownPipelineNames());
+  if (slam.has("imu_noise") && config.slam_pipeline != "ekf_lei") {
+    slam.fail("imu_noise", "only the ekf_lei pipeline uses an IMU model");
+  }
+  const ConfigNode imu_noise = slam.child("imu_noise");
+  core::InertialNoise& n = config.slam_imu_noise;
+  n.gyro_noise_density =
+      imu_noise.getDouble("gyro_noise_density", n.gyro_noise_density, Range::positive());
+  n.gyro_bias_walk = imu_noise.getDouble("gyro_bias_walk", n.gyro_bias_walk, Range::positive());
+  n.accel_noise_density =
+      imu_noise.getDouble("accel_noise_density", n.accel_noise_density, Range::positive());
+  n.accel_bias_walk = imu_noise.getDouble("accel_bias_walk", n.accel_bias_walk, Range::positive());
+  n.initial_gyro_bias_sigma = imu_noise.getDouble("initial_gyro_bias_sigma",
+                                                  n.initial_gyro_bias_sigma, Range::nonNegative());
+  n.initial_accel_bias_sigma = imu_noise.getDouble(
+      "initial_accel_bias_sigma", n.initial_accel_bias_sigma, Range::nonNegative());
+  imu_noise.done();
   slam.done();
   const ConfigNode expect = root.child("expect");
   readExpect(expect, config.expect);
@@ -317,6 +333,15 @@ nlohmann::ordered_json ScenarioConfig::toJson() const {
   j["ground_truth"] = {{"rate", ground_truth_rate}};
   j["sensors"] = sensors.toJson();
   j["slam"] = {{"pipeline", slam_pipeline}};
+  if (slam_pipeline == "ekf_lei") {
+    j["slam"]["imu_noise"] = {
+        {"gyro_noise_density", slam_imu_noise.gyro_noise_density},
+        {"gyro_bias_walk", slam_imu_noise.gyro_bias_walk},
+        {"accel_noise_density", slam_imu_noise.accel_noise_density},
+        {"accel_bias_walk", slam_imu_noise.accel_bias_walk},
+        {"initial_gyro_bias_sigma", slam_imu_noise.initial_gyro_bias_sigma},
+        {"initial_accel_bias_sigma", slam_imu_noise.initial_accel_bias_sigma}};
+  }
   nlohmann::ordered_json expect_json = nlohmann::ordered_json::object();
   if (expect.route_end_error_max) expect_json["route_end_error_max"] = *expect.route_end_error_max;
   if (expect.route_complete) expect_json["route_complete"] = *expect.route_complete;

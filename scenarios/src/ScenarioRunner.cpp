@@ -164,7 +164,8 @@ RunResult runScenario(const ScenarioConfig& config, const RunOptions& options) {
     slam->setInitialPose(config.start);  // the harness shares the start frame
   } else if (config.slam_pipeline == "ekf_le" || config.slam_pipeline == "ekf_lei") {
     core::EkfOdometrySettings settings;
-    settings.use_gyro = config.slam_pipeline == "ekf_lei";
+    settings.use_imu = config.slam_pipeline == "ekf_lei";
+    settings.imu = config.slam_imu_noise;
     ekf = std::make_unique<core::EkfOdometry>(config.start, settings);
   }
   std::vector<core::PosePair> pairs;
@@ -178,7 +179,7 @@ RunResult runScenario(const ScenarioConfig& config, const RunOptions& options) {
       const core::WheelEncoderSample sample = encoders->sample(t);
       const core::Pose2 before = odometry.pose();
       odometry.update(sample);
-      if (ekf) ekf->predictOdometry(before.between(odometry.pose()));
+      if (ekf) ekf->addOdometry(before.between(odometry.pose()), sample.time);
       ++result.sensor_counts["encoder_samples"];
       if (recorder) {
         recorder->encoders(sample);
@@ -191,7 +192,7 @@ RunResult runScenario(const ScenarioConfig& config, const RunOptions& options) {
     imu = std::make_unique<sensors::ImuSensor>(*sc.imu, scene, config.seed);
     clock.addObserver("imu", sc.imu->rate, [&](double t) {
       const core::ImuSample sample = imu->sample(t);
-      if (ekf) ekf->predictGyro(sample, 1.0 / sc.imu->rate);
+      if (ekf) ekf->addImu(sample);
       ++result.sensor_counts["imu_samples"];
       if (recorder) recorder->imu(sample);
     });

@@ -1,5 +1,6 @@
 #include "sensors_sim/ImuSensor.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "slam_core/config/ConfigNode.h"
@@ -77,8 +78,55 @@ core::ImuSample ImuSensor::truth(double time) const {
   return s;
 }
 
+namespace {
+
+struct SiteState {
+  Eigen::Matrix3d orientation;  // site to world
+  Eigen::Vector3d velocity;     // world frame
+};
+
+SiteState siteState(const mjModel* m, mjData* d, int site) {
+  SiteState state;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) state.orientation(r, c) = d->site_xmat[9 * site + 3 * r + c];
+  }
+  mjtNum vel[6];
+  mj_objectVelocity(m, d, mjOBJ_SITE, site, vel, 0);
+  state.velocity = Eigen::Vector3d(vel[3], vel[4], vel[5]);
+  return state;
+}
+
+}  // namespace
+
+core::ImuSample ImuSensor::intervalTruth(double time) const {
+  const double dt = time - previous_time_;
+  if (!has_previous_ || dt <= 0.0) return truth(time);
+  const SiteState now = siteState(scene_.model(), scene_.data(), site_);
+  // Mean body rate: the rotation between the two orientations, in the earlier body frame,
+  // over the interval (exact for a constant axis).
+  const Eigen::AngleAxisd turn(previous_orientation_.transpose() * now.orientation);
+  const Eigen::Vector3d rotation = turn.angle() * turn.axis();
+  // Mean specific force: the world velocity change minus gravity, seen from the body at
+  // mid-interval.
+  const Eigen::Matrix3d mid =
+      previous_orientation_ * Eigen::AngleAxisd(0.5 * turn.angle(), turn.axis()).toRotationMatrix();
+  const mjtNum* g = scene_.model()->opt.gravity;
+  const Eigen::Vector3d world_force =
+      (now.velocity - previous_velocity_) / dt - Eigen::Vector3d(g[0], g[1], g[2]);
+  core::ImuSample s;
+  s.time = time;
+  s.gyro = rotation / dt;
+  s.accel = mid.transpose() * world_force;
+  return s;
+}
+
 core::ImuSample ImuSensor::sample(double time) {
-  core::ImuSample s = truth(time);
+  core::ImuSample s = intervalTruth(time);
+  const SiteState now = siteState(scene_.model(), scene_.data(), site_);
+  has_previous_ = true;
+  previous_time_ = time;
+  previous_orientation_ = now.orientation;
+  previous_velocity_ = now.velocity;
   const double dt = 1.0 / config_.rate;
   for (int i = 0; i < 3; ++i) s.accel[i] = accel_noise_[i]->apply(s.accel[i], dt);
   for (int i = 0; i < 3; ++i) s.gyro[i] = gyro_noise_[i]->apply(s.gyro[i], dt);

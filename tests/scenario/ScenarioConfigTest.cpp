@@ -47,6 +47,23 @@ TEST(ScenarioConfigTest, SensorRateAbovePhysicsRateIsRejected) {
   EXPECT_NO_THROW(loadScenario(scenarioPath(), {"sensors.imu.rate=500"}, kResources));
 }
 
+// ekf_lei's IMU model: defaults unless slam.imu_noise says otherwise, echoed in run.json.
+TEST(ScenarioConfigTest, EkfLeiImuModelIsReadAndEchoed) {
+  const std::string path = test::sourceDir() + "/scenarios/office_corridor_slam.yaml";
+  const ScenarioConfig defaults = loadScenario(path, {}, kResources);
+  EXPECT_EQ(defaults.slam_imu_noise.accel_noise_density, core::InertialNoise{}.accel_noise_density);
+  const ScenarioConfig c = loadScenario(
+      path, {"slam.imu_noise={accel_noise_density: 0.5, initial_gyro_bias_sigma: 1e-4}"},
+      kResources);
+  EXPECT_EQ(c.slam_imu_noise.accel_noise_density, 0.5);
+  EXPECT_EQ(c.slam_imu_noise.initial_gyro_bias_sigma, 1e-4);
+  EXPECT_EQ(c.slam_imu_noise.gyro_noise_density, core::InertialNoise{}.gyro_noise_density);
+  EXPECT_EQ(c.toJson()["slam"]["imu_noise"]["accel_noise_density"], 0.5);
+  EXPECT_FALSE(loadScenario(path, {"slam.pipeline=lidar_odom"}, kResources)
+                   .toJson()["slam"]
+                   .contains("imu_noise"));
+}
+
 TEST(ScenarioConfigTest, EveryShippedScenarioIsValid) {
   for (const std::string& s : kResources.scenarios()) {
     EXPECT_NO_THROW(loadScenario(test::sourceDir() + "/" + s, {}, kResources)) << s;

@@ -48,7 +48,8 @@ TEST(ScenarioRunTest, LidarOdometryMapsTheLivingRoom) {
   EXPECT_TRUE(r.allExpectationsPassed());
 }
 
-// ekf_lei (laser + encoders + gyro) with default noise on the same run: the bar.
+// ekf_lei (laser + encoders + gyro and accelerometer) with default noise on the same run: the
+// issue's bar.
 TEST(ScenarioRunTest, EkfLeiMapsTheLivingRoom) {
   const ScenarioConfig c = loadScenario(
       test::sourceDir() + "/scenarios/living_room_slam.yaml",
@@ -77,7 +78,7 @@ double alongAxisRmse(const RunResult& r) {
   return std::sqrt(sum / r.estimate.size());
 }
 
-// Along a corridor whose scans look alike, ekf_lei (odometry and gyro carry the axis where the
+// Along a corridor whose scans look alike, ekf_lei (wheels and IMU carry the axis where the
 // ICP covariance says the scan cannot) beats scan matching alone.
 TEST(ScenarioRunTest, EkfLeiBeatsLidarOdometryAlongTheCorridorAxis) {
   const std::string path = test::sourceDir() + "/scenarios/office_corridor_slam.yaml";

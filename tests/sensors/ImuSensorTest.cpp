@@ -1,10 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
 
 #include "SensorTestSupport.h"
 #include "sensors_sim/ImuSensor.h"
+#include "sim/MecanumDrive.h"
 
 namespace slamsim::sensors {
 namespace {
@@ -104,6 +106,68 @@ TEST(ImuSensorTest, AllanDeviationRecoversNoiseDensityAndRandomWalk) {
     EXPECT_NEAR(allanDeviation(gx, 1.0 / rate, 1000), walk * std::sqrt(tau / 3.0),
                 0.05 * walk * std::sqrt(tau / 3.0));
   }
+}
+
+// Driving and turning on the rollers (which vibrate the base at the physics rate), noise off:
+// each sample is the interval's mean, so integrating the gyro reproduces the true heading
+// change and integrating the accelerometer (rotated to the world, gravity added back) the true
+// velocity change. Instantaneous samples of the same run miss the heading by far more.
+TEST(ImuSensorTest, IntegratedSamplesReproduceTheMotion) {
+  sim::Scene scene = test::makeScene("flat");
+  sim::MecanumDrive drive(scene);
+  ImuSensor imu({}, scene, 1);
+  const int site = scene.mountSite("imu");
+  const double dt = scene.model()->opt.timestep;
+  auto siteVelocity = [&] {
+    mjtNum v[6];
+    mj_objectVelocity(scene.model(), scene.data(), mjOBJ_SITE, site, v, 0);
+    return Eigen::Vector3d(v[3], v[4], v[5]);
+  };
+  auto siteOrientation = [&] {
+    Eigen::Matrix3d R;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) R(r, c) = scene.data()->site_xmat[9 * site + 3 * r + c];
+    }
+    return Eigen::Quaterniond(R);
+  };
+  const mjtNum* g = scene.model()->opt.gravity;
+  const Eigen::Vector3d gravity(g[0], g[1], g[2]);
+  double t = 0.0;
+  imu.sample(t);
+  double heading = 0.0, heading_instantaneous = 0.0;  // integrated gyro z
+  double yaw_truth = 0.0, previous_yaw = scene.basePose2().yaw;
+  Eigen::Vector3d velocity_change = Eigen::Vector3d::Zero();
+  const Eigen::Vector3d v0 = siteVelocity();
+  Eigen::Quaterniond previous_orientation = siteOrientation();
+  for (int i = 0; i < 400; ++i) {  // 2 s of 200 Hz samples, 2 or 3 physics steps apart
+    drive.command({0.3, 0.1, i < 200 ? 0.8 : -0.5});
+    const int steps = i % 2 == 0 ? 2 : 3;
+    for (int k = 0; k < steps; ++k) {
+      scene.step();
+      const double yaw = scene.basePose2().yaw;
+      yaw_truth += core::normalizeAngle(yaw - previous_yaw);
+      previous_yaw = yaw;
+    }
+    const double interval = steps * dt;
+    t += interval;
+    const core::ImuSample s = imu.sample(t);
+    heading += s.gyro.z() * interval;
+    heading_instantaneous += imu.truth(t).gyro.z() * interval;
+    const Eigen::Quaterniond orientation = siteOrientation();
+    const Eigen::Quaterniond mid = previous_orientation.slerp(0.5, orientation);
+    velocity_change += interval * (mid * s.accel + gravity);
+    previous_orientation = orientation;
+  }
+  std::printf("heading change %.6f rad: interval-mean gyro %.6f, instantaneous %.6f\n", yaw_truth,
+              heading, heading_instantaneous);
+  EXPECT_GT(std::abs(yaw_truth), 0.2);
+  EXPECT_NEAR(heading, yaw_truth, 1e-4);
+  EXPECT_GT(std::abs(heading_instantaneous - yaw_truth), 5.0 * std::abs(heading - yaw_truth));
+  const Eigen::Vector3d v_change = siteVelocity() - v0;
+  std::printf("velocity change (%.5f, %.5f) m/s, integrated accelerometer (%.5f, %.5f)\n",
+              v_change.x(), v_change.y(), velocity_change.x(), velocity_change.y());
+  EXPECT_GT(v_change.norm(), 0.1);
+  EXPECT_NEAR((velocity_change - v_change).norm(), 0.0, 1e-3);
 }
 
 TEST(ImuSensorTest, TurnOnBiasScaleQuantizationSaturation) {

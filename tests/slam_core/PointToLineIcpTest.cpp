@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "SyntheticRoom.h"
 #include "slam_core/pipelines/LidarOdometry.h"
 #include "slam_core/scan_matching/CorrelativeScanMatcher.h"
 #include "slam_core/scan_matching/PointToLineIcp.h"
@@ -10,40 +11,7 @@
 namespace slamsim::core {
 namespace {
 
-// Ray casting in a 6 x 4 m room with a 1 x 0.5 m box: the synthetic fixture of these tests.
-double castRoom(double x, double y, double angle) {
-  const double dx = std::cos(angle), dy = std::sin(angle);
-  double best = std::numeric_limits<double>::infinity();
-  auto segment = [&](double ax, double ay, double bx, double by) {
-    const double ex = bx - ax, ey = by - ay;
-    const double den = dx * ey - dy * ex;
-    if (std::abs(den) < 1e-12) return;
-    const double t = ((ax - x) * ey - (ay - y) * ex) / den;
-    const double u = ((ax - x) * dy - (ay - y) * dx) / den;
-    if (t > 0 && u >= 0 && u <= 1) best = std::min(best, t);
-  };
-  segment(0, 0, 6, 0);
-  segment(6, 0, 6, 4);
-  segment(6, 4, 0, 4);
-  segment(0, 4, 0, 0);
-  segment(4, 1, 5, 1);
-  segment(5, 1, 5, 1.5);
-  segment(5, 1.5, 4, 1.5);
-  segment(4, 1.5, 4, 1);
-  return best;
-}
-
-LidarScan scanAt(const Pose2& pose, int beams = 360) {
-  LidarScan scan;
-  scan.angle_min = -M_PI;
-  scan.angle_increment = 2 * M_PI / beams;
-  scan.range_max = 12.0;
-  for (int i = 0; i < beams; ++i) {
-    scan.ranges.push_back(
-        castRoom(pose.x, pose.y, pose.yaw + scan.angle_min + i * scan.angle_increment));
-  }
-  return scan;
-}
+LidarScan scanAt(const Pose2& pose, int beams = 360) { return test::roomScanAt(pose, beams); }
 
 TEST(PointToLineIcpTest, PerturbedStartConvergesToTheTruePose) {
   LidarOdometry helper;

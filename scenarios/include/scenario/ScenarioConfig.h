@@ -16,6 +16,7 @@
 #include "sim/ResourceLocator.h"
 #include "sim/RouteFollower.h"
 #include "sim/Scene.h"
+#include "slam_core/fusion/InertialOdometryEkf2d.h"
 #include "slam_core/geometry/Pose2.h"
 
 namespace slamsim::scenario {
@@ -61,6 +62,7 @@ struct ScenarioConfig {
   double ground_truth_rate = 50.0;
   SensorsConfig sensors;
   std::string slam_pipeline = "none";
+  core::InertialNoise slam_imu_noise;  // ekf_lei's model of the IMU (slam.imu_noise)
   ExpectConfig expect;
 
   nlohmann::ordered_json toJson() const;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -37,11 +38,20 @@ struct ImuConfig {
   static ImuConfig read(const core::ConfigNode& node, double max_rate);
 };
 
+// Each sample is the mean angular rate and mean specific force over the interval since the
+// previous sample (what a real IMU's anti-aliasing filter and delta-angle/delta-velocity
+// outputs deliver), then the noise model. Sampling the instantaneous state instead aliases the
+// Mecanum rollers' vibration at the physics rate into the band: measured on the living room
+// loop, integrating instantaneous gyro samples drifted 2.7 mrad per second from the true yaw.
 class ImuSensor {
  public:
   ImuSensor(const ImuConfig& config, const sim::Scene& scene, std::uint64_t seed);
 
+  // Samples must come in time order; the first one (no interval yet) is instantaneous.
   core::ImuSample sample(double time);
+  // Noise-free mean over the interval since the previous sample() (instantaneous for the
+  // first); does not advance the interval.
+  core::ImuSample intervalTruth(double time) const;
   // Noise-free specific force and angular rate at the current state.
   core::ImuSample truth(double time) const;
 
@@ -50,6 +60,11 @@ class ImuSensor {
   const sim::Scene& scene_;
   int site_;
   NoiseRng rng_;
+  // Site state at the previous sample: world-frame orientation and linear velocity.
+  bool has_previous_ = false;
+  double previous_time_ = 0.0;
+  Eigen::Matrix3d previous_orientation_;
+  Eigen::Vector3d previous_velocity_;
   std::array<std::unique_ptr<ScalarNoise>, 3> accel_noise_;
   std::array<std::unique_ptr<ScalarNoise>, 3> gyro_noise_;
 };

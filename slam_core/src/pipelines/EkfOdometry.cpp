@@ -3,47 +3,98 @@
 #include <cmath>
 
 namespace slamsim::core {
+namespace {
+
+constexpr double kStartSigma = 1e-3;  // the harness shares the start frame
+constexpr double kTurnHistory = 1.0;  // s of gyro turn kept for de-skewing (a scan is shorter)
+
+}  // namespace
 
 EkfOdometry::EkfOdometry(const Pose2& start, const EkfOdometrySettings& settings)
     : settings_(settings),
-      ekf_(start, Eigen::Matrix3d::Identity() * 1e-6),
-      matcher_(settings.lidar) {}
-
-void EkfOdometry::predictOdometry(const Pose2& delta) {
-  Pose2 d = delta;
-  Eigen::Matrix3d Q = mecanumOdometryCovariance(delta);
-  if (settings_.use_gyro) {
-    // The gyro integrates the rotation; the wheels give the translation only.
-    d.yaw = 0.0;
-    Q(2, 2) = 1e-12;
-  }
-  ekf_.predict(d, Q);
+      pose_ekf_(start, Eigen::Matrix3d::Identity() * kStartSigma * kStartSigma),
+      matcher_(settings.lidar) {
+  if (settings.use_imu) inertial_.emplace(start, kStartSigma, settings.imu);
 }
 
-void EkfOdometry::predictGyro(const ImuSample& imu, double dt) {
-  if (!settings_.use_gyro || dt <= 0.0) return;
-  Eigen::Matrix3d Q = Eigen::Matrix3d::Zero();
-  const double s = settings_.gyro_noise * dt;
-  Q(2, 2) = s * s;
-  ekf_.predict({0.0, 0.0, imu.gyro.z() * dt}, Q);
+void EkfOdometry::addOdometry(const Pose2& delta, double time) {
+  const Eigen::Matrix3d Q = mecanumOdometryCovariance(delta);
+  if (!inertial_) {
+    pose_ekf_.predict(delta, Q);
+    return;
+  }
+  propagateTo(time);
+  inertial_->updateWheelDisplacement(delta, Q.topLeftCorner<2, 2>());
+}
+
+void EkfOdometry::addImu(const ImuSample& imu) {
+  if (!inertial_) return;
+  if (held_imu_) {
+    propagateTo(imu.time);
+  } else {
+    filter_time_ = imu.time;  // before the first sample there is nothing to propagate with
+  }
+  held_imu_ = imu;
+}
+
+void EkfOdometry::propagateTo(double time) {
+  if (!held_imu_ || time <= filter_time_) return;
+  const double dt = time - filter_time_;
+  turn_ += (held_imu_->gyro.z() - inertial_->gyroBias()) * dt;
+  inertial_->predict(held_imu_->gyro.z(), held_imu_->accel.head<2>(), dt);
+  filter_time_ = time;
+  turn_history_.emplace_back(time, turn_);
+  while (turn_history_.size() > 2 && turn_history_.front().first < time - kTurnHistory) {
+    turn_history_.pop_front();
+  }
+}
+
+double EkfOdometry::turnAt(double time) const {
+  if (turn_history_.empty()) return turn_;
+  if (time <= turn_history_.front().first) return turn_history_.front().second;
+  for (size_t i = 1; i < turn_history_.size(); ++i) {
+    const auto& [t1, a1] = turn_history_[i];
+    if (time <= t1) {
+      const auto& [t0, a0] = turn_history_[i - 1];
+      return a0 + (a1 - a0) * (time - t0) / (t1 - t0);
+    }
+  }
+  return turn_history_.back().second;
+}
+
+Pose2 EkfOdometry::pose() const { return inertial_ ? inertial_->pose() : pose_ekf_.pose(); }
+
+Eigen::Matrix3d EkfOdometry::covariance() const {
+  return inertial_ ? inertial_->poseCovariance() : pose_ekf_.covariance();
 }
 
 Pose2 EkfOdometry::correct(const LidarScan& scan, const Pose2& laser_in_base,
                            const std::optional<Twist2>& base_velocity) {
   const double last_beam = scan.beam_time.empty() ? 0.0 : scan.beam_time.back();
-  const IcpResult match =
-      matcher_.match(scan, ekf_.pose(), laser_in_base, base_velocity, last_beam);
+  std::optional<Twist2> deskew_velocity = base_velocity;
+  if (inertial_) {
+    propagateTo(scan.time + last_beam);
+    // De-skew with the filter's velocity and the gyro's mean rate over the scan: a Mecanum
+    // base wobbles in yaw through roller slip the wheels never see, and a scan de-skewed with
+    // the wheels' rate reads the heading of mid-scan (measured: 36 ms lag in a 62.5 ms scan).
+    // The mean, not the last sample: roller vibration puts ~0.04 rad/s of jitter on each one.
+    if (held_imu_ && last_beam > 0.0) {
+      const Eigen::Vector2d v = inertial_->velocity();
+      const double rate = (turnAt(scan.time + last_beam) - turnAt(scan.time)) / last_beam;
+      deskew_velocity = Twist2{v.x(), v.y(), rate};
+    }
+  }
+  const IcpResult match = matcher_.match(scan, pose(), laser_in_base, deskew_velocity, last_beam);
   if (match.ok) {
-    // Chi-square 3 dof at 99.9 %: a match far outside the prediction is a wrong match.
     // The Hessian covariance is first-order and optimistic; a floor keeps the gate meaningful.
     Eigen::Matrix3d R = settings_.icp_covariance_scale * match.covariance;
     R.diagonal() += settings_.measurement_floor.cwiseProduct(settings_.measurement_floor);
-    if (!ekf_.update(match.pose, R, settings_.gate)) {
-      ++rejected_;
-    }
+    const bool accepted = inertial_ ? inertial_->updatePose(match.pose, R, settings_.gate)
+                                    : pose_ekf_.update(match.pose, R, settings_.gate);
+    if (!accepted) ++rejected_;
   }
-  matcher_.commit(ekf_.pose(), laser_in_base);
-  return ekf_.pose();
+  matcher_.commit(pose(), laser_in_base);
+  return pose();
 }
 
 }  // namespace slamsim::core

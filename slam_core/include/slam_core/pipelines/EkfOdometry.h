@@ -1,7 +1,10 @@
 #pragma once
 
+#include <deque>
 #include <optional>
+#include <utility>
 
+#include "slam_core/fusion/InertialOdometryEkf2d.h"
 #include "slam_core/fusion/PoseEkf2d.h"
 #include "slam_core/messages/ImuSample.h"
 #include "slam_core/messages/LidarScan.h"
@@ -10,40 +13,57 @@
 namespace slamsim::core {
 
 struct EkfOdometrySettings {
-  bool use_gyro = false;              // ekf_lei: the gyro's yaw rate replaces the wheels' rotation
-  double gyro_noise = 2e-3;           // rad/s per sample, prediction noise of the integrated rate
+  bool use_imu = false;  // ekf_lei: gyro and accelerometer drive the prediction
+  InertialNoise imu;
   double icp_covariance_scale = 4.0;  // the ICP covariance is optimistic (correlated residuals)
   Eigen::Vector3d measurement_floor{0.002, 0.002, 0.002};  // sigma added to a match (m, m, rad)
   double gate = 1e9;  // Mahalanobis gate on matches; ICP already rejects what it cannot pair
   LidarOdometrySettings lidar;
 };
 
-// `ekf_le` (laser + encoder) and `ekf_lei` (laser + encoder + IMU gyro): loosely coupled EKF
-// fusion as in the multi-sensor GMapping study this project implements. Wheel odometry (and the
-// gyro) drive the prediction; each scan is matched against the local map from the predicted
-// pose and the matched pose, with its ICP covariance, is the measurement. Where the scene does
-// not constrain the match (a corridor's axis) the covariance is large and odometry carries the
-// estimate.
+// `ekf_le` (laser + encoder) and `ekf_lei` (laser + encoder + IMU): loosely coupled EKF fusion
+// as in the multi-sensor GMapping study this project implements.
+//   ekf_le:  a pose filter (PoseEkf2d); wheel-odometry increments drive the prediction.
+//   ekf_lei: a pose + body velocity + IMU bias filter (InertialOdometryEkf2d); the gyro and the
+//            accelerometer drive the prediction and the wheels measure the displacement. Each
+//            IMU sample is held until the next (zero-order hold), so the filter is propagated
+//            to the exact time of every wheel and scan measurement before it is applied.
+// In both, each scan is matched against the local map from the predicted pose and the matched
+// pose, with its ICP covariance, is the measurement. Where the scene does not constrain the
+// match (a corridor's axis) the covariance is large and the odometry carries the estimate.
 class EkfOdometry {
  public:
   EkfOdometry(const Pose2& start, const EkfOdometrySettings& settings = {});
 
-  // Body-frame wheel-odometry increment since the previous call.
-  void predictOdometry(const Pose2& delta);
-  // One gyro sample (ekf_lei); dt since the previous sample.
-  void predictGyro(const ImuSample& imu, double dt);
-  // Scan measurement, de-skewed to its last beam (the filter's time); returns the posterior
-  // base pose.
+  // Wheel-odometry increment since the previous call, in the body frame of that call, ending
+  // at `time`.
+  void addOdometry(const Pose2& delta, double time);
+  // One IMU sample (ekf_lei; ignored by ekf_le). Samples must come in time order.
+  void addImu(const ImuSample& imu);
+  // Scan measurement, de-skewed to its last beam (scan.time + the last beam's offset, the
+  // filter's time); returns the posterior base pose.
   Pose2 correct(const LidarScan& scan, const Pose2& laser_in_base,
                 const std::optional<Twist2>& base_velocity = {});
 
-  const Pose2& pose() const { return ekf_.pose(); }
-  const Eigen::Matrix3d& covariance() const { return ekf_.covariance(); }
+  Pose2 pose() const;
+  Eigen::Matrix3d covariance() const;
+  // ekf_lei's filter (body velocity, IMU biases); null for ekf_le.
+  const InertialOdometryEkf2d* inertial() const { return inertial_ ? &*inertial_ : nullptr; }
   int rejected() const { return rejected_; }
 
  private:
   EkfOdometrySettings settings_;
-  PoseEkf2d ekf_;
+  PoseEkf2d pose_ekf_;
+  std::optional<InertialOdometryEkf2d> inertial_;
+  // ekf_lei: propagates the filter with the held IMU sample up to `time`.
+  void propagateTo(double time);
+  // ekf_lei: the gyro's bias-corrected turn accumulated up to `time` (interpolated).
+  double turnAt(double time) const;
+
+  std::optional<ImuSample> held_imu_;
+  double filter_time_ = 0.0;
+  double turn_ = 0.0;
+  std::deque<std::pair<double, double>> turn_history_;  // (time, turn_)
   LidarOdometry matcher_;
   int rejected_ = 0;
 };

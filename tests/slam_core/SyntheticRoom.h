@@ -1,0 +1,62 @@
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "slam_core/geometry/Pose2.h"
+#include "slam_core/messages/LidarScan.h"
+
+namespace slamsim::core::test {
+
+// Ray casting in a 6 x 4 m room with a 1 x 0.5 m box: the synthetic fixture of the scan
+// matching and fusion tests.
+inline double castRoom(double x, double y, double angle) {
+  const double dx = std::cos(angle), dy = std::sin(angle);
+  double best = std::numeric_limits<double>::infinity();
+  auto segment = [&](double ax, double ay, double bx, double by) {
+    const double ex = bx - ax, ey = by - ay;
+    const double den = dx * ey - dy * ex;
+    if (std::abs(den) < 1e-12) return;
+    const double t = ((ax - x) * ey - (ay - y) * ex) / den;
+    const double u = ((ax - x) * dy - (ay - y) * dx) / den;
+    if (t > 0 && u >= 0 && u <= 1) best = std::min(best, t);
+  };
+  segment(0, 0, 6, 0);
+  segment(6, 0, 6, 4);
+  segment(6, 4, 0, 4);
+  segment(0, 4, 0, 0);
+  segment(4, 1, 5, 1);
+  segment(5, 1, 5, 1.5);
+  segment(5, 1.5, 4, 1.5);
+  segment(4, 1.5, 4, 1);
+  return best;
+}
+
+// A scan of the room; beam i is measured from sensorPose(i) (a moving sensor) at
+// start_time + i * beam_period.
+inline LidarScan timedRoomScan(const std::function<Pose2(int)>& sensor_pose, double start_time,
+                               double beam_period, int beams = 360) {
+  LidarScan scan;
+  scan.time = start_time;
+  scan.angle_min = -M_PI;
+  scan.angle_increment = 2 * M_PI / beams;
+  scan.range_max = 12.0;
+  for (int i = 0; i < beams; ++i) {
+    const Pose2 pose = sensor_pose(i);
+    scan.ranges.push_back(
+        castRoom(pose.x, pose.y, pose.yaw + scan.angle_min + i * scan.angle_increment));
+    scan.beam_time.push_back(i * beam_period);
+  }
+  return scan;
+}
+
+// A scan of the room from a sensor at rest (no beam timing).
+inline LidarScan roomScanAt(const Pose2& pose, int beams = 360) {
+  LidarScan scan = timedRoomScan([&](int) { return pose; }, 0.0, 0.0, beams);
+  scan.beam_time.clear();
+  return scan;
+}
+
+}  // namespace slamsim::core::test
