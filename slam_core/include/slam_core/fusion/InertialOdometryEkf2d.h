@@ -14,7 +14,7 @@ struct InertialNoise {
   double gyro_bias_walk = 2e-5;           // rad/s/sqrt(s)
   double accel_noise_density = 0.1;       // m/s^2/sqrt(Hz), vibration included
   double accel_bias_walk = 3e-3;          // m/s^2/sqrt(s)
-  double initial_gyro_bias_sigma = 5e-3;  // rad/s
+  double initial_gyro_bias_sigma = 2e-4;  // rad/s, a gyro calibrated at standstill
   double initial_accel_bias_sigma = 0.1;  // m/s^2 (bias and floor tilt)
   double initial_velocity_sigma = 0.01;   // m/s
 };
