@@ -77,7 +77,8 @@ Pose2 EkfOdometry::correct(const LidarScan& scan, const Pose2& laser_in_base,
     // De-skew with the filter's velocity and the gyro's mean rate over the scan: a Mecanum
     // base wobbles in yaw through roller slip the wheels never see, and a scan de-skewed with
     // the wheels' rate reads the heading of mid-scan (measured: 36 ms lag in a 62.5 ms scan).
-    // The mean, not the last sample: roller vibration puts ~0.04 rad/s of jitter on each one.
+    // The mean over the whole scan, not the last sample: the base vibrates on its rollers, and
+    // one 5 ms sample of the rate says little about 60 ms of turning.
     if (held_imu_ && last_beam > 0.0) {
       const Eigen::Vector2d v = inertial_->velocity();
       const double rate = (turnAt(scan.time + last_beam) - turnAt(scan.time)) / last_beam;

@@ -52,14 +52,14 @@ class EkfOdometry {
   int rejected() const { return rejected_; }
 
  private:
-  EkfOdometrySettings settings_;
-  PoseEkf2d pose_ekf_;
-  std::optional<InertialOdometryEkf2d> inertial_;
   // ekf_lei: propagates the filter with the held IMU sample up to `time`.
   void propagateTo(double time);
   // ekf_lei: the gyro's bias-corrected turn accumulated up to `time` (interpolated).
   double turnAt(double time) const;
 
+  EkfOdometrySettings settings_;
+  PoseEkf2d pose_ekf_;
+  std::optional<InertialOdometryEkf2d> inertial_;
   std::optional<ImuSample> held_imu_;
   double filter_time_ = 0.0;
   double turn_ = 0.0;
