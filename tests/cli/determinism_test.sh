@@ -23,6 +23,13 @@ slam_scenario="$(dirname "$scenario")/living_room_slam.yaml"
 for f in estimate.tum map.pgm map.yaml map.png overlay.png gt.tum run.json; do
   cmp "$work/s1/$f" "$work/s2/$f"
 done
+# ekf_lei too (stateful IMU sampling, the inertial filter), and the sensor recording.
+fusion_scenario="$(dirname "$scenario")/office_corridor_slam.yaml"
+"$bin" run "$fusion_scenario" --out "$work/f1" --record-sensors >/dev/null
+"$bin" run "$fusion_scenario" --out "$work/f2" --record-sensors >/dev/null
+for f in estimate.tum map.pgm overlay.png sensors/imu.csv sensors/encoders.csv sensors/log.clf; do
+  cmp "$work/f1/$f" "$work/f2/$f"
+done
 # The seed is echoed in run.json, so another seed gives another run.json.
 ! cmp -s "$work/a/run.json" "$work/c/run.json"
 echo "1 passed, 0 failed"
