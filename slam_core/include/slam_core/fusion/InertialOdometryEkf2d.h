@@ -10,11 +10,11 @@ namespace slamsim::core {
 // filter is independent of the IMU rate. On a Mecanum base the accelerometer's effective noise
 // is dominated by roller vibration, not by the sensor's own density.
 struct InertialNoise {
-  double gyro_noise_density = 2e-4;       // rad/s/sqrt(Hz)
+  double gyro_noise_density = 2e-3;       // rad/s/sqrt(Hz), de-weighted: see docs/SLAM.md
   double gyro_bias_walk = 2e-5;           // rad/s/sqrt(s)
   double accel_noise_density = 0.1;       // m/s^2/sqrt(Hz), vibration included
   double accel_bias_walk = 3e-3;          // m/s^2/sqrt(s)
-  double initial_gyro_bias_sigma = 2e-4;  // rad/s, a gyro calibrated at standstill
+  double initial_gyro_bias_sigma = 5e-3;  // rad/s, an uncalibrated MEMS gyro
   double initial_accel_bias_sigma = 0.1;  // m/s^2 (bias and floor tilt)
   double initial_velocity_sigma = 0.01;   // m/s
 };
