@@ -24,6 +24,32 @@ TEST(InertialOdometryEkf2dTest, IntegratesConstantAcceleration) {
   EXPECT_NEAR(ekf.pose().y, 2.0 + 0.25 * t * t, 0.5 * 0.5 * t * kDt + 1e-9);
 }
 
+// At rest with no measurements the covariance grows as the noise model says: velocity by the
+// accelerometer density squared per second; heading by the gyro density squared per second
+// plus the bias uncertainty integrated (sigma_b^2 T^2) and the bias walk (q_b T^3 / 3).
+TEST(InertialOdometryEkf2dTest, CovarianceGrowsAsTheNoiseModelSays) {
+  InertialNoise noise;
+  const double pose_sigma = 1e-3;
+  InertialOdometryEkf2d ekf({0.0, 0.0, 0.0}, pose_sigma, noise);
+  const int steps = 2000;  // 10 s
+  for (int i = 0; i < steps; ++i) ekf.predict(0.0, {0.0, 0.0}, kDt);
+  const double T = steps * kDt;
+  const auto& P = ekf.covariance();
+  const double sv = noise.initial_velocity_sigma, na = noise.accel_noise_density;
+  const double sba = noise.initial_accel_bias_sigma, qba = noise.accel_bias_walk;
+  // v = v0 - b_a t + noise: var = sv^2 + na^2 T + sba^2 T^2 + qba^2 T^3 / 3.
+  const double var_v = sv * sv + na * na * T + sba * sba * T * T + qba * qba * T * T * T / 3.0;
+  EXPECT_NEAR(P(3, 3), var_v, 1e-3 * var_v);
+  EXPECT_NEAR(P(4, 4), var_v, 1e-3 * var_v);
+  const double ng = noise.gyro_noise_density, sbg = noise.initial_gyro_bias_sigma;
+  const double qbg = noise.gyro_bias_walk;
+  const double var_yaw =
+      pose_sigma * pose_sigma + ng * ng * T + sbg * sbg * T * T + qbg * qbg * T * T * T / 3.0;
+  EXPECT_NEAR(P(2, 2), var_yaw, 1e-3 * var_yaw);
+  // Nothing moves, so heading and velocity stay uncorrelated with each other.
+  EXPECT_NEAR(P(2, 3), 0.0, 1e-15);
+}
+
 // Driving a circle at constant speed: the accelerometer reads the centripetal force (0, w v)
 // in the body frame, the body velocity stays (v, 0) and the pose follows the circle.
 TEST(InertialOdometryEkf2dTest, FollowsACircleFromGyroAndCentripetalAcceleration) {
