@@ -98,13 +98,13 @@ SiteState siteState(const mjModel* m, mjData* d, int site) {
 
 }  // namespace
 
-core::ImuSample ImuSensor::intervalTruth(double time) const {
+core::ImuSample ImuSensor::intervalMean(double time, const Eigen::Matrix3d& orientation,
+                                        const Eigen::Vector3d& velocity) const {
   const double dt = time - previous_time_;
   if (!has_previous_ || dt <= 0.0) return truth(time);
-  const SiteState now = siteState(scene_.model(), scene_.data(), site_);
   // Mean body rate: the rotation between the two orientations, in the earlier body frame,
   // over the interval (exact for a constant axis).
-  const Eigen::AngleAxisd turn(previous_orientation_.transpose() * now.orientation);
+  const Eigen::AngleAxisd turn(previous_orientation_.transpose() * orientation);
   const Eigen::Vector3d rotation = turn.angle() * turn.axis();
   // Mean specific force: the world velocity change minus gravity, seen from the body at
   // mid-interval.
@@ -112,7 +112,7 @@ core::ImuSample ImuSensor::intervalTruth(double time) const {
       previous_orientation_ * Eigen::AngleAxisd(0.5 * turn.angle(), turn.axis()).toRotationMatrix();
   const mjtNum* g = scene_.model()->opt.gravity;
   const Eigen::Vector3d world_force =
-      (now.velocity - previous_velocity_) / dt - Eigen::Vector3d(g[0], g[1], g[2]);
+      (velocity - previous_velocity_) / dt - Eigen::Vector3d(g[0], g[1], g[2]);
   core::ImuSample s;
   s.time = time;
   s.gyro = rotation / dt;
@@ -121,8 +121,8 @@ core::ImuSample ImuSensor::intervalTruth(double time) const {
 }
 
 core::ImuSample ImuSensor::sample(double time) {
-  core::ImuSample s = intervalTruth(time);
   const SiteState now = siteState(scene_.model(), scene_.data(), site_);
+  core::ImuSample s = intervalMean(time, now.orientation, now.velocity);
   has_previous_ = true;
   previous_time_ = time;
   previous_orientation_ = now.orientation;

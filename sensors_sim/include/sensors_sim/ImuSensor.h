@@ -49,13 +49,15 @@ class ImuSensor {
 
   // Samples must come in time order; the first one (no interval yet) is instantaneous.
   core::ImuSample sample(double time);
-  // Noise-free mean over the interval since the previous sample() (instantaneous for the
-  // first); does not advance the interval.
-  core::ImuSample intervalTruth(double time) const;
   // Noise-free specific force and angular rate at the current state.
   core::ImuSample truth(double time) const;
 
  private:
+  // Noise-free mean over the interval since the previous sample, given the site's current
+  // orientation (site to world) and world velocity.
+  core::ImuSample intervalMean(double time, const Eigen::Matrix3d& orientation,
+                               const Eigen::Vector3d& velocity) const;
+
   ImuConfig config_;
   const sim::Scene& scene_;
   int site_;
