@@ -17,7 +17,8 @@ packages=(
   libpng-dev             # map.png / overlay.png
   libbz2-dev             # CARMEN .clf.bz2 logs
   libnanoflann-dev       # k-d trees for scan matching
-  libegl-dev libgl-dev   # headless OpenGL through EGL for the RGB-D camera
+  libceres-dev           # pose-graph optimisation (Ceres 2.1)
+  libegl-dev libgl-dev libopengl-dev   # headless OpenGL through EGL for the RGB-D camera
   libegl-mesa0 libgl1-mesa-dri libglx-mesa0   # Mesa's surfaceless EGL and llvmpipe
 )
 

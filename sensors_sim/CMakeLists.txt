@@ -14,5 +14,5 @@ add_library(slamsim_sensors
 )
 target_include_directories(slamsim_sensors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
-find_package(OpenGL REQUIRED COMPONENTS EGL)
+slamsim_require_package(OpenGL COMPONENTS OpenGL EGL DEBIAN "libopengl-dev libegl-dev")
 target_link_libraries(slamsim_sensors PUBLIC slamsim_sim slam_core PRIVATE Threads::Threads OpenGL::EGL)
