@@ -1,2 +1,7 @@
 add_executable(slamsim slamsim_main.cpp)
-target_link_libraries(slamsim PRIVATE slamsim_scenario CLI11::CLI11)
+if(SLAMSIM_WITH_SIM)
+  target_link_libraries(slamsim PRIVATE slamsim_harness CLI11::CLI11)
+  target_compile_definitions(slamsim PRIVATE SLAMSIM_WITH_SIM=1)
+else()
+  target_link_libraries(slamsim PRIVATE slamsim_dataset CLI11::CLI11)
+endif()

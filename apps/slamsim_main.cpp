@@ -6,17 +6,18 @@
 #include <filesystem>
 #include <iostream>
 
-#include "scenario/DatasetRun.h"
-#include "scenario/OutputStaging.h"
-#include "scenario/ScenarioConfig.h"
-#include "scenario/ScenarioRunner.h"
+#include "config/ConfigNode.h"
+#include "harness/DatasetRun.h"
+#include "harness/OutputStaging.h"
+#include "slam_core/io/AtomicFile.h"
+#include "slam_core/io/MapServerFormat.h"
+#include "slam_core/pipelines/PipelineRegistry.h"
+#ifdef SLAMSIM_WITH_SIM
+#include "harness/ScenarioConfig.h"
+#include "harness/ScenarioRunner.h"
 #include "sim/FloorPlanRasterizer.h"
 #include "sim/ResourceLocator.h"
-#include "slam_core/config/ConfigNode.h"
-#include "slam_core/io/AtomicFile.h"
-#include "slam_core/io/MapImage.h"
-#include "slam_core/io/MapServerFormat.h"
-#include "slam_core/io/TumTrajectory.h"
+#endif
 
 namespace {
 
@@ -26,6 +27,7 @@ constexpr int kExitOk = 0;
 constexpr int kExitExpectationFailed = 1;
 constexpr int kExitBadInput = 2;
 
+#ifdef SLAMSIM_WITH_SIM
 struct RunArgs {
   std::string scenario;
   std::string out;
@@ -38,11 +40,10 @@ int runCommand(const RunArgs& args) {
   const sim::ResourceLocator resources;
   std::vector<std::string> overrides = args.overrides;
   if (args.seed >= 0) overrides.push_back("seed=" + std::to_string(args.seed));
-  const scenario::ScenarioConfig config =
-      scenario::loadScenario(args.scenario, overrides, resources);
+  const harness::ScenarioConfig config = harness::loadScenario(args.scenario, overrides, resources);
 
   const bool tty = ::isatty(STDERR_FILENO) != 0;
-  scenario::ProgressCallback progress;
+  harness::ProgressCallback progress;
   if (tty) {
     progress = [](double t, double total, double wall) {
       std::fprintf(stderr, "\r  %6.1f / %.1f s simulated   %5.1fx real time", t, total,
@@ -50,13 +51,13 @@ int runCommand(const RunArgs& args) {
       std::fflush(stderr);
     };
   }
-  scenario::OutputStaging staging(args.out);
-  scenario::RunOptions options;
+  harness::OutputStaging staging(args.out);
+  harness::RunOptions options;
   options.progress = progress;
   if (args.record_sensors) options.record_dir = staging.path() + "/sensors";
-  const scenario::RunResult result = scenario::runScenario(config, options);
+  const harness::RunResult result = harness::runScenario(config, options);
   if (tty) std::fprintf(stderr, "\n");
-  scenario::writeRunOutputs(staging.path(), config, result);
+  harness::writeRunOutputs(staging.path(), config, result);
   staging.commit();
 
   std::printf("%s: %.1f s simulated in %.2f s wall (%.1fx real time), seed %llu\n",
@@ -69,9 +70,14 @@ int runCommand(const RunArgs& args) {
     std::printf("expect %-22s value %.4f threshold %.4f  %s\n", e.key.c_str(), e.value, e.threshold,
                 e.passed ? "ok" : "FAILED");
   }
+  std::string slam_files;
+  if (result.map) {
+    slam_files = ",estimate.tum,estimate_online.tum,map.pgm,map.yaml,map.png";
+    if (result.floor_plan) slam_files += ",overlay.png";
+    for (const core::PipelineFile& f : result.slam_files) slam_files += "," + f.name;
+  }
   std::printf("outputs: %s/{gt.tum,run.json,metrics.json%s%s}\n", args.out.c_str(),
-              result.map ? ",estimate.tum,map.pgm,map.yaml,map.png,overlay.png" : "",
-              args.record_sensors ? ",sensors/" : "");
+              slam_files.c_str(), args.record_sensors ? ",sensors/" : "");
   if (result.trajectory_errors) {
     std::printf("slam %s: ATE RMSE %.4f m (aligned %.4f), RPE %.4f m/m",
                 config.slam_pipeline.c_str(), result.trajectory_errors->ate_rmse,
@@ -81,33 +87,16 @@ int runCommand(const RunArgs& args) {
                   result.map_agreement->recall, result.map_agreement->iou);
     }
     std::printf("\n");
+    if (result.online_errors) {
+      std::printf("slam online poses: ATE RMSE %.4f m\n", result.online_errors->ate_rmse);
+    }
+    if (result.loop_closures && result.loop_closures->accepted > 0) {
+      std::printf("loop closures: %zu accepted, %zu false (precision %.3f)\n",
+                  result.loop_closures->accepted, result.loop_closures->false_closures,
+                  result.loop_closures->precision);
+    }
   }
   return result.allExpectationsPassed() ? kExitOk : kExitExpectationFailed;
-}
-
-int datasetCommand(const scenario::DatasetOptions& options, const std::string& out) {
-  const scenario::DatasetResult result = scenario::runDataset(options);
-  scenario::OutputStaging staging(out);
-  core::writeTum(staging.path() + "/estimate.tum", result.estimate);
-  core::writeMapServer(staging.path() + "/map", result.map);
-  core::writeFileAtomically(staging.path() + "/map.png", core::encodeMapPng(result.map));
-  core::writeFileAtomically(staging.path() + "/metrics.json",
-                            result.metricsJson(options).dump(2) + "\n");
-  staging.commit();
-  std::printf("%s: %d scans, %.0f s of data in %.2f s wall (%.0fx real time), pipeline %s\n",
-              options.log_path.c_str(), result.scans, result.data_duration, result.wall_time,
-              result.wall_time > 0 ? result.data_duration / result.wall_time : 0.0,
-              options.pipeline.c_str());
-  if (result.relations) {
-    const core::RelationsResult& r = *result.relations;
-    std::printf(
-        "relations (%zu used, %zu missing): translation %.4f +- %.4f m, rotation %.3f +- "
-        "%.3f deg (raw odometry %.4f m)\n",
-        r.used, r.missing, r.trans_mean, r.trans_std, r.rot_mean * 180 / M_PI,
-        r.rot_std * 180 / M_PI, result.odometry_relations->trans_mean);
-  }
-  std::printf("outputs: %s/{estimate.tum,metrics.json,map.pgm,map.yaml,map.png}\n", out.c_str());
-  return kExitOk;
 }
 
 int listCommand() {
@@ -127,7 +116,7 @@ int floorplanCommand(const std::string& world, std::string out_stem,
   const sim::ResourceLocator resources;
   const std::string xml = resources.worldXml(world);
   if (!sim::fileExists(xml)) {
-    throw core::ConfigError("floorplan: unknown world '" + world + "' (no " + xml + ")");
+    throw config::ConfigError("floorplan: unknown world '" + world + "' (no " + xml + ")");
   }
   if (out_stem.empty()) out_stem = resources.worldDir(world) + "/floorplan";
   const sim::MujocoModel model = sim::MujocoModel::fromFile(xml);
@@ -138,6 +127,45 @@ int floorplanCommand(const std::string& world, std::string out_stem,
               out_stem.c_str(), out_stem.c_str());
   return kExitOk;
 }
+#endif  // SLAMSIM_WITH_SIM
+
+void printRelations(const char* label, const core::RelationsResult& r) {
+  std::printf("%s (%zu used, %zu missing): translation %.4f +- %.4f m, rotation %.3f +- %.3f deg\n",
+              label, r.used, r.missing, r.trans_mean, r.trans_std, r.rot_mean * 180 / M_PI,
+              r.rot_std * 180 / M_PI);
+}
+
+int datasetCommand(const harness::DatasetOptions& options, const std::string& out) {
+  const harness::DatasetResult result = harness::runDataset(options);
+  harness::OutputStaging staging(out);
+  harness::writeDatasetOutputs(staging.path(), options, result);
+  staging.commit();
+  std::printf("%s: %d scans, %.0f s of data in %.2f s wall (%.0fx real time), pipeline %s\n",
+              options.log_path.c_str(), result.scans, result.data_duration, result.wall_time,
+              result.wall_time > 0 ? result.data_duration / result.wall_time : 0.0,
+              options.pipeline.c_str());
+  if (result.relations) {
+    std::printf("relations: %s\n", result.relations_path.c_str());
+    printRelations("  final trajectory", *result.relations);
+    printRelations("  online poses    ", *result.online_relations);
+    printRelations("  raw odometry    ", *result.odometry_relations);
+  }
+  std::string extra;
+  for (const core::PipelineFile& f : result.files) extra += "," + f.name;
+  std::printf(
+      "outputs: %s/{estimate.tum,estimate_online.tum,metrics.json,map.pgm,map.yaml,"
+      "map.png%s}\n",
+      out.c_str(), extra.c_str());
+  return kExitOk;
+}
+
+std::string pipelineList() {
+  std::string out;
+  for (const std::string& n : core::PipelineRegistry::instance().names()) {
+    out += (out.empty() ? "" : ", ") + n;
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -145,6 +173,7 @@ int main(int argc, char** argv) {
   CLI::App app{"slamsim: a deterministic MuJoCo test harness for multi-sensor SLAM"};
   app.require_subcommand(1);
 
+#ifdef SLAMSIM_WITH_SIM
   RunArgs run_args;
   CLI::App* run = app.add_subcommand("run", "run a scenario in lockstep and write its outputs");
   run->add_option("scenario", run_args.scenario, "scenario YAML file")->required();
@@ -155,19 +184,24 @@ int main(int argc, char** argv) {
   run->add_flag("--record-sensors", run_args.record_sensors,
                 "write every sensor stream to DIR/sensors/ (CARMEN log, CSV, PCD, PNG)");
 
-  scenario::DatasetOptions dataset_options;
+#endif
+  harness::DatasetOptions dataset_options;
+  std::string matcher;
   std::string dataset_out;
   CLI::App* dataset = app.add_subcommand(
       "dataset", "run a SLAM pipeline on a CARMEN log (.clf or .clf.bz2) without physics");
   dataset->add_option("log", dataset_options.log_path, "CARMEN log")->required();
   dataset->add_option("--relations", dataset_options.relations_path,
                       "ground-truth relations file (t1 t2 x y z roll pitch yaw)");
-  dataset->add_option("--pipeline", dataset_options.pipeline, "pipeline (lidar_odom)");
-  dataset->add_option(
-      "--matcher", dataset_options.matcher,
-      "scan matcher of lidar_odom: icp (default) or correlative (search, then ICP)");
+  dataset->add_option("--pipeline", dataset_options.pipeline,
+                      "SLAM pipeline: " + pipelineList() + " (default lidar_odom)");
+  dataset->add_option("--set", dataset_options.overrides,
+                      "override a key of the pipeline's slam: settings: key=value (repeatable)");
+  dataset->add_option("--matcher", matcher,
+                      "short for --set matcher=VALUE: icp or correlative (search, then ICP)");
   dataset->add_option("--out", dataset_out, "output directory")->required();
 
+#ifdef SLAMSIM_WITH_SIM
   app.add_subcommand("list", "list scenarios, worlds and robots");
 
   std::string world;
@@ -182,6 +216,7 @@ int main(int argc, char** argv) {
   floorplan->add_option("--resolution", settings.resolution, "cell size in m")
       ->check(CLI::PositiveNumber);
   floorplan->add_option("--height", settings.height, "slice height in m");
+#endif
 
   try {
     app.parse(argc, argv);
@@ -199,15 +234,18 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("list")) return listCommand();
     if (*dataset) return datasetCommand(dataset_options, dataset_out);
     if (*floorplan) return floorplanCommand(world, out_stem, settings);
-  } catch (const slamsim::core::ConfigError& e) {
+  } catch (const slamsim::config::ConfigError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitBadInput;
   } catch (const slamsim::core::IoError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitBadInput;
-  } catch (const slamsim::sim::SimError& e) {
+  }
+#ifdef SLAMSIM_WITH_SIM
+  catch (const slamsim::sim::SimError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitBadInput;
   }
+#endif
   return kExitBadInput;
 }

@@ -11,10 +11,17 @@ function(slamsim_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+slamsim_test(config_tests
+  SOURCES
+    config/ConfigNodeTest.cpp
+  LIBS slamsim_config)
+
 slamsim_test(slam_core_tests
   SOURCES
+    slam_core/BranchAndBoundMatcherTest.cpp
     slam_core/CarmenLogReaderTest.cpp
-    slam_core/ConfigNodeTest.cpp
+    slam_core/G2oFileTest.cpp
+    slam_core/PoseGraph2dTest.cpp
     slam_core/MapServerFormatTest.cpp
     slam_core/MecanumKinematicsMathTest.cpp
     slam_core/OccupancyGridTest.cpp
@@ -47,11 +54,11 @@ if(SLAMSIM_WITH_SIM)
       sensors/TotalStationSensorTest.cpp
       sensors/WheelEncoderSensorTest.cpp
     LIBS slamsim_sensors)
-  slamsim_test(scenario_tests
+  slamsim_test(harness_tests
     SOURCES
-      scenario/ScenarioConfigTest.cpp
-      scenario/ScenarioRunTest.cpp
-    LIBS slamsim_scenario)
+      harness/ScenarioConfigTest.cpp
+      harness/ScenarioRunTest.cpp
+    LIBS slamsim_harness)
   # End-to-end checks of the slamsim binary (exit codes, messages, outputs).
   add_test(NAME cli.bad_scenarios
            COMMAND ${CMAKE_COMMAND} -E env SLAMSIM=$<TARGET_FILE:slamsim>

@@ -3,14 +3,14 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "slam_core/config/ConfigNode.h"
+#include "config/ConfigNode.h"
 
 namespace slamsim::sensors {
 namespace {
 
-using core::Range;
+using config::Range;
 
-ImuAxisNoise readAxis(const core::ConfigNode& noise, const std::string& prefix,
+ImuAxisNoise readAxis(const config::ConfigNode& noise, const std::string& prefix,
                       const ImuAxisNoise& defaults) {
   ImuAxisNoise a = defaults;
   a.noise_density =
@@ -41,12 +41,12 @@ std::unique_ptr<ScalarNoise> makeAxis(const ImuAxisNoise& a, double rate, NoiseR
 
 }  // namespace
 
-ImuConfig ImuConfig::read(const core::ConfigNode& node, double max_rate) {
+ImuConfig ImuConfig::read(const config::ConfigNode& node, double max_rate) {
   ImuConfig c;
   c.rate = node.getDouble("rate", c.rate, {0.0, max_rate, true, false});
   c.mount = node.getString("mount", c.mount);
   node.getBool("enabled", true);
-  const core::ConfigNode noise = node.child("noise");
+  const config::ConfigNode noise = node.child("noise");
   c.accel = readAxis(noise, "accel", c.accel);
   c.gyro = readAxis(noise, "gyro", c.gyro);
   noise.done();

@@ -2,15 +2,15 @@
 
 #include <cmath>
 
+#include "config/ConfigNode.h"
 #include "sensors_sim/SiteFrame.h"
 #include "sensors_sim/noise/ScalarNoise.h"
-#include "slam_core/config/ConfigNode.h"
 
 namespace slamsim::sensors {
 
-using core::Range;
+using config::Range;
 
-Lidar2dConfig Lidar2dConfig::read(const core::ConfigNode& node, double max_rate) {
+Lidar2dConfig Lidar2dConfig::read(const config::ConfigNode& node, double max_rate) {
   Lidar2dConfig c;
   c.rate = node.getDouble("rate", c.rate, {0.0, max_rate, true, false});
   c.beams = static_cast<int>(node.getInt("beams", c.beams, {1, 100000}));
@@ -22,7 +22,7 @@ Lidar2dConfig Lidar2dConfig::read(const core::ConfigNode& node, double max_rate)
   c.mount = node.getString("mount", c.mount);
   c.motion_distortion = node.getBool("motion_distortion", c.motion_distortion);
   node.getBool("enabled", true);
-  const core::ConfigNode noise = node.child("noise");
+  const config::ConfigNode noise = node.child("noise");
   c.range_sigma = noise.getDouble("range_sigma", c.range_sigma, Range::nonNegative());
   c.range_sigma_per_m =
       noise.getDouble("range_sigma_per_m", c.range_sigma_per_m, Range::nonNegative());

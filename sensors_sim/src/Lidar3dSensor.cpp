@@ -2,8 +2,8 @@
 
 #include <cmath>
 
+#include "config/ConfigNode.h"
 #include "sensors_sim/SiteFrame.h"
-#include "slam_core/config/ConfigNode.h"
 
 namespace slamsim::sensors {
 namespace {
@@ -16,8 +16,8 @@ constexpr double kPrismRate2 = -2.0 * M_PI * 97.0 * 0.6180339887498949;
 
 }  // namespace
 
-Lidar3dConfig Lidar3dConfig::read(const core::ConfigNode& node, double max_rate) {
-  using core::Range;
+Lidar3dConfig Lidar3dConfig::read(const config::ConfigNode& node, double max_rate) {
+  using config::Range;
   Lidar3dConfig c;
   c.pattern = node.getString("pattern", "spinning", {"spinning", "rosette"}) == "rosette"
                   ? Pattern::kRosette
@@ -40,7 +40,7 @@ Lidar3dConfig Lidar3dConfig::read(const core::ConfigNode& node, double max_rate)
   c.points_per_scan =
       static_cast<int>(node.getInt("points_per_scan", c.points_per_scan, {1, 2000000}));
   node.getBool("enabled", true);
-  const core::ConfigNode noise = node.child("noise");
+  const config::ConfigNode noise = node.child("noise");
   c.range_sigma = noise.getDouble("range_sigma", c.range_sigma, Range::nonNegative());
   c.range_sigma_per_m =
       noise.getDouble("range_sigma_per_m", c.range_sigma_per_m, Range::nonNegative());

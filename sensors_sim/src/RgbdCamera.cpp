@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "slam_core/config/ConfigNode.h"
+#include "config/ConfigNode.h"
 
 namespace slamsim::sensors {
 
-RgbdConfig RgbdConfig::read(const core::ConfigNode& node, double max_rate) {
-  using core::Range;
+RgbdConfig RgbdConfig::read(const config::ConfigNode& node, double max_rate) {
+  using config::Range;
   RgbdConfig c;
   c.rate = node.getDouble("rate", c.rate, {0.0, max_rate, true, false});
   c.width = static_cast<int>(node.getInt("width", c.width, {16, 4096}));
@@ -19,7 +19,7 @@ RgbdConfig RgbdConfig::read(const core::ConfigNode& node, double max_rate) {
   c.range_max = node.getDouble("range_max", c.range_max, {0.0, 65.0, true});
   if (c.range_max <= c.range_min) node.fail("range_max", "must be greater than range_min");
   node.getBool("enabled", true);
-  const core::ConfigNode noise = node.child("noise");
+  const config::ConfigNode noise = node.child("noise");
   c.depth_sigma_a = noise.getDouble("depth_sigma_a", c.depth_sigma_a, Range::nonNegative());
   c.depth_sigma_b = noise.getDouble("depth_sigma_b", c.depth_sigma_b, Range::nonNegative());
   c.edge_threshold = noise.getDouble("edge_threshold", c.edge_threshold, Range::nonNegative());

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
+#include "config/ConfigNode.h"
 #include "sim/MujocoModel.h"
-#include "slam_core/config/ConfigNode.h"
 
 namespace slamsim::sensors {
 namespace {
@@ -17,8 +17,8 @@ double wrapTwoPi(double a) {
 
 }  // namespace
 
-TotalStationConfig TotalStationConfig::read(const core::ConfigNode& node, double max_rate) {
-  using core::Range;
+TotalStationConfig TotalStationConfig::read(const config::ConfigNode& node, double max_rate) {
+  using config::Range;
   TotalStationConfig c;
   c.station = node.getString("station", c.station);
   c.mount = node.getString("mount", c.mount);
@@ -27,7 +27,7 @@ TotalStationConfig TotalStationConfig::read(const core::ConfigNode& node, double
   c.max_range = node.getDouble("max_range", c.max_range, Range::positive());
   c.survey_control_points = node.getBool("survey_control_points", c.survey_control_points);
   node.getBool("enabled", true);
-  const core::ConfigNode noise = node.child("noise");
+  const config::ConfigNode noise = node.child("noise");
   c.angle_sigma_arcsec =
       noise.getDouble("angle_sigma_arcsec", c.angle_sigma_arcsec, Range::nonNegative());
   c.distance_sigma_mm =

@@ -3,17 +3,17 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "slam_core/config/ConfigNode.h"
+#include "config/ConfigNode.h"
 
 namespace slamsim::sensors {
 
-WheelEncoderConfig WheelEncoderConfig::read(const core::ConfigNode& node, double max_rate) {
+WheelEncoderConfig WheelEncoderConfig::read(const config::ConfigNode& node, double max_rate) {
   WheelEncoderConfig c;
   c.rate = node.getDouble("rate", c.rate, {0.0, max_rate, true, false});
   c.ticks_per_rev = static_cast<int>(node.getInt("ticks_per_rev", c.ticks_per_rev, {0, 1e7}));
   node.getBool("enabled", true);
-  const core::ConfigNode noise = node.child("noise");
-  c.missed_tick = noise.getDouble("missed_tick", c.missed_tick, core::Range::closed(0.0, 1.0));
+  const config::ConfigNode noise = node.child("noise");
+  c.missed_tick = noise.getDouble("missed_tick", c.missed_tick, config::Range::closed(0.0, 1.0));
   noise.done();
   node.done();
   return c;

@@ -1,12 +1,12 @@
 #include "sim/RobotDescription.h"
 
-#include "slam_core/config/ConfigNode.h"
+#include "config/ConfigNode.h"
 
 namespace slamsim::sim {
 
 RobotDescription RobotDescription::load(const std::string& yaml_path) {
-  using core::ConfigNode;
-  using core::Range;
+  using config::ConfigNode;
+  using config::Range;
   const ConfigNode root = ConfigNode::loadFile(yaml_path, {});
   RobotDescription robot;
   robot.name = root.requireString("name");

@@ -4,8 +4,8 @@
 #include <cstdio>
 
 #include "SensorTestSupport.h"
+#include "config/ConfigNode.h"
 #include "sensors_sim/TotalStationSensor.h"
-#include "slam_core/config/ConfigNode.h"
 
 namespace slamsim::sensors {
 namespace {
@@ -104,7 +104,7 @@ TEST(TotalStationSensorTest, LatencyDelaysDeliveryAndMaxRangeLimits) {
 
 TEST(SurveyTest, BadSurveyFilesNameTheKey) {
   EXPECT_THROW(Survey::load(slamsim::test::testWorldDir("flat") + "/survey.yaml"),
-               core::ConfigError);  // missing file
+               config::ConfigError);  // missing file
 }
 
 }  // namespace

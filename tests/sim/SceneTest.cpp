@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "TestPaths.h"
+#include "config/ConfigNode.h"
 #include "sim/Scene.h"
-#include "slam_core/config/ConfigNode.h"
 
 namespace slamsim::sim {
 namespace {
@@ -66,7 +66,7 @@ TEST(SceneTest, RobotDescriptionMatchesTheResearchPlatformSize) {
 
 TEST(SceneTest, BadRobotFileIsAConfigError) {
   EXPECT_THROW(RobotDescription::load(test::sourceDir() + "/no/such/robot.yaml"),
-               core::ConfigError);
+               config::ConfigError);
 }
 
 TEST(SceneTest, BrokenWorldIsASimError) {

@@ -11,7 +11,7 @@
 #include "sim/Scene.h"
 #include "slam_core/messages/ImuSample.h"
 
-namespace slamsim::core {
+namespace slamsim::config {
 class ConfigNode;
 }
 
@@ -35,7 +35,7 @@ struct ImuConfig {
   ImuAxisNoise accel;
   ImuAxisNoise gyro;
 
-  static ImuConfig read(const core::ConfigNode& node, double max_rate);
+  static ImuConfig read(const config::ConfigNode& node, double max_rate);
 };
 
 // Each sample is the mean angular rate and mean specific force over the interval since the

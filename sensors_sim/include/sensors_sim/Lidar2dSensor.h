@@ -9,7 +9,7 @@
 #include "sim/Scene.h"
 #include "slam_core/messages/LidarScan.h"
 
-namespace slamsim::core {
+namespace slamsim::config {
 class ConfigNode;
 }
 
@@ -35,7 +35,7 @@ struct Lidar2dConfig {
   double outlier = 0.0;    // probability a return is replaced by a spurious one, U(range_min, r)
 
   // Reads `sensors.lidar2d`; `max_rate` is the physics rate.
-  static Lidar2dConfig read(const core::ConfigNode& node, double max_rate);
+  static Lidar2dConfig read(const config::ConfigNode& node, double max_rate);
 };
 
 class Lidar2dSensor {

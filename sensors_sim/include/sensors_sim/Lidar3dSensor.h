@@ -10,7 +10,7 @@
 #include "sim/Scene.h"
 #include "slam_core/messages/PointCloud.h"
 
-namespace slamsim::core {
+namespace slamsim::config {
 class ConfigNode;
 }
 
@@ -42,7 +42,7 @@ struct Lidar3dConfig {
   int pointsPerScan() const {
     return pattern == Pattern::kSpinning ? rings * azimuth_steps : points_per_scan;
   }
-  static Lidar3dConfig read(const core::ConfigNode& node, double max_rate);
+  static Lidar3dConfig read(const config::ConfigNode& node, double max_rate);
 };
 
 // A 3D lidar whose rays are cast at the physics step in which each one falls, so a moving

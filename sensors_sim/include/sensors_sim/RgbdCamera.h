@@ -12,7 +12,7 @@
 #include "sim/Scene.h"
 #include "slam_core/messages/RgbdFrame.h"
 
-namespace slamsim::core {
+namespace slamsim::config {
 class ConfigNode;
 }
 
@@ -34,7 +34,7 @@ struct RgbdConfig {
   double grazing_angle_deg = 0.0;  // surfaces seen more obliquely than this are holes; 0 = off
   double dropout = 0.0;            // probability a valid pixel is lost
 
-  static RgbdConfig read(const core::ConfigNode& node, double max_rate);
+  static RgbdConfig read(const config::ConfigNode& node, double max_rate);
 };
 
 // An RGB-D camera rendered offscreen by MuJoCo through a headless EGL context: metric z-depth

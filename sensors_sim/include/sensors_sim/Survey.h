@@ -20,7 +20,7 @@ struct Survey {
   std::vector<ControlPoint> control_points;
   std::vector<Station> stations;
 
-  // Reads and validates the file; throws core::ConfigError naming file, line and key.
+  // Reads and validates the file; throws config::ConfigError naming file, line and key.
   static Survey load(const std::string& path);
   const Station* station(const std::string& name) const;
 };

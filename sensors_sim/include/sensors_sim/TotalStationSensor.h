@@ -11,7 +11,7 @@
 #include "sim/Scene.h"
 #include "slam_core/messages/TotalStationObservation.h"
 
-namespace slamsim::core {
+namespace slamsim::config {
 class ConfigNode;
 }
 
@@ -28,7 +28,7 @@ struct TotalStationConfig {
   double distance_sigma_ppm = 2.0;
   bool survey_control_points = true;  // one-off measurement of every control point at t = 0
 
-  static TotalStationConfig read(const core::ConfigNode& node, double max_rate);
+  static TotalStationConfig read(const config::ConfigNode& node, double max_rate);
 };
 
 // A robotic total station at a surveyed setup tracking the robot's prism. Each measurement is

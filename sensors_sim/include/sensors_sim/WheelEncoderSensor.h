@@ -7,7 +7,7 @@
 #include "sim/Scene.h"
 #include "slam_core/messages/WheelEncoderSample.h"
 
-namespace slamsim::core {
+namespace slamsim::config {
 class ConfigNode;
 }
 
@@ -18,7 +18,7 @@ struct WheelEncoderConfig {
   int ticks_per_rev = 0;     // 0 = robot.yaml's (a 520 gear motor's 1320)
   double missed_tick = 0.0;  // probability that one tick is not counted
 
-  static WheelEncoderConfig read(const core::ConfigNode& node, double max_rate);
+  static WheelEncoderConfig read(const config::ConfigNode& node, double max_rate);
 };
 
 // Quadrature encoders on the four hubs: the tick count follows the hub joint angle (relative to

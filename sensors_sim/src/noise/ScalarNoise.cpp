@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "slam_core/config/ConfigNode.h"
+#include "config/ConfigNode.h"
 
 namespace slamsim::sensors {
 
-using core::Range;
+using config::Range;
 
 bool ScalarNoiseSpec::isZero() const {
   return mean == 0.0 && stddev == 0.0 && bias_mean == 0.0 && bias_stddev == 0.0 &&
@@ -15,7 +15,7 @@ bool ScalarNoiseSpec::isZero() const {
          precision == 0.0;
 }
 
-ScalarNoiseSpec ScalarNoiseSpec::read(const core::ConfigNode& node,
+ScalarNoiseSpec ScalarNoiseSpec::read(const config::ConfigNode& node,
                                       const ScalarNoiseSpec& defaults) {
   ScalarNoiseSpec s = defaults;
   s.mean = node.getDouble("mean", s.mean);

@@ -24,7 +24,7 @@ struct RobotDescription {
 
   core::MecanumKinematics kinematics() const { return {wheel_radius, lx, ly}; }
 
-  // Reads and validates robots/<name>/robot.yaml; throws core::ConfigError.
+  // Reads and validates robots/<name>/robot.yaml; throws config::ConfigError.
   static RobotDescription load(const std::string& yaml_path);
 };
 

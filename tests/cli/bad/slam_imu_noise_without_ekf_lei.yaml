@@ -1,4 +1,4 @@
-# expect: slam.imu_noise: only the ekf_lei pipeline uses an IMU model
+# expect: slam.imu_noise: unknown key
 name: bad
 world: living_room
 duration: 5

@@ -4,7 +4,7 @@
 
 #include "sensors_sim/noise/NoiseRng.h"
 
-namespace slamsim::core {
+namespace slamsim::config {
 class ConfigNode;
 }
 
@@ -28,7 +28,7 @@ struct ScalarNoiseSpec {
 
   bool isZero() const;
   // Reads the keys above from a `noise:` section (each optional); `done()` is the caller's.
-  static ScalarNoiseSpec read(const core::ConfigNode& node, const ScalarNoiseSpec& defaults);
+  static ScalarNoiseSpec read(const config::ConfigNode& node, const ScalarNoiseSpec& defaults);
 };
 
 class ScalarNoise {

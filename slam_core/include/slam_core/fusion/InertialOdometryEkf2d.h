@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 
+#include "config/ConfigNode.h"
 #include "slam_core/geometry/Pose2.h"
 
 namespace slamsim::core {
@@ -17,6 +18,18 @@ struct InertialNoise {
   double initial_gyro_bias_sigma = 5e-3;  // rad/s, an uncalibrated MEMS gyro
   double initial_accel_bias_sigma = 0.1;  // m/s^2 (bias and floor tilt)
   double initial_velocity_sigma = 0.01;   // m/s
+
+  // The scenario keys of slam.imu_noise (config/ConfigFields.h).
+  template <class Fields>
+  void fields(Fields& f) {
+    using config::Range;
+    f("gyro_noise_density", gyro_noise_density, Range::positive());
+    f("gyro_bias_walk", gyro_bias_walk, Range::positive());
+    f("accel_noise_density", accel_noise_density, Range::positive());
+    f("accel_bias_walk", accel_bias_walk, Range::positive());
+    f("initial_gyro_bias_sigma", initial_gyro_bias_sigma, Range::nonNegative());
+    f("initial_accel_bias_sigma", initial_accel_bias_sigma, Range::nonNegative());
+  }
 };
 
 // Extended Kalman filter for a planar base with an IMU: state (x, y, yaw, body velocity vx, vy,

@@ -4,6 +4,7 @@
 #include <optional>
 #include <vector>
 
+#include "config/ConfigNode.h"
 #include "slam_core/geometry/Pose2.h"
 #include "slam_core/messages/LidarScan.h"
 #include "slam_core/scan_matching/CorrelativeScanMatcher.h"
@@ -26,6 +27,20 @@ struct LidarOdometrySettings {
   double range_min = 0.05;    // m; nearer readings are dropped
   double range_max = 40.0;    // m; farther readings are dropped (sparse and noisy)
   IcpSettings icp;
+
+  // The scenario keys of lidar_odom's slam: section (config/ConfigFields.h).
+  template <class Fields>
+  void fields(Fields& f) {
+    using config::Range;
+    f.choice("matcher", matcher,
+             {{"icp", Matcher::kIcp}, {"correlative", Matcher::kCorrelativeIcp}});
+    f("key_distance", key_distance, Range::positive());
+    f("key_angle", key_angle, Range::positive());
+    f("key_scans", key_scans, Range::closed(1, 1000));
+    f("voxel", voxel, Range::closed(0.001, 1.0));
+    f("range_min", range_min, Range::nonNegative());
+    f("range_max", range_max, Range::positive());
+  }
 };
 
 // `lidar_odom`: scan-to-local-map matching. Each scan's pose is predicted from the previous

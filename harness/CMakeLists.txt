@@ -1,0 +1,23 @@
+# slamsim_dataset: CARMEN logs through any pipeline, and output staging. slam_core only, so a
+# SLAM developer builds and tests `slamsim dataset` without MuJoCo.
+add_library(slamsim_dataset
+  src/DatasetRun.cpp
+  src/OutputStaging.cpp
+)
+target_include_directories(slamsim_dataset PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(slamsim_dataset PUBLIC slam_core slamsim_config nlohmann_json::nlohmann_json)
+
+# slamsim_harness: scenario files (load, validate), the lockstep run of one scenario, sensor
+# recording. Needs the simulator.
+if(SLAMSIM_WITH_SIM)
+  add_library(slamsim_harness
+    src/ScenarioConfig.cpp
+    src/ScenarioRunner.cpp
+    src/SensorRecorder.cpp
+  )
+  target_include_directories(slamsim_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(slamsim_harness PUBLIC slamsim_dataset slamsim_sensors slamsim_sim slam_core
+                        nlohmann_json::nlohmann_json)
+  target_compile_definitions(slamsim_harness PRIVATE
+    SLAMSIM_VERSION="${PROJECT_VERSION}" SLAMSIM_GIT_REVISION="${SLAMSIM_GIT_REVISION}")
+endif()

@@ -1,0 +1,81 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sensors_sim/ImuSensor.h"
+#include "sensors_sim/Lidar2dSensor.h"
+#include "sensors_sim/Lidar3dSensor.h"
+#include "sensors_sim/RgbdCamera.h"
+#include "sensors_sim/TotalStationSensor.h"
+#include "sensors_sim/WheelEncoderSensor.h"
+#include "sim/ResourceLocator.h"
+#include "sim/RouteFollower.h"
+#include "sim/Scene.h"
+#include "slam_core/geometry/Pose2.h"
+#include "slam_core/pipelines/PipelineRegistry.h"
+
+namespace slamsim::harness {
+
+// The enabled sensors of `sensors:`, each validated by its own reader.
+struct SensorsConfig {
+  std::optional<sensors::Lidar2dConfig> lidar2d;
+  std::optional<sensors::Lidar3dConfig> lidar3d;
+  std::optional<sensors::RgbdConfig> rgbd;
+  std::optional<sensors::ImuConfig> imu;
+  std::optional<sensors::WheelEncoderConfig> encoders;
+  std::optional<sensors::TotalStationConfig> total_station;
+  std::string survey_yaml;  // the world's survey.yaml, when a total station is enabled
+
+  nlohmann::ordered_json toJson() const;
+};
+
+struct ExpectConfig {
+  std::optional<double> route_end_error_max;  // m, final ground-truth position vs route goal
+  std::optional<bool> route_complete;         // the follower reached the goal in time
+  std::optional<double> ate_rmse_max;         // m, SLAM estimate vs ground truth (no alignment)
+  std::optional<double> map_iou_min;          // estimated map vs the floor plan
+  std::optional<double> map_precision_min;
+};
+
+// The validated, fully defaulted content of a scenario file after `--set` overrides.
+struct ScenarioConfig {
+  std::string source;  // path of the scenario file
+  std::string name;
+  std::string description;
+  std::string world;
+  std::string world_xml;  // resolved path
+  std::string robot;
+  std::string robot_yaml;      // resolved path
+  std::string floorplan_yaml;  // the world's ground-truth floor plan (may be missing)
+  std::uint64_t seed = 0;
+  double duration = 0.0;
+  sim::PhysicsSettings physics;
+  core::Pose2 start;
+  sim::RouteSpec route;
+  std::string heading_name;  // as written, for run.json
+  double control_rate = 100.0;
+  double ground_truth_rate = 50.0;
+  SensorsConfig sensors;
+  std::string slam_pipeline = "none";
+  // The pipeline's own keys of `slam:`, read by its registry entry (null without a pipeline).
+  std::shared_ptr<const core::PipelineSettings> slam_settings;
+  ExpectConfig expect;
+
+  nlohmann::ordered_json toJson() const;
+};
+
+// Sensor names the `sensors:` section accepts, and pipeline names `slam.pipeline` accepts.
+const std::vector<std::string>& knownSensorNames();
+const std::vector<std::string>& knownPipelineNames();
+
+// Loads and validates a scenario file. Throws config::ConfigError naming file, line and key.
+ScenarioConfig loadScenario(const std::string& path, const std::vector<std::string>& overrides,
+                            const sim::ResourceLocator& resources);
+
+}  // namespace slamsim::harness

@@ -1,0 +1,347 @@
+#include "harness/ScenarioConfig.h"
+
+#include <algorithm>
+
+#include "config/ConfigNode.h"
+
+namespace slamsim::harness {
+namespace {
+
+using config::ConfigNode;
+using config::Range;
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out.empty() ? "none" : out;
+}
+
+void readPhysics(const ConfigNode& node, sim::PhysicsSettings& physics) {
+  physics.dt = node.getDouble("dt", physics.dt, {0.0, 0.01, true, false});
+  physics.implicit = node.getString("integrator", "euler", {"euler", "implicit"}) == "implicit";
+  physics.solver_iterations =
+      static_cast<int>(node.getInt("solver_iterations", physics.solver_iterations, {1, 1000}));
+  physics.solver = node.getString("solver", physics.solver, {"newton", "cg", "pgs"});
+  physics.tolerance = node.getDouble("tolerance", physics.tolerance, {0.0, 1e-2, true, false});
+  physics.elliptic_cones = node.getString("cone", physics.elliptic_cones ? "elliptic" : "pyramidal",
+                                          {"pyramidal", "elliptic"}) == "elliptic";
+  node.done();
+}
+
+void readRoute(const ConfigNode& node, ScenarioConfig& config) {
+  sim::RouteSpec& route = config.route;
+  for (const auto& p : node.requirePoints("waypoints")) route.waypoints.emplace_back(p[0], p[1]);
+  route.closed = node.getBool("closed", route.closed);
+  route.laps = static_cast<int>(node.getInt("laps", route.laps, {1, 1000}));
+  if (route.laps > 1 && !route.closed) node.fail("laps", "more than one lap needs closed: true");
+  route.speed = node.getDouble("speed", route.speed, {0.0, 2.0, true, false});
+  route.acceleration = node.getDouble("acceleration", route.acceleration, {0.0, 10.0, true, false});
+  route.yaw_rate = node.getDouble("yaw_rate", route.yaw_rate, {0.0, 10.0, true, false});
+  route.lookahead = node.getDouble("lookahead", route.lookahead, {0.0, 5.0, true, false});
+  route.goal_tolerance =
+      node.getDouble("goal_tolerance", route.goal_tolerance, {0.0, 1.0, true, false});
+  config.heading_name = node.getString("heading", "along_path", {"along_path", "fixed"});
+  route.heading =
+      config.heading_name == "fixed" ? sim::HeadingMode::kFixed : sim::HeadingMode::kAlongPath;
+  if (node.has("fixed_yaw")) {
+    if (route.heading != sim::HeadingMode::kFixed) {
+      node.fail("fixed_yaw", "only applies with heading: fixed");
+    }
+    route.has_fixed_yaw = true;
+    route.fixed_yaw = node.getDouble("fixed_yaw", 0.0, Range::closed(-M_PI, M_PI));
+  }
+  config.control_rate =
+      node.getDouble("control_rate", config.control_rate, {0.0, 1.0 / config.physics.dt, true});
+  node.done();
+}
+
+void readSensors(const ConfigNode& node, ScenarioConfig& config,
+                 const sim::ResourceLocator& resources) {
+  const auto& known = knownSensorNames();
+  const double physics_rate = 1.0 / config.physics.dt;
+  SensorsConfig& out = config.sensors;
+  for (const std::string& name : node.keys()) {
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      node.fail(name, "unknown sensor (expected one of: " + joined(known) + ")");
+    }
+    const ConfigNode sensor = node.child(name);
+    const bool enabled = sensor.getBool("enabled", true);
+    // A disabled sensor is still validated, so a typo never hides behind enabled: false.
+    if (name == "lidar2d") {
+      const auto c = sensors::Lidar2dConfig::read(sensor, physics_rate);
+      if (enabled) out.lidar2d = c;
+    } else if (name == "lidar3d") {
+      const auto c = sensors::Lidar3dConfig::read(sensor, physics_rate);
+      if (enabled) out.lidar3d = c;
+    } else if (name == "rgbd") {
+      const auto c = sensors::RgbdConfig::read(sensor, physics_rate);
+      if (enabled) out.rgbd = c;
+    } else if (name == "imu") {
+      const auto c = sensors::ImuConfig::read(sensor, physics_rate);
+      if (enabled) out.imu = c;
+    } else if (name == "encoders") {
+      const auto c = sensors::WheelEncoderConfig::read(sensor, physics_rate);
+      if (enabled) out.encoders = c;
+    } else if (name == "total_station") {
+      const auto c = sensors::TotalStationConfig::read(sensor, physics_rate);
+      const std::string survey = resources.worldDir(config.world) + "/survey.yaml";
+      if (!sim::fileExists(survey)) {
+        node.fail(name, "world '" + config.world + "' has no survey.yaml for a total station");
+      }
+      const sensors::Survey parsed = sensors::Survey::load(survey);
+      if (!c.station.empty() && parsed.station(c.station) == nullptr) {
+        sensor.fail("station", "no station '" + c.station + "' in " + survey);
+      }
+      if (parsed.stations.empty()) node.fail(name, survey + " lists no station");
+      if (enabled) {
+        out.total_station = c;
+        out.survey_yaml = survey;
+      }
+    }
+  }
+  node.done();
+}
+
+// The sensors a pipeline cannot work without must be enabled.
+void checkPipelineInputs(const ConfigNode& slam, const ScenarioConfig& config) {
+  const core::PipelineInputs& needs =
+      core::PipelineRegistry::instance().find(config.slam_pipeline).needs;
+  const SensorsConfig& s = config.sensors;
+  const std::pair<bool, const char*> required[] = {
+      {needs.lidar2d && !s.lidar2d, "lidar2d"},
+      {needs.wheel_odometry && !s.encoders, "encoders"},
+      {needs.imu && !s.imu, "imu"}};
+  for (const auto& [missing, sensor] : required) {
+    if (missing) {
+      slam.fail("pipeline", config.slam_pipeline + " needs sensors." + std::string(sensor));
+    }
+  }
+}
+
+void readExpect(const ConfigNode& node, ExpectConfig& expect) {
+  if (node.has("route_end_error_max")) {
+    expect.route_end_error_max = node.getDouble("route_end_error_max", 0.0, Range::positive());
+  }
+  if (node.has("route_complete")) expect.route_complete = node.getBool("route_complete", true);
+  if (node.has("ate_rmse_max"))
+    expect.ate_rmse_max = node.getDouble("ate_rmse_max", 0.0, Range::positive());
+  if (node.has("map_iou_min"))
+    expect.map_iou_min = node.getDouble("map_iou_min", 0.0, Range::closed(0.0, 1.0));
+  if (node.has("map_precision_min")) {
+    expect.map_precision_min = node.getDouble("map_precision_min", 0.0, Range::closed(0.0, 1.0));
+  }
+  node.done();
+}
+
+}  // namespace
+
+const std::vector<std::string>& knownSensorNames() {
+  static const std::vector<std::string> names = {"lidar2d",  "lidar3d", "imu",
+                                                 "encoders", "rgbd",    "total_station"};
+  return names;
+}
+
+const std::vector<std::string>& knownPipelineNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> all = {"none"};
+    for (const std::string& n : core::PipelineRegistry::instance().names()) all.push_back(n);
+    return all;
+  }();
+  return names;
+}
+
+ScenarioConfig loadScenario(const std::string& path, const std::vector<std::string>& overrides,
+                            const sim::ResourceLocator& resources) {
+  const ConfigNode root = ConfigNode::loadFile(path, overrides);
+  ScenarioConfig config;
+  config.source = path;
+  config.name = root.requireString("name");
+  config.description = root.getString("description", "");
+  config.world = root.requireString("world");
+  config.world_xml = resources.worldXml(config.world);
+  if (!sim::fileExists(config.world_xml)) {
+    root.fail("world", "unknown world '" + config.world +
+                           "' (available: " + joined(resources.worlds()) + ")");
+  }
+  config.robot = root.getString("robot", "mecanum");
+  config.robot_yaml = resources.robotYaml(config.robot);
+  if (!sim::fileExists(config.robot_yaml)) {
+    root.fail("robot", "unknown robot '" + config.robot +
+                           "' (available: " + joined(resources.robots()) + ")");
+  }
+  config.seed = static_cast<std::uint64_t>(root.getInt("seed", 0, {0.0, 9.0e15}));
+  config.duration = root.requireDouble("duration", {0.0, 86400.0, true, false});
+  readPhysics(root.child("physics"), config.physics);
+
+  const ConfigNode start = root.requireChild("start");
+  config.start.x = start.requireDouble("x");
+  config.start.y = start.requireDouble("y");
+  config.start.yaw = start.getDouble("yaw", 0.0, Range::closed(-M_PI, M_PI));
+  start.done();
+
+  readRoute(root.requireChild("route"), config);
+  const ConfigNode gt = root.child("ground_truth");
+  config.ground_truth_rate =
+      gt.getDouble("rate", config.ground_truth_rate, {0.0, 1.0 / config.physics.dt, true, false});
+  gt.done();
+  readSensors(root.child("sensors"), config, resources);
+  const ConfigNode slam = root.child("slam");
+  config.slam_pipeline = slam.getString("pipeline", "none", knownPipelineNames());
+  if (config.slam_pipeline != "none") {
+    const core::PipelineEntry& entry =
+        core::PipelineRegistry::instance().find(config.slam_pipeline);
+    config.slam_settings = entry.read(slam);
+  }
+  slam.done();
+  const ConfigNode expect = root.child("expect");
+  readExpect(expect, config.expect);
+  const bool slam_expected =
+      config.expect.ate_rmse_max || config.expect.map_iou_min || config.expect.map_precision_min;
+  if (slam_expected && config.slam_pipeline == "none") {
+    root.fail("expect", "SLAM expectations (ate_rmse_max, map_*) need a slam.pipeline");
+  }
+  if (config.slam_pipeline != "none") checkPipelineInputs(slam, config);
+  config.floorplan_yaml = resources.worldDir(config.world) + "/floorplan.yaml";
+  if ((config.expect.map_iou_min || config.expect.map_precision_min) &&
+      !sim::fileExists(config.floorplan_yaml)) {
+    expect.fail("map_iou_min", "world '" + config.world + "' has no floorplan.yaml");
+  }
+  root.done();
+  return config;
+}
+
+nlohmann::ordered_json SensorsConfig::toJson() const {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  if (lidar2d) {
+    const auto& c = *lidar2d;
+    j["lidar2d"] = {{"rate", c.rate},
+                    {"beams", c.beams},
+                    {"angle_min", c.angle_min},
+                    {"fov", c.fov},
+                    {"range_min", c.range_min},
+                    {"range_max", c.range_max},
+                    {"mount", c.mount},
+                    {"motion_distortion", c.motion_distortion},
+                    {"noise",
+                     {{"range_sigma", c.range_sigma},
+                      {"range_sigma_per_m", c.range_sigma_per_m},
+                      {"bias_mean", c.bias_mean},
+                      {"bias_stddev", c.bias_stddev},
+                      {"precision", c.precision},
+                      {"dropout", c.dropout},
+                      {"outlier", c.outlier}}}};
+  }
+  if (lidar3d) {
+    const auto& c = *lidar3d;
+    j["lidar3d"] = {
+        {"pattern",
+         c.pattern == sensors::Lidar3dConfig::Pattern::kRosette ? "rosette" : "spinning"},
+        {"rate", c.rate},
+        {"mount", c.mount},
+        {"range_min", c.range_min},
+        {"range_max", c.range_max},
+        {"rings", c.rings},
+        {"vertical_min_deg", c.vertical_min_deg},
+        {"vertical_max_deg", c.vertical_max_deg},
+        {"azimuth_steps", c.azimuth_steps},
+        {"fov_horizontal_deg", c.fov_horizontal_deg},
+        {"fov_vertical_deg", c.fov_vertical_deg},
+        {"points_per_scan", c.points_per_scan},
+        {"noise",
+         {{"range_sigma", c.range_sigma},
+          {"range_sigma_per_m", c.range_sigma_per_m},
+          {"dropout", c.dropout}}}};
+  }
+  if (rgbd) {
+    const auto& c = *rgbd;
+    j["rgbd"] = {{"rate", c.rate},
+                 {"width", c.width},
+                 {"height", c.height},
+                 {"camera", c.camera},
+                 {"fovy_deg", c.fovy_deg},
+                 {"range_min", c.range_min},
+                 {"range_max", c.range_max},
+                 {"noise",
+                  {{"depth_sigma_a", c.depth_sigma_a},
+                   {"depth_sigma_b", c.depth_sigma_b},
+                   {"edge_threshold", c.edge_threshold},
+                   {"grazing_angle_deg", c.grazing_angle_deg},
+                   {"dropout", c.dropout}}}};
+  }
+  if (imu) {
+    const auto axis = [](const sensors::ImuAxisNoise& a, const std::string& p) {
+      return nlohmann::ordered_json{{p + "_noise_density", a.noise_density},
+                                    {p + "_random_walk", a.random_walk},
+                                    {p + "_turn_on_bias_sigma", a.turn_on_bias_sigma},
+                                    {p + "_scale_factor_sigma", a.scale_factor_sigma},
+                                    {p + "_quantization", a.quantization},
+                                    {p + "_saturation", a.saturation}};
+    };
+    nlohmann::ordered_json noise = axis(imu->accel, "accel");
+    noise.update(axis(imu->gyro, "gyro"));
+    j["imu"] = {{"rate", imu->rate}, {"mount", imu->mount}, {"noise", noise}};
+  }
+  if (encoders) {
+    j["encoders"] = {{"rate", encoders->rate},
+                     {"ticks_per_rev", encoders->ticks_per_rev},
+                     {"noise", {{"missed_tick", encoders->missed_tick}}}};
+  }
+  if (total_station) {
+    const auto& c = *total_station;
+    j["total_station"] = {{"station", c.station},
+                          {"mount", c.mount},
+                          {"rate", c.rate},
+                          {"latency", c.latency},
+                          {"max_range", c.max_range},
+                          {"survey_control_points", c.survey_control_points},
+                          {"noise",
+                           {{"angle_sigma_arcsec", c.angle_sigma_arcsec},
+                            {"distance_sigma_mm", c.distance_sigma_mm},
+                            {"distance_sigma_ppm", c.distance_sigma_ppm}}}};
+  }
+  return j;
+}
+
+nlohmann::ordered_json ScenarioConfig::toJson() const {
+  nlohmann::ordered_json j;
+  j["name"] = name;
+  if (!description.empty()) j["description"] = description;
+  j["world"] = world;
+  j["robot"] = robot;
+  j["seed"] = seed;
+  j["duration"] = duration;
+  j["physics"] = {{"dt", physics.dt},
+                  {"integrator", physics.implicit ? "implicit" : "euler"},
+                  {"solver_iterations", physics.solver_iterations},
+                  {"solver", physics.solver},
+                  {"tolerance", physics.tolerance},
+                  {"cone", physics.elliptic_cones ? "elliptic" : "pyramidal"}};
+  j["start"] = {{"x", start.x}, {"y", start.y}, {"yaw", start.yaw}};
+  nlohmann::ordered_json waypoints = nlohmann::ordered_json::array();
+  for (const auto& w : route.waypoints) waypoints.push_back({w.x(), w.y()});
+  j["route"] = {{"waypoints", waypoints},
+                {"closed", route.closed},
+                {"laps", route.laps},
+                {"speed", route.speed},
+                {"acceleration", route.acceleration},
+                {"yaw_rate", route.yaw_rate},
+                {"lookahead", route.lookahead},
+                {"goal_tolerance", route.goal_tolerance},
+                {"heading", heading_name},
+                {"control_rate", control_rate}};
+  if (route.has_fixed_yaw) j["route"]["fixed_yaw"] = route.fixed_yaw;
+  j["ground_truth"] = {{"rate", ground_truth_rate}};
+  j["sensors"] = sensors.toJson();
+  j["slam"] = {{"pipeline", slam_pipeline}};
+  if (slam_settings) j["slam"].update(slam_settings->echo());
+  nlohmann::ordered_json expect_json = nlohmann::ordered_json::object();
+  if (expect.route_end_error_max) expect_json["route_end_error_max"] = *expect.route_end_error_max;
+  if (expect.route_complete) expect_json["route_complete"] = *expect.route_complete;
+  if (expect.ate_rmse_max) expect_json["ate_rmse_max"] = *expect.ate_rmse_max;
+  if (expect.map_iou_min) expect_json["map_iou_min"] = *expect.map_iou_min;
+  if (expect.map_precision_min) expect_json["map_precision_min"] = *expect.map_precision_min;
+  j["expect"] = expect_json;
+  return j;
+}
+
+}  // namespace slamsim::harness

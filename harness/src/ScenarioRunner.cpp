@@ -1,0 +1,453 @@
+#include "harness/ScenarioRunner.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <map>
+
+#include "harness/SensorRecorder.h"
+#include "sensors_sim/ImuSensor.h"
+#include "sensors_sim/Lidar2dSensor.h"
+#include "sensors_sim/Lidar3dSensor.h"
+#include "sensors_sim/RgbdCamera.h"
+#include "sensors_sim/TotalStationSensor.h"
+#include "sensors_sim/WheelEncoderSensor.h"
+#include "sim/LockstepScheduler.h"
+#include "sim/MecanumDrive.h"
+#include "sim/Scene.h"
+#include "slam_core/geometry/TrajectoryInterpolation.h"
+#include "slam_core/io/AtomicFile.h"
+#include "slam_core/io/MapImage.h"
+#include "slam_core/io/MapServerFormat.h"
+#include "slam_core/io/TumTrajectory.h"
+#include "slam_core/odometry/WheelOdometry.h"
+#include "slam_core/pipelines/PipelineRegistry.h"
+
+#ifndef SLAMSIM_VERSION
+#define SLAMSIM_VERSION "unknown"
+#endif
+#ifndef SLAMSIM_GIT_REVISION
+#define SLAMSIM_GIT_REVISION "unknown"
+#endif
+
+namespace slamsim::harness {
+
+namespace {
+
+void evaluateExpectations(const ScenarioConfig& config, RunResult& result) {
+  if (config.expect.route_end_error_max) {
+    const double limit = *config.expect.route_end_error_max;
+    result.expectations.push_back(
+        {"route_end_error_max", result.route_end_error, limit, result.route_end_error <= limit});
+  }
+  if (config.expect.ate_rmse_max && result.trajectory_errors) {
+    const double v = result.trajectory_errors->ate_rmse;
+    result.expectations.push_back(
+        {"ate_rmse_max", v, *config.expect.ate_rmse_max, v <= *config.expect.ate_rmse_max});
+  }
+  if (config.expect.map_iou_min && result.map_agreement) {
+    const double v = result.map_agreement->iou;
+    result.expectations.push_back(
+        {"map_iou_min", v, *config.expect.map_iou_min, v >= *config.expect.map_iou_min});
+  }
+  if (config.expect.map_precision_min && result.map_agreement) {
+    const double v = result.map_agreement->precision;
+    result.expectations.push_back({"map_precision_min", v, *config.expect.map_precision_min,
+                                   v >= *config.expect.map_precision_min});
+  }
+  if (config.expect.route_complete) {
+    const bool wanted = *config.expect.route_complete;
+    result.expectations.push_back({"route_complete", result.route_completed ? 1.0 : 0.0,
+                                   wanted ? 1.0 : 0.0, result.route_completed == wanted});
+  }
+}
+
+nlohmann::ordered_json errorsJson(const core::TrajectoryErrors& t) {
+  return {{"poses", t.poses},
+          {"ate_rmse_m", t.ate_rmse},
+          {"ate_rmse_aligned_m", t.ate_rmse_aligned},
+          {"ate_max_m", t.ate_max},
+          {"rpe_per_m", t.rpe_per_m},
+          {"rpe_per_s_m", t.rpe_per_s},
+          {"rpe_rot_per_s_rad", t.rpe_rot_per_s}};
+}
+
+}  // namespace
+
+bool RunResult::allExpectationsPassed() const {
+  for (const ExpectationResult& e : expectations) {
+    if (!e.passed) return false;
+  }
+  return true;
+}
+
+nlohmann::ordered_json RunResult::metricsJson() const {
+  nlohmann::ordered_json j;
+  j["sim_duration_s"] = sim_duration;
+  j["physics_steps"] = physics_steps;
+  j["route"] = {{"length_m", route_length},
+                {"completed", route_completed},
+                {"completion_time_s", route_completion_time},
+                {"end_error_m", route_end_error}};
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const ExpectationResult& e : expectations) {
+    list.push_back(
+        {{"key", e.key}, {"value", e.value}, {"threshold", e.threshold}, {"passed", e.passed}});
+  }
+  nlohmann::ordered_json counts = nlohmann::ordered_json::object();
+  for (const auto& [stream, n] : sensor_counts) counts[stream] = n;
+  j["sensors"] = counts;
+  if (trajectory_errors) {
+    j["slam"] = errorsJson(*trajectory_errors);
+    if (online_errors) j["slam"]["online"] = errorsJson(*online_errors);
+    if (map_agreement) {
+      j["slam"]["map"] = {{"precision", map_agreement->precision},
+                          {"recall", map_agreement->recall},
+                          {"iou", map_agreement->iou},
+                          {"estimated_occupied_cells", map_agreement->estimated_occupied},
+                          {"true_occupied_cells", map_agreement->true_occupied}};
+    }
+    if (loop_closures) {
+      j["slam"]["loop_closures"] = {{"accepted", loop_closures->accepted},
+                                    {"true", loop_closures->true_closures},
+                                    {"false", loop_closures->false_closures},
+                                    {"precision", loop_closures->precision}};
+    }
+    nlohmann::ordered_json counters = nlohmann::ordered_json::object();
+    for (const core::PipelineCounter& c : slam_counters) {
+      if (!c.timing) counters[c.name] = c.value;
+    }
+    j["slam"]["pipeline"] = counters;
+  }
+  j["expectations"] = list;
+  j["passed"] = allExpectationsPassed();
+  j["timing"] = {{"wall_time_s", wall_time},
+                 {"real_time_factor", wall_time > 0.0 ? sim_duration / wall_time : 0.0}};
+  for (const core::PipelineCounter& c : slam_counters) {
+    if (c.timing) j["timing"]["slam_" + c.name] = c.value;
+  }
+  return j;
+}
+
+namespace {
+
+// The lidar site's pose in the base frame (planar part), for the laser pose of ROBOTLASER1.
+core::Pose2 lidarOffset(const sim::Scene& scene, const std::string& mount) {
+  const core::Pose2 base = scene.basePose2();
+  const int site = scene.mountSite(mount);
+  const mjtNum* p = scene.data()->site_xpos + 3 * site;
+  const mjtNum* R = scene.data()->site_xmat + 9 * site;
+  return base.between({p[0], p[1], std::atan2(R[3], R[0])});
+}
+
+// The true base pose at the instants SLAM estimates refer to: the first and the last beam of
+// each scan. Estimates are scored at exactly these instants, interpolated between them only
+// for a pipeline that stamps its poses elsewhere.
+class ScanTruth {
+ public:
+  void add(double time, const core::Pose2& truth) { by_time_.emplace(time, truth); }
+  void addScanStart(const core::Pose2& truth) { at_scan_start_.push_back(truth); }
+  const std::vector<core::Pose2>& atScanStart() const { return at_scan_start_; }
+
+  std::vector<core::PosePair> pair(const std::vector<core::PoseEstimate>& estimates) const {
+    std::vector<core::PosePair> pairs;
+    for (const core::PoseEstimate& e : estimates) {
+      auto hi = by_time_.lower_bound(e.time - 1e-9);
+      if (hi == by_time_.end()) continue;
+      if (std::abs(hi->first - e.time) <= 1e-9 || hi == by_time_.begin()) {
+        if (std::abs(hi->first - e.time) <= 1e-9) pairs.push_back({e.time, e.pose, hi->second});
+        continue;
+      }
+      const auto lo = std::prev(hi);
+      const double f = (e.time - lo->first) / (hi->first - lo->first);
+      pairs.push_back({e.time, e.pose, core::interpolate(lo->second, hi->second, f)});
+    }
+    return pairs;
+  }
+
+ private:
+  std::map<double, core::Pose2> by_time_;
+  std::vector<core::Pose2> at_scan_start_;
+};
+
+std::vector<core::StampedPose3> toStamped(const std::vector<core::PoseEstimate>& poses) {
+  std::vector<core::StampedPose3> out;
+  out.reserve(poses.size());
+  for (const core::PoseEstimate& p : poses) out.push_back(core::toPose3(p.pose, p.time));
+  return out;
+}
+
+// One scenario run: the simulation, its sensors and the SLAM pipeline wired to one lockstep
+// clock. runScenario() calls the steps in order; each step is one concern.
+class ScenarioRun {
+ public:
+  ScenarioRun(const ScenarioConfig& config, const RunOptions& options)
+      : config_(config),
+        options_(options),
+        robot_(sim::RobotDescription::load(config.robot_yaml)),
+        scene_(sim::Scene::create(config.world_xml, robot_, config.start, config.physics)),
+        drive_(scene_),
+        follower_(config.route, config.start),
+        clock_(config.physics.dt),
+        odometry_(robot_.kinematics(), config.start) {
+    result_.route_length = follower_.length();
+    if (!options.record_dir.empty()) {
+      recorder_ = std::make_unique<SensorRecorder>(options.record_dir);
+    }
+  }
+
+  void createPipeline() {
+    if (config_.slam_pipeline == "none") return;
+    const core::PipelineEntry& entry =
+        core::PipelineRegistry::instance().find(config_.slam_pipeline);
+    // The harness shares the start frame: the map's origin is the start pose.
+    pipeline_ = entry.create(*config_.slam_settings, config_.start);
+    if (config_.sensors.encoders) {
+      pipeline_->addOdometry({0.0, odometry_.pose(), odometry_.velocity()});
+    }
+  }
+
+  void addRouteFollower() {
+    const double control_period = 1.0 / config_.control_rate;
+    clock_.addController("route_follower", config_.control_rate, [this, control_period](double t) {
+      drive_.command(follower_.update(scene_.basePose2(), control_period));
+      if (follower_.finished() && result_.route_completion_time < 0.0) {
+        result_.route_completion_time = t;
+      }
+    });
+  }
+
+  // Observers, in this registration order (it decides the order within one step): ground
+  // truth, encoders (and wheel odometry), IMU, 2D lidar, 3D lidar, RGB-D, total station.
+  void addObservers() {
+    clock_.addObserver("ground_truth", config_.ground_truth_rate,
+                       [this](double t) { result_.ground_truth.push_back(scene_.basePose(t)); });
+    addEncoders();
+    addImu();
+    addLidar2d();
+    addLidar3d();
+    addRgbd();
+    addTotalStation();
+  }
+
+  void simulate() {
+    const auto wall_start = std::chrono::steady_clock::now();
+    const std::int64_t total_steps = clock_.stepsFor(config_.duration);
+    const std::int64_t steps_per_report = std::max<std::int64_t>(1, clock_.stepsFor(1.0));
+    for (std::int64_t done = 0; done < total_steps; done += steps_per_report) {
+      clock_.run(std::min(steps_per_report, total_steps - done), [this] { scene_.step(); });
+      if (options_.progress) {
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+        options_.progress(clock_.time(), config_.duration, wall);
+      }
+    }
+    if (total_station_) {
+      result_.sensor_counts["total_station_prism_lost"] = total_station_->lost();
+    }
+    if (recorder_) recorder_->close();
+  }
+
+  // The pipeline's final answers, scored against the ground truth of the same instants.
+  void finishSlam() {
+    if (!pipeline_) return;
+    pipeline_->finish();
+    const std::vector<core::PoseEstimate> final_poses = pipeline_->trajectory();
+    result_.estimate = toStamped(final_poses);
+    result_.estimate_online = toStamped(online_);
+    result_.trajectory_errors = core::evaluateTrajectory(truth_.pair(final_poses));
+    result_.online_errors = core::evaluateTrajectory(truth_.pair(online_));
+    result_.slam_counters = pipeline_->counters();
+    result_.slam_files = pipeline_->files();
+    result_.loop_closures =
+        core::labelLoopClosures(pipeline_->loopClosures(), truth_.atScanStart());
+    result_.map = pipeline_->map();
+    if (sim::fileExists(config_.floorplan_yaml)) {
+      result_.floor_plan = core::readMapServer(config_.floorplan_yaml);
+      result_.map_agreement = core::compareMaps(*result_.map, *result_.floor_plan);
+    }
+  }
+
+  RunResult scoreRoute() {
+    result_.physics_steps = clock_.stepCount();
+    result_.sim_duration = clock_.time();
+    result_.route_completed = follower_.finished();
+    const core::Pose2 end = scene_.basePose2();
+    result_.route_end_error =
+        std::hypot(end.x - follower_.goal().x(), end.y - follower_.goal().y());
+    return std::move(result_);
+  }
+
+ private:
+  void addEncoders() {
+    if (!config_.sensors.encoders) return;
+    const sensors::WheelEncoderConfig& c = *config_.sensors.encoders;
+    encoders_ = std::make_unique<sensors::WheelEncoderSensor>(c, scene_, config_.seed);
+    clock_.addObserver("encoders", c.rate, [this](double t) {
+      const core::WheelEncoderSample sample = encoders_->sample(t);
+      odometry_.update(sample);
+      if (pipeline_) pipeline_->addOdometry({sample.time, odometry_.pose(), odometry_.velocity()});
+      ++result_.sensor_counts["encoder_samples"];
+      if (recorder_) {
+        recorder_->encoders(sample);
+        recorder_->odometry(t, odometry_.pose(), odometry_.velocity());
+      }
+    });
+  }
+
+  void addImu() {
+    if (!config_.sensors.imu) return;
+    imu_ = std::make_unique<sensors::ImuSensor>(*config_.sensors.imu, scene_, config_.seed);
+    clock_.addObserver("imu", config_.sensors.imu->rate, [this](double t) {
+      const core::ImuSample sample = imu_->sample(t);
+      if (pipeline_) pipeline_->addImu(sample);
+      ++result_.sensor_counts["imu_samples"];
+      if (recorder_) recorder_->imu(sample);
+    });
+  }
+
+  void addLidar2d() {
+    if (!config_.sensors.lidar2d) return;
+    const sensors::Lidar2dConfig& c = *config_.sensors.lidar2d;
+    lidar_ = std::make_unique<sensors::Lidar2dSensor>(c, scene_, config_.seed);
+    lidar_mount_ = lidarOffset(scene_, c.mount);
+    const double physics_rate = 1.0 / config_.physics.dt;
+    clock_.addObserver("lidar2d", lidar_->updateRate(physics_rate), [this](double t) {
+      // Poses for the CARMEN line and the ground truth of the scan are those of the step that
+      // measured its first beam.
+      if (lidar_->scanStartsBy(t)) {
+        scan_start_ = {odometry_.pose(), scene_.basePose2(), odometry_.velocity()};
+      }
+      const std::optional<core::LidarScan> scan = lidar_->update(t);
+      if (!scan) return;
+      ++result_.sensor_counts["lidar2d_scans"];
+      if (pipeline_) {
+        const double end = scan->time + (scan->beam_time.empty() ? 0.0 : scan->beam_time.back());
+        truth_.add(scan->time, scan_start_.truth);
+        truth_.add(end, scene_.basePose2());
+        truth_.addScanStart(scan_start_.truth);
+        online_.push_back(pipeline_->addScan(*scan, lidar_mount_));
+      }
+      if (recorder_) {
+        recorder_->laser(*scan, scan_start_.odom.compose(lidar_mount_), scan_start_.odom,
+                         scan_start_.velocity, scan_start_.truth);
+      }
+    });
+  }
+
+  void addLidar3d() {
+    if (!config_.sensors.lidar3d) return;
+    lidar3d_ =
+        std::make_unique<sensors::Lidar3dSensor>(*config_.sensors.lidar3d, scene_, config_.seed);
+    clock_.addObserver("lidar3d", 1.0 / config_.physics.dt, [this](double t) {
+      const std::optional<core::PointCloud> cloud = lidar3d_->update(t);
+      if (!cloud) return;
+      ++result_.sensor_counts["lidar3d_scans"];
+      if (recorder_) recorder_->lidar3d(*cloud);
+    });
+  }
+
+  void addRgbd() {
+    if (!config_.sensors.rgbd) return;
+    rgbd_ = std::make_unique<sensors::RgbdCamera>(*config_.sensors.rgbd, scene_, config_.seed);
+    clock_.addObserver("rgbd", config_.sensors.rgbd->rate, [this](double t) {
+      const core::RgbdFrame frame = rgbd_->capture(t);
+      ++result_.sensor_counts["rgbd_frames"];
+      if (recorder_) recorder_->rgbd(frame);
+    });
+  }
+
+  void addTotalStation() {
+    if (!config_.sensors.total_station) return;
+    total_station_ = std::make_unique<sensors::TotalStationSensor>(
+        *config_.sensors.total_station, sensors::Survey::load(config_.sensors.survey_yaml), scene_,
+        config_.seed);
+    clock_.addObserver("total_station", 1.0 / config_.physics.dt, [this](double t) {
+      for (const core::TotalStationObservation& o : total_station_->update(t)) {
+        ++result_.sensor_counts[o.target == "prism" ? "total_station_prism"
+                                                    : "total_station_control_points"];
+        if (recorder_) recorder_->totalStation(o);
+      }
+    });
+  }
+
+  const ScenarioConfig& config_;
+  const RunOptions& options_;
+  sim::RobotDescription robot_;
+  sim::Scene scene_;
+  sim::MecanumDrive drive_;
+  sim::RouteFollower follower_;
+  sim::LockstepScheduler clock_;
+  core::WheelOdometry odometry_;
+  std::unique_ptr<SensorRecorder> recorder_;
+  std::unique_ptr<core::SlamPipeline> pipeline_;
+  std::vector<core::PoseEstimate> online_;
+  ScanTruth truth_;
+  RunResult result_;
+
+  std::unique_ptr<sensors::WheelEncoderSensor> encoders_;
+  std::unique_ptr<sensors::ImuSensor> imu_;
+  std::unique_ptr<sensors::Lidar2dSensor> lidar_;
+  core::Pose2 lidar_mount_;
+  struct ScanStart {
+    core::Pose2 odom, truth;
+    core::Twist2 velocity;
+  } scan_start_;
+  std::unique_ptr<sensors::Lidar3dSensor> lidar3d_;
+  std::unique_ptr<sensors::RgbdCamera> rgbd_;
+  std::unique_ptr<sensors::TotalStationSensor> total_station_;
+};
+
+}  // namespace
+
+RunResult runScenario(const ScenarioConfig& config, const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  ScenarioRun run(config, options);
+  run.createPipeline();
+  run.addRouteFollower();
+  run.addObservers();
+  run.simulate();
+  run.finishSlam();
+  RunResult result = run.scoreRoute();
+  evaluateExpectations(config, result);
+  result.wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+nlohmann::ordered_json runJson(const ScenarioConfig& config) {
+  nlohmann::ordered_json j;
+  j["scenario"] = config.source;
+  j["seed"] = config.seed;
+  j["config"] = config.toJson();
+  j["versions"] = {{"slamsim", SLAMSIM_VERSION},
+                   {"git", SLAMSIM_GIT_REVISION},
+                   {"mujoco", mj_version()},
+                   {"compiler", __VERSION__}};
+  return j;
+}
+
+void writeRunOutputs(const std::string& dir, const ScenarioConfig& config,
+                     const RunResult& result) {
+  core::writeTum(dir + "/gt.tum", result.ground_truth);
+  core::writeFileAtomically(dir + "/run.json", runJson(config).dump(2) + "\n");
+  core::writeFileAtomically(dir + "/metrics.json", result.metricsJson().dump(2) + "\n");
+  if (!result.estimate.empty()) {
+    core::writeTum(dir + "/estimate.tum", result.estimate);
+    core::writeTum(dir + "/estimate_online.tum", result.estimate_online);
+  }
+  for (const core::PipelineFile& f : result.slam_files) {
+    core::writeFileAtomically(dir + "/" + f.name, f.content);
+  }
+  if (result.map) {
+    core::writeMapServer(dir + "/map", *result.map);
+    core::writeFileAtomically(dir + "/map.png", core::encodeMapPng(*result.map));
+    if (result.floor_plan) {
+      core::writeFileAtomically(dir + "/overlay.png",
+                                core::encodeOverlayPng(*result.map, *result.floor_plan));
+    }
+  }
+}
+
+}  // namespace slamsim::harness

@@ -1,0 +1,104 @@
+#include "harness/SensorRecorder.h"
+
+#include <filesystem>
+
+#include "slam_core/io/AtomicFile.h"
+#include "slam_core/io/CarmenLog.h"
+#include "slam_core/io/PcdFile.h"
+#include "slam_core/io/PngImage.h"
+
+namespace slamsim::harness {
+
+SensorRecorder::SensorRecorder(const std::string& sensors_dir) : dir_(sensors_dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir_, ec);
+  if (ec) throw core::IoError("cannot create " + dir_ + ": " + ec.message());
+  open(clf_, "log.clf",
+       "# CARMEN log written by slamsim: ODOM (wheel odometry), ROBOTLASER1 (2D lidar; 0 = no "
+       "return), TRUEPOS (ground truth)\n");
+}
+
+SensorRecorder::~SensorRecorder() = default;
+
+std::FILE* SensorRecorder::open(std::unique_ptr<std::FILE, int (*)(std::FILE*)>& file,
+                                const char* name, const char* header) {
+  if (!file) {
+    const std::string path = dir_ + "/" + name;
+    file.reset(std::fopen(path.c_str(), "w"));
+    if (!file) throw core::IoError("cannot write " + path);
+    failed_ |= std::fputs(header, file.get()) < 0;
+  }
+  return file.get();
+}
+
+void SensorRecorder::odometry(double time, const core::Pose2& odom, const core::Twist2& v) {
+  failed_ |= std::fputs(core::formatCarmenOdom(time, odom, v).c_str(), clf_.get()) < 0;
+}
+
+void SensorRecorder::laser(const core::LidarScan& scan, const core::Pose2& laser_odom,
+                           const core::Pose2& robot_odom, const core::Twist2& velocity,
+                           const core::Pose2& truth) {
+  std::FILE* f = clf_.get();
+  failed_ |=
+      std::fputs(core::formatCarmenRobotLaser(scan, laser_odom, robot_odom, velocity).c_str(), f) <
+      0;
+  failed_ |= std::fputs(core::formatCarmenTruePos(scan.time, truth, robot_odom).c_str(), f) < 0;
+}
+
+void SensorRecorder::imu(const core::ImuSample& s) {
+  std::FILE* f = open(imu_, "imu.csv", "t,ax,ay,az,gx,gy,gz\n");
+  failed_ |= std::fprintf(f, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", s.time, s.accel.x(),
+                          s.accel.y(), s.accel.z(), s.gyro.x(), s.gyro.y(), s.gyro.z()) < 0;
+}
+
+void SensorRecorder::encoders(const core::WheelEncoderSample& s) {
+  std::FILE* f = open(encoders_, "encoders.csv", "t,front_left,front_right,rear_left,rear_right\n");
+  failed_ |=
+      std::fprintf(f, "%.6f,%lld,%lld,%lld,%lld\n", s.time, static_cast<long long>(s.ticks[0]),
+                   static_cast<long long>(s.ticks[1]), static_cast<long long>(s.ticks[2]),
+                   static_cast<long long>(s.ticks[3])) < 0;
+}
+
+void SensorRecorder::totalStation(const core::TotalStationObservation& o) {
+  std::FILE* f = open(total_station_, "total_station.csv", "t,target,hz_rad,v_rad,slope_m,x,y,z\n");
+  failed_ |= std::fprintf(f, "%.6f,%s,%.10f,%.10f,%.6f,%.6f,%.6f,%.6f\n", o.time, o.target.c_str(),
+                          o.horizontal_angle, o.vertical_angle, o.slope_distance, o.position.x(),
+                          o.position.y(), o.position.z()) < 0;
+}
+
+void SensorRecorder::lidar3d(const core::PointCloud& cloud) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%06lld.pcd", lidar3d_count_);
+  if (lidar3d_count_ == 0) std::filesystem::create_directories(dir_ + "/lidar3d");
+  core::writeFileAtomically(dir_ + "/lidar3d/" + name, core::encodePcd(cloud));
+  std::FILE* f = open(lidar3d_index_, "lidar3d.csv", "t,file,points\n");
+  failed_ |= std::fprintf(f, "%.6f,lidar3d/%s,%zu\n", cloud.time, name, cloud.points.size()) < 0;
+  ++lidar3d_count_;
+}
+
+void SensorRecorder::rgbd(const core::RgbdFrame& frame) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%06lld.png", rgbd_count_);
+  if (rgbd_count_ == 0) {
+    std::filesystem::create_directories(dir_ + "/depth");
+    std::filesystem::create_directories(dir_ + "/rgb");
+  }
+  const core::CameraIntrinsics& k = frame.intrinsics;
+  core::writeFileAtomically(dir_ + "/depth/" + name,
+                            core::encodePngGray16(k.width, k.height, frame.depth));
+  core::writeFileAtomically(dir_ + "/rgb/" + name,
+                            core::encodePngRgb8(k.width, k.height, frame.rgb));
+  std::FILE* f = open(rgbd_index_, "rgbd.csv", "t,depth,rgb,width,height,fx,fy,cx,cy\n");
+  failed_ |= std::fprintf(f, "%.6f,depth/%s,rgb/%s,%d,%d,%.6f,%.6f,%.6f,%.6f\n", frame.time, name,
+                          name, k.width, k.height, k.fx, k.fy, k.cx, k.cy) < 0;
+  ++rgbd_count_;
+}
+
+void SensorRecorder::close() {
+  for (auto* file : {&clf_, &imu_, &encoders_, &total_station_, &lidar3d_index_, &rgbd_index_}) {
+    if (*file) failed_ |= std::fclose(file->release()) != 0;
+  }
+  if (failed_) throw core::IoError("cannot write the sensor recording in " + dir_);
+}
+
+}  // namespace slamsim::harness

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <optional>
+
+#include "slam_core/mapping/OccupancyGrid.h"
+#include "slam_core/pipelines/EkfOdometry.h"
+#include "slam_core/pipelines/SlamPipeline.h"
+
+namespace slamsim::core {
+
+// ekf_le's keys: none yet beyond the pipeline's name.
+struct EkfLeSettings {
+  template <class Fields>
+  void fields(Fields&) {}
+};
+
+// ekf_lei's keys: the filter's model of the IMU.
+struct EkfLeiSettings {
+  InertialNoise imu_noise;
+  template <class Fields>
+  void fields(Fields& f) {
+    f.section("imu_noise", imu_noise);
+  }
+};
+
+// `ekf_le` and `ekf_lei` (EkfOdometry): each wheel-odometry reading predicts (ekf_le) or
+// measures the displacement (ekf_lei, where the IMU predicts), and each scan is matched and
+// fused at its last beam. Poses are final when made.
+class EkfOdometryPipeline : public SlamPipeline {
+ public:
+  EkfOdometryPipeline(const EkfOdometrySettings& settings, const Pose2& origin);
+
+  void addOdometry(const OdometryReading& reading) override;
+  void addImu(const ImuSample& sample) override { ekf_.addImu(sample); }
+  PoseEstimate addScan(const LidarScan& scan, const Pose2& laser_in_base) override;
+  std::vector<PoseEstimate> trajectory() const override { return trajectory_; }
+  OccupancyRaster map() const override { return grid_.toRaster(); }
+  std::vector<PipelineCounter> counters() const override;
+
+ private:
+  EkfOdometry ekf_;
+  std::optional<OdometryReading> last_odometry_;
+  OccupancyGrid grid_;
+  std::vector<PoseEstimate> trajectory_;
+};
+
+}  // namespace slamsim::core

@@ -1,0 +1,29 @@
+#pragma once
+
+#include "slam_core/mapping/OccupancyGrid.h"
+#include "slam_core/odometry/OdometryBuffer.h"
+#include "slam_core/pipelines/LidarOdometry.h"
+#include "slam_core/pipelines/SlamPipeline.h"
+
+namespace slamsim::core {
+
+// `lidar_odom`: scan-to-local-map matching (LidarOdometry), predicted by the wheel odometry
+// when there is any. Its poses are final when made, so the map grows scan by scan.
+class LidarOdometryPipeline : public SlamPipeline {
+ public:
+  LidarOdometryPipeline(const LidarOdometrySettings& settings, const Pose2& origin);
+
+  void addOdometry(const OdometryReading& reading) override { odometry_.add(reading); }
+  PoseEstimate addScan(const LidarScan& scan, const Pose2& laser_in_base) override;
+  std::vector<PoseEstimate> trajectory() const override { return trajectory_; }
+  OccupancyRaster map() const override { return grid_.toRaster(); }
+  std::vector<PipelineCounter> counters() const override;
+
+ private:
+  LidarOdometry odometry_matcher_;
+  OdometryBuffer odometry_;
+  OccupancyGrid grid_;
+  std::vector<PoseEstimate> trajectory_;
+};
+
+}  // namespace slamsim::core

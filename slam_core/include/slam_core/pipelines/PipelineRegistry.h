@@ -1,0 +1,80 @@
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "config/ConfigFields.h"
+#include "slam_core/pipelines/SlamPipeline.h"
+
+namespace slamsim::core {
+
+// A pipeline's settings as read from a scenario's `slam:` section (or `slamsim dataset --set`).
+class PipelineSettings {
+ public:
+  virtual ~PipelineSettings() = default;
+  // The settings' keys and values, for run.json; reading this back gives the same settings.
+  virtual nlohmann::ordered_json echo() const = 0;
+};
+
+// One registered pipeline: its name, the inputs it cannot work without, its settings reader and
+// its factory. `create` receives the settings `read` returned.
+struct PipelineEntry {
+  std::string name;
+  std::string description;
+  PipelineInputs needs;
+  std::function<std::shared_ptr<const PipelineSettings>(const config::ConfigNode& slam)> read;
+  std::function<std::unique_ptr<SlamPipeline>(const PipelineSettings& settings,
+                                              const Pose2& origin)>
+      create;
+};
+
+// Every pipeline by name. The list is in PipelineRegistry.cpp: one line per pipeline.
+class PipelineRegistry {
+ public:
+  static const PipelineRegistry& instance();
+
+  // The entry for `name`; ConfigError listing the known names when there is none.
+  const PipelineEntry& find(const std::string& name) const;
+  bool has(const std::string& name) const;
+  std::vector<std::string> names() const;
+
+  void add(PipelineEntry entry);
+
+ private:
+  std::vector<PipelineEntry> entries_;
+};
+
+// The settings type behind an entry whose Settings struct lists its keys in fields().
+template <class Settings>
+class FieldSettings : public PipelineSettings {
+ public:
+  explicit FieldSettings(Settings value) : value(std::move(value)) {}
+  nlohmann::ordered_json echo() const override { return config::echoFields(value); }
+  Settings value;
+};
+
+// An entry for a pipeline configured by `Settings` (a struct with fields()) and built by
+// `factory(const Settings&, const Pose2& origin)`.
+template <class Settings, class Factory>
+PipelineEntry makePipelineEntry(std::string name, std::string description, PipelineInputs needs,
+                                Factory factory) {
+  PipelineEntry entry;
+  entry.name = std::move(name);
+  entry.description = std::move(description);
+  entry.needs = needs;
+  entry.read = [](const config::ConfigNode& slam) -> std::shared_ptr<const PipelineSettings> {
+    Settings settings;
+    config::readFields(slam, settings);
+    return std::make_shared<FieldSettings<Settings>>(settings);
+  };
+  entry.create = [factory](const PipelineSettings& settings,
+                           const Pose2& origin) -> std::unique_ptr<SlamPipeline> {
+    return factory(static_cast<const FieldSettings<Settings>&>(settings).value, origin);
+  };
+  return entry;
+}
+
+}  // namespace slamsim::core

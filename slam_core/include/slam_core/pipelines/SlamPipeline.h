@@ -1,0 +1,86 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "slam_core/geometry/Pose2.h"
+#include "slam_core/mapping/OccupancyRaster.h"
+#include "slam_core/messages/ImuSample.h"
+#include "slam_core/messages/LidarScan.h"
+
+namespace slamsim::core {
+
+// The robot's wheel odometry at `time`: its integrated pose in the odometry frame (any frame;
+// pipelines use increments only) and, when the source knows it, its body velocity.
+struct OdometryReading {
+  double time = 0.0;
+  Pose2 pose;
+  std::optional<Twist2> velocity;
+};
+
+// A base pose in the pipeline's map frame at `time`.
+struct PoseEstimate {
+  double time = 0.0;
+  Pose2 pose;
+};
+
+// The message streams an input offers, or a pipeline needs.
+struct PipelineInputs {
+  bool wheel_odometry = false;
+  bool imu = false;
+  bool lidar2d = false;
+};
+
+// One figure a pipeline reports in metrics.json. Timing counters measure the wall clock, so they
+// go into metrics.json's non-deterministic "timing" object.
+struct PipelineCounter {
+  std::string name;
+  double value = 0.0;
+  bool timing = false;
+};
+
+// A loop closure a pipeline accepted: the base pose at scan `to_scan` seen from the base pose
+// at scan `from_scan` (indexes count the scans given to addScan, from 0).
+struct LoopClosure {
+  size_t from_scan = 0;
+  size_t to_scan = 0;
+  Pose2 relative;
+};
+
+// A file a pipeline adds to a run's outputs (e.g. graph.g2o), written by the runner.
+struct PipelineFile {
+  std::string name;
+  std::string content;
+};
+
+// A SLAM pipeline: messages go in, in time order; the runners (scenario, dataset) only feed
+// messages and ask the questions below, so none of them knows a pipeline by name.
+//
+// Frames: the map frame's origin is the `origin` pose the pipeline was created with (the
+// scenario's start pose, or a log's first odometry pose), so estimates compare directly with
+// the ground truth of the same run.
+class SlamPipeline {
+ public:
+  virtual ~SlamPipeline() = default;
+
+  virtual void addOdometry(const OdometryReading& reading) { (void)reading; }
+  virtual void addImu(const ImuSample& sample) { (void)sample; }
+  // A complete 2D scan taken by a laser at `laser_in_base` on the robot. Returns the online
+  // estimate: what a robot acting on the pipeline would use at this scan.
+  virtual PoseEstimate addScan(const LidarScan& scan, const Pose2& laser_in_base) = 0;
+  // After the last message: a back end's final optimisation.
+  virtual void finish() {}
+
+  // The whole trajectory as the pipeline now believes it: one pose per scan given, in order.
+  // A back end may have revised poses since it returned them online.
+  virtual std::vector<PoseEstimate> trajectory() const = 0;
+  // The occupancy map rendered from trajectory().
+  virtual OccupancyRaster map() const = 0;
+  virtual std::vector<PipelineCounter> counters() const { return {}; }
+  virtual std::vector<PipelineFile> files() const { return {}; }
+  // The loop closures it accepted (none for a front end), for labelling against ground truth.
+  virtual std::vector<LoopClosure> loopClosures() const { return {}; }
+};
+
+}  // namespace slamsim::core

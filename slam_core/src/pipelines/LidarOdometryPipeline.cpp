@@ -1,0 +1,26 @@
+#include "slam_core/pipelines/LidarOdometryPipeline.h"
+
+namespace slamsim::core {
+
+LidarOdometryPipeline::LidarOdometryPipeline(const LidarOdometrySettings& settings,
+                                             const Pose2& origin)
+    : odometry_matcher_(settings) {
+  odometry_matcher_.setInitialPose(origin);
+}
+
+PoseEstimate LidarOdometryPipeline::addScan(const LidarScan& scan, const Pose2& laser_in_base) {
+  // The odometry of the scan's first beam, the instant its points are de-skewed to.
+  const std::optional<OdometryReading> odometry = odometry_.atOrBefore(scan.time);
+  const Pose2 pose = odometry_matcher_.process(
+      scan, odometry ? std::optional<Pose2>(odometry->pose) : std::nullopt, laser_in_base,
+      odometry ? odometry->velocity : std::nullopt);
+  grid_.insert(scan, pose.compose(laser_in_base));
+  trajectory_.push_back({scan.time, pose});
+  return trajectory_.back();
+}
+
+std::vector<PipelineCounter> LidarOdometryPipeline::counters() const {
+  return {{"failed_matches", static_cast<double>(odometry_matcher_.failedMatches())}};
+}
+
+}  // namespace slamsim::core

@@ -1,0 +1,68 @@
+#include "slam_core/pipelines/PipelineRegistry.h"
+
+#include "slam_core/pipelines/EkfOdometryPipeline.h"
+#include "slam_core/pipelines/LidarOdometryPipeline.h"
+
+namespace slamsim::core {
+namespace {
+
+PipelineRegistry makeRegistry() {
+  PipelineRegistry r;
+  // One line per pipeline: name, what it is, the inputs it needs, how it is built.
+  r.add(makePipelineEntry<LidarOdometrySettings>(
+      "lidar_odom", "scan-to-local-map ICP, predicted by wheel odometry when present",
+      {false, false, true}, [](const LidarOdometrySettings& s, const Pose2& origin) {
+        return std::make_unique<LidarOdometryPipeline>(s, origin);
+      }));
+  r.add(makePipelineEntry<EkfLeSettings>(
+      "ekf_le", "EKF of wheel odometry and scan matches", {true, false, true},
+      [](const EkfLeSettings&, const Pose2& origin) {
+        return std::make_unique<EkfOdometryPipeline>(EkfOdometrySettings{}, origin);
+      }));
+  r.add(makePipelineEntry<EkfLeiSettings>(
+      "ekf_lei", "EKF of IMU, wheel odometry and scan matches", {true, true, true},
+      [](const EkfLeiSettings& s, const Pose2& origin) {
+        EkfOdometrySettings settings;
+        settings.use_imu = true;
+        settings.imu = s.imu_noise;
+        return std::make_unique<EkfOdometryPipeline>(settings, origin);
+      }));
+  return r;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+}  // namespace
+
+const PipelineRegistry& PipelineRegistry::instance() {
+  static const PipelineRegistry registry = makeRegistry();
+  return registry;
+}
+
+void PipelineRegistry::add(PipelineEntry entry) { entries_.push_back(std::move(entry)); }
+
+bool PipelineRegistry::has(const std::string& name) const {
+  for (const PipelineEntry& e : entries_) {
+    if (e.name == name) return true;
+  }
+  return false;
+}
+
+const PipelineEntry& PipelineRegistry::find(const std::string& name) const {
+  for (const PipelineEntry& e : entries_) {
+    if (e.name == name) return e;
+  }
+  throw config::ConfigError("unknown pipeline '" + name + "' (known: " + joined(names()) + ")");
+}
+
+std::vector<std::string> PipelineRegistry::names() const {
+  std::vector<std::string> out;
+  for (const PipelineEntry& e : entries_) out.push_back(e.name);
+  return out;
+}
+
+}  // namespace slamsim::core

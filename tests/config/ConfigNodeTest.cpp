@@ -1,0 +1,89 @@
+#include <gtest/gtest.h>
+
+#include "config/ConfigNode.h"
+
+namespace slamsim::config {
+namespace {
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ConfigNodeTest, ReadsValuesAndDefaults) {
+  const ConfigNode root = ConfigNode::loadString("a: 1.5\nsec: {n: 3, flag: true}\n", "t.yaml");
+  EXPECT_DOUBLE_EQ(root.getDouble("a", 0.0), 1.5);
+  EXPECT_DOUBLE_EQ(root.getDouble("missing", 7.0), 7.0);
+  const ConfigNode sec = root.child("sec");
+  EXPECT_EQ(sec.getInt("n", 0), 3);
+  EXPECT_TRUE(sec.getBool("flag", false));
+  EXPECT_NO_THROW(sec.done());
+  EXPECT_NO_THROW(root.done());
+}
+
+TEST(ConfigNodeTest, UnknownKeyNamesFileLineAndPath) {
+  const ConfigNode root = ConfigNode::loadString("a: 1\nsec:\n  n: 3\n  typo: 4\n", "t.yaml");
+  const ConfigNode sec = root.child("sec");
+  sec.getInt("n", 0);
+  EXPECT_EQ(errorOf([&] { sec.done(); }), "t.yaml:4:3: sec.typo: unknown key");
+}
+
+TEST(ConfigNodeTest, WrongTypeAndRange) {
+  const ConfigNode root = ConfigNode::loadString("a: abc\nb: -1\nc: .nan\n", "t.yaml");
+  EXPECT_EQ(errorOf([&] { root.getDouble("a", 0.0); }),
+            "t.yaml:1:1: a: expected a number, got 'abc'");
+  EXPECT_EQ(errorOf([&] { root.getDouble("b", 0.0, Range::positive()); }),
+            "t.yaml:2:1: b: must be > 0, got -1");
+  EXPECT_NE(errorOf([&] { root.getDouble("c", 0.0); }).find("finite"), std::string::npos);
+}
+
+TEST(ConfigNodeTest, DuplicateKeyIsAnError) {
+  EXPECT_EQ(errorOf([] { ConfigNode::loadString("a: 1\nb: 2\na: 3\n", "t.yaml"); }),
+            "t.yaml:3:1: a: duplicate key");
+}
+
+TEST(ConfigNodeTest, SyntaxErrorHasLine) {
+  const std::string e = errorOf([] { ConfigNode::loadString("a: [1, 2\nb: 3\n", "t.yaml"); });
+  EXPECT_NE(e.find("t.yaml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("YAML syntax error"), std::string::npos) << e;
+}
+
+TEST(ConfigNodeTest, OverridesReplaceAndCreateKeys) {
+  const ConfigNode root =
+      ConfigNode::loadString("route: {speed: 0.4}\n", "t.yaml", {"route.speed=0.7", "x.y=[1, 2]"});
+  EXPECT_DOUBLE_EQ(root.child("route").getDouble("speed", 0.0), 0.7);
+  EXPECT_EQ(root.child("x").getNumbers("y", {}, 2), (std::vector<double>{1.0, 2.0}));
+}
+
+TEST(ConfigNodeTest, ErrorsInOverriddenValuesNameTheOverride) {
+  const ConfigNode root =
+      ConfigNode::loadString("route: {speed: 0.4}\n", "t.yaml", {"route.speed=-2"});
+  EXPECT_EQ(errorOf([&] { root.child("route").getDouble("speed", 0.0, Range::positive()); }),
+            "--set route.speed=-2: route.speed: must be > 0, got -2");
+}
+
+TEST(ConfigNodeTest, MalformedOverride) {
+  EXPECT_NE(errorOf([] { ConfigNode::loadString("a: 1\n", "t.yaml", {"novalue"}); }), "");
+  EXPECT_NE(
+      errorOf([] { ConfigNode::loadString("a: 1\n", "t.yaml", {"a.b=1"}); }).find("not a section"),
+      std::string::npos);
+}
+
+TEST(ConfigNodeTest, PointsMustBePairs) {
+  const ConfigNode root = ConfigNode::loadString("p: [[1, 2], [3]]\nq: []\n", "t.yaml");
+  EXPECT_NE(errorOf([&] { root.requirePoints("p"); }).find("p[1]: expected a point"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { root.requirePoints("q"); }).find("at least one"), std::string::npos);
+}
+
+TEST(ConfigNodeTest, UnreadableFile) {
+  EXPECT_NE(errorOf([] { ConfigNode::loadFile("/nonexistent/x.yaml", {}); }).find("cannot read"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace slamsim::config

@@ -1,0 +1,76 @@
+#include <gtest/gtest.h>
+
+#include "TestPaths.h"
+#include "config/ConfigNode.h"
+#include "harness/ScenarioConfig.h"
+#include "slam_core/fusion/InertialOdometryEkf2d.h"
+
+namespace slamsim::harness {
+namespace {
+
+const sim::ResourceLocator kResources(test::sourceDir());
+
+std::string scenarioPath() { return test::sourceDir() + "/scenarios/living_room_loop.yaml"; }
+
+TEST(ScenarioConfigTest, DefaultScenarioLoadsWithItsValues) {
+  const ScenarioConfig c = loadScenario(scenarioPath(), {}, kResources);
+  EXPECT_EQ(c.name, "living_room_loop");
+  EXPECT_EQ(c.world, "living_room");
+  EXPECT_EQ(c.seed, 42u);
+  EXPECT_DOUBLE_EQ(c.physics.dt, 0.002);
+  EXPECT_EQ(c.route.laps, 2);
+  EXPECT_EQ(c.route.waypoints.size(), 5u);
+  ASSERT_TRUE(c.expect.route_end_error_max.has_value());
+  EXPECT_DOUBLE_EQ(*c.expect.route_end_error_max, 0.05);
+}
+
+TEST(ScenarioConfigTest, OverridesReachTheEffectiveConfig) {
+  const ScenarioConfig c =
+      loadScenario(scenarioPath(), {"route.speed=0.3", "seed=7", "physics.dt=0.001"}, kResources);
+  EXPECT_DOUBLE_EQ(c.route.speed, 0.3);
+  EXPECT_EQ(c.seed, 7u);
+  EXPECT_DOUBLE_EQ(c.toJson()["physics"]["dt"].get<double>(), 0.001);
+}
+
+TEST(ScenarioConfigTest, BadOverrideNamesTheOverride) {
+  try {
+    loadScenario(scenarioPath(), {"route.speed=fast"}, kResources);
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "--set route.speed=fast: route.speed: expected a number, got 'fast'");
+  }
+}
+
+TEST(ScenarioConfigTest, SensorRateAbovePhysicsRateIsRejected) {
+  EXPECT_THROW(loadScenario(scenarioPath(), {"sensors.imu.rate=1000"}, kResources),
+               config::ConfigError);
+  EXPECT_NO_THROW(loadScenario(scenarioPath(), {"sensors.imu.rate=500"}, kResources));
+}
+
+// ekf_lei's IMU model: defaults unless slam.imu_noise says otherwise, echoed in run.json.
+TEST(ScenarioConfigTest, EkfLeiImuModelIsReadAndEchoed) {
+  const std::string path = test::sourceDir() + "/scenarios/office_corridor_slam.yaml";
+  const ScenarioConfig defaults = loadScenario(path, {}, kResources);
+  const auto default_noise = defaults.toJson()["slam"]["imu_noise"];
+  EXPECT_EQ(default_noise["accel_noise_density"], core::InertialNoise{}.accel_noise_density);
+  const ScenarioConfig c = loadScenario(
+      path, {"slam.imu_noise={accel_noise_density: 0.5, initial_gyro_bias_sigma: 1e-4}"},
+      kResources);
+  const auto noise = c.toJson()["slam"]["imu_noise"];
+  EXPECT_EQ(noise["accel_noise_density"], 0.5);
+  EXPECT_EQ(noise["initial_gyro_bias_sigma"], 1e-4);
+  EXPECT_EQ(noise["gyro_noise_density"], core::InertialNoise{}.gyro_noise_density);
+  EXPECT_FALSE(loadScenario(path, {"slam.pipeline=lidar_odom"}, kResources)
+                   .toJson()["slam"]
+                   .contains("imu_noise"));
+}
+
+TEST(ScenarioConfigTest, EveryShippedScenarioIsValid) {
+  for (const std::string& s : kResources.scenarios()) {
+    EXPECT_NO_THROW(loadScenario(test::sourceDir() + "/" + s, {}, kResources)) << s;
+  }
+}
+
+}  // namespace
+}  // namespace slamsim::harness

@@ -1,0 +1,104 @@
+// End-to-end runs of the harness through the scenario library.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "TestPaths.h"
+#include "harness/ScenarioConfig.h"
+#include "harness/ScenarioRunner.h"
+
+namespace slamsim::harness {
+namespace {
+
+const sim::ResourceLocator kResources(test::sourceDir());
+
+TEST(ScenarioRunTest, ClosedLoopInTheLivingRoomEndsWithinFiveCentimetres) {
+  const ScenarioConfig c =
+      loadScenario(test::sourceDir() + "/scenarios/living_room_loop.yaml", {}, kResources);
+  const RunResult r = runScenario(c);
+  EXPECT_TRUE(r.route_completed);
+  const core::StampedPose3& first = r.ground_truth.front();
+  const core::StampedPose3& last = r.ground_truth.back();
+  EXPECT_LE((last.position - first.position).head<2>().norm(), 0.05);
+  EXPECT_TRUE(r.allExpectationsPassed());
+  // Fixed-rate ground truth: 50 Hz over the whole duration, first sample at t = 0.
+  EXPECT_EQ(r.ground_truth.size(), static_cast<size_t>(c.duration * 50.0) + 1);
+  EXPECT_DOUBLE_EQ(first.time, 0.0);
+}
+
+TEST(ScenarioRunTest, StrafingCorridorRunWithFixedHeading) {
+  const ScenarioConfig c =
+      loadScenario(test::sourceDir() + "/scenarios/office_corridor.yaml", {}, kResources);
+  const RunResult r = runScenario(c);
+  EXPECT_TRUE(r.route_completed);
+  EXPECT_LE(r.route_end_error, 0.05);
+}
+
+// lidar_odom in lockstep with the simulation: two laps of the living room with default noise.
+TEST(ScenarioRunTest, LidarOdometryMapsTheLivingRoom) {
+  const ScenarioConfig c =
+      loadScenario(test::sourceDir() + "/scenarios/living_room_slam.yaml", {}, kResources);
+  const RunResult r = runScenario(c);
+  ASSERT_TRUE(r.trajectory_errors.has_value());
+  ASSERT_TRUE(r.map_agreement.has_value());
+  EXPECT_LE(r.trajectory_errors->ate_rmse, 0.05);
+  EXPECT_GE(r.map_agreement->iou, 0.8);
+  EXPECT_EQ(r.estimate.size(), static_cast<size_t>(r.sensor_counts.at("lidar2d_scans")));
+  EXPECT_TRUE(r.allExpectationsPassed());
+}
+
+// ekf_lei (laser + encoders + gyro and accelerometer) with default noise on the same run: the
+// issue's bar.
+TEST(ScenarioRunTest, EkfLeiMapsTheLivingRoom) {
+  const ScenarioConfig c = loadScenario(
+      test::sourceDir() + "/scenarios/living_room_slam.yaml",
+      {"slam.pipeline=ekf_lei",
+       "sensors.imu={rate: 200, noise: {gyro_noise_density: 1.7e-4, gyro_random_walk: 2.0e-5, "
+       "accel_noise_density: 2.0e-3, accel_random_walk: 3.0e-3}}"},
+      kResources);
+  const RunResult r = runScenario(c);
+  ASSERT_TRUE(r.trajectory_errors.has_value());
+  EXPECT_LE(r.trajectory_errors->ate_rmse, 0.05);
+  EXPECT_GE(r.map_agreement->iou, 0.8);
+}
+
+// RMSE of the estimate's x (the corridor axis) against ground truth at the nearest sample.
+double alongAxisRmse(const RunResult& r) {
+  double sum = 0.0;
+  size_t j = 0;
+  for (const core::StampedPose3& e : r.estimate) {
+    while (j + 1 < r.ground_truth.size() && std::abs(r.ground_truth[j + 1].time - e.time) <=
+                                                std::abs(r.ground_truth[j].time - e.time)) {
+      ++j;
+    }
+    const double dx = e.position.x() - r.ground_truth[j].position.x();
+    sum += dx * dx;
+  }
+  return std::sqrt(sum / r.estimate.size());
+}
+
+// Along a corridor whose scans look alike, ekf_lei (wheels and IMU carry the axis where the
+// ICP covariance says the scan cannot) beats scan matching alone.
+TEST(ScenarioRunTest, EkfLeiBeatsLidarOdometryAlongTheCorridorAxis) {
+  const std::string path = test::sourceDir() + "/scenarios/office_corridor_slam.yaml";
+  const RunResult fused = runScenario(loadScenario(path, {}, kResources));
+  const RunResult matched =
+      runScenario(loadScenario(path, {"slam.pipeline=lidar_odom"}, kResources));
+  const double fused_axis = alongAxisRmse(fused), matched_axis = alongAxisRmse(matched);
+  std::printf("along the corridor axis: ekf_lei %.4f m, lidar_odom %.4f m RMSE\n", fused_axis,
+              matched_axis);
+  EXPECT_LT(fused_axis, 0.7 * matched_axis);
+  EXPECT_TRUE(fused.allExpectationsPassed());
+}
+
+TEST(ScenarioRunTest, ExpectationFailureIsReported) {
+  const ScenarioConfig c = loadScenario(test::sourceDir() + "/scenarios/living_room_loop.yaml",
+                                        {"duration=5"}, kResources);
+  const RunResult r = runScenario(c);
+  EXPECT_FALSE(r.route_completed);
+  EXPECT_FALSE(r.allExpectationsPassed());
+}
+
+}  // namespace
+}  // namespace slamsim::harness

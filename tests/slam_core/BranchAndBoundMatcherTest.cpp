@@ -1,0 +1,227 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "SyntheticRoom.h"
+#include "slam_core/scan_matching/BranchAndBoundMatcher.h"
+
+namespace slamsim::core {
+namespace {
+
+std::vector<Eigen::Vector2d> sensorPoints(const LidarScan& scan) {
+  std::vector<Eigen::Vector2d> points;
+  for (size_t i = 0; i < scan.ranges.size(); ++i) {
+    const double range = scan.ranges[i];
+    if (!std::isfinite(range)) continue;
+    const double angle = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    points.emplace_back(range * std::cos(angle), range * std::sin(angle));
+  }
+  return points;
+}
+
+std::vector<Eigen::Vector2d> inMapFrame(const std::vector<Eigen::Vector2d>& points,
+                                        const Pose2& pose) {
+  std::vector<Eigen::Vector2d> out;
+  for (const Eigen::Vector2d& p : points) {
+    const Pose2 q = pose.compose({p.x(), p.y(), 0.0});
+    out.emplace_back(q.x, q.y);
+  }
+  return out;
+}
+
+double maxRange(const std::vector<Eigen::Vector2d>& points) {
+  double range = 0.0;
+  for (const Eigen::Vector2d& p : points) range = std::max(range, p.norm());
+  return range;
+}
+
+// Ray casting in an empty 3 x 3 m square: a place the 6 x 4 m room does not contain.
+double castSquare(double x, double y, double angle) {
+  const double dx = std::cos(angle), dy = std::sin(angle);
+  double best = std::numeric_limits<double>::infinity();
+  if (dx > 1e-12) best = std::min(best, (3.0 - x) / dx);
+  if (dx < -1e-12) best = std::min(best, -x / dx);
+  if (dy > 1e-12) best = std::min(best, (3.0 - y) / dy);
+  if (dy < -1e-12) best = std::min(best, -y / dy);
+  return best;
+}
+
+std::vector<Eigen::Vector2d> squareScanAt(const Pose2& pose, int beams) {
+  std::vector<Eigen::Vector2d> points;
+  for (int i = 0; i < beams; ++i) {
+    const double angle = -M_PI + 2 * M_PI * i / beams;
+    const double range = castSquare(pose.x, pose.y, pose.yaw + angle);
+    points.emplace_back(range * std::cos(angle), range * std::sin(angle));
+  }
+  return points;
+}
+
+// The submap: one 360-beam scan of the room from kMapPose. Loop-closure scans have 180 beams.
+const Pose2 kMapPose{2.0, 2.0, 0.0};
+// 1 m and 30 degrees away from the search centre kMapPose.
+const Pose2 kTruth{2.8, 2.6, M_PI / 6};
+
+std::vector<Eigen::Vector2d> roomMapPoints() {
+  return inMapFrame(sensorPoints(test::roomScanAt(kMapPose, 360)), kMapPose);
+}
+
+std::vector<Eigen::Vector2d> roomScan(const Pose2& pose) {
+  return sensorPoints(test::roomScanAt(pose, 180));
+}
+
+void expectWithinOneStep(const Pose2& found, const Pose2& truth, double resolution,
+                         double angular_step) {
+  EXPECT_LE(std::abs(found.x - truth.x), resolution + 1e-9);
+  EXPECT_LE(std::abs(found.y - truth.y), resolution + 1e-9);
+  EXPECT_LE(std::abs(normalizeAngle(found.yaw - truth.yaw)), angular_step + 1e-9);
+}
+
+TEST(BranchAndBoundMatcherTest, FindsAPoseOneMetreAndThirtyDegreesFromTheCentre) {
+  const BranchAndBoundMatcher matcher(roomMapPoints());
+  const std::vector<Eigen::Vector2d> scan = roomScan(kTruth);
+  Pose2 found;
+  double score = 0.0;
+  ASSERT_TRUE(matcher.match(scan, kMapPose, 2.0, M_PI / 3, 0.6, &found, &score));
+  expectWithinOneStep(found, kTruth, matcher.resolution(),
+                      angularSearchStep(matcher.resolution(), maxRange(scan)));
+  EXPECT_GE(score, 0.6);
+  EXPECT_LE(score, 1.0);
+}
+
+TEST(BranchAndBoundMatcherTest, FullSearchFindsThePoseWithoutAGuess) {
+  const BranchAndBoundMatcher matcher(roomMapPoints());
+  const Pose2 truth{1.3, 3.1, -2.0};
+  const std::vector<Eigen::Vector2d> scan = roomScan(truth);
+  Pose2 found;
+  double score = 0.0;
+  ASSERT_TRUE(matcher.matchFullSearch(scan, 0.6, &found, &score));
+  expectWithinOneStep(found, truth, matcher.resolution(),
+                      angularSearchStep(matcher.resolution(), maxRange(scan)));
+  EXPECT_GE(score, 0.6);
+}
+
+TEST(BranchAndBoundMatcherTest, RejectsAScanOfADifferentRoom) {
+  const BranchAndBoundMatcher matcher(roomMapPoints());
+  const std::vector<Eigen::Vector2d> square = squareScanAt({1.4, 1.6, 0.4}, 180);
+  Pose2 found{7.0, 7.0, 7.0};
+  double score = 7.0;
+  EXPECT_FALSE(matcher.matchFullSearch(square, 0.6, &found, &score));
+  // Untouched on failure.
+  EXPECT_EQ(found.x, 7.0);
+  EXPECT_EQ(score, 7.0);
+  // Its best fit anywhere, such as two walls laid on a corner of the room, stays well below what
+  // the room's own scan reaches.
+  double square_best = 0.0, room_best = 0.0;
+  ASSERT_TRUE(matcher.matchFullSearch(square, 0.0, &found, &square_best));
+  ASSERT_TRUE(matcher.match(roomScan(kTruth), kMapPose, 2.0, M_PI / 3, 0.0, &found, &room_best));
+  EXPECT_LT(square_best, 0.6);
+  EXPECT_GT(room_best - square_best, 0.2);
+}
+
+TEST(BranchAndBoundMatcherTest, EqualsAnExhaustiveSearchOnASmallWindow) {
+  struct Case {
+    int depth;
+    Pose2 center;
+    double linear_window, angular_window, min_score;
+    std::vector<Eigen::Vector2d> scan;
+  };
+  const std::vector<Case> cases = {
+      // The truth in the window: a sharp peak.
+      {7, {2.6, 2.8, 0.4}, 0.5, 0.3, 0.0, roomScan(kTruth)},
+      // The truth outside: a flat field of mediocre poses, where a loose bound would show.
+      {7, {1.5, 1.5, -1.0}, 0.5, 0.3, 0.0, roomScan(kTruth)},
+      // A scan from elsewhere: low scores, many ties.
+      {7, {3.0, 2.0, 0.0}, 0.4, 0.2, 0.0, squareScanAt({1.4, 1.6, 0.4}, 180)},
+      // Many top-level blocks of a shallow stack, and a bar only some poses reach.
+      {3, {2.5, 2.5, 0.3}, 1.0, 0.2, 0.3, roomScan(kTruth)},
+  };
+  const std::vector<Eigen::Vector2d> map = roomMapPoints();
+  for (size_t n = 0; n < cases.size(); ++n) {
+    SCOPED_TRACE(n);
+    const Case& c = cases[n];
+    BranchAndBoundSettings settings;
+    settings.depth = c.depth;
+    const BranchAndBoundMatcher matcher(map, settings);
+    Pose2 bnb, exhaustive;
+    double bnb_score = -1.0, exhaustive_score = -2.0;
+    const bool bnb_found = matcher.match(c.scan, c.center, c.linear_window, c.angular_window,
+                                         c.min_score, &bnb, &bnb_score);
+    const bool exhaustive_found =
+        matcher.matchExhaustive(c.scan, c.center, c.linear_window, c.angular_window, c.min_score,
+                                &exhaustive, &exhaustive_score);
+    ASSERT_TRUE(exhaustive_found);
+    ASSERT_EQ(bnb_found, exhaustive_found);
+    EXPECT_EQ(bnb_score, exhaustive_score);
+    EXPECT_EQ(bnb.x, exhaustive.x);
+    EXPECT_EQ(bnb.y, exhaustive.y);
+    EXPECT_EQ(bnb.yaw, exhaustive.yaw);
+  }
+}
+
+TEST(BranchAndBoundMatcherTest, IsDeterministic) {
+  const std::vector<Eigen::Vector2d> map = roomMapPoints();
+  const BranchAndBoundMatcher first(map), second(map);
+  const std::vector<Eigen::Vector2d> scan = roomScan(kTruth);
+  Pose2 a, b, c;
+  double score_a = 0.0, score_b = 0.0, score_c = 0.0;
+  ASSERT_TRUE(first.match(scan, kMapPose, 2.0, M_PI, 0.5, &a, &score_a));
+  ASSERT_TRUE(first.match(scan, kMapPose, 2.0, M_PI, 0.5, &b, &score_b));
+  ASSERT_TRUE(second.match(scan, kMapPose, 2.0, M_PI, 0.5, &c, &score_c));
+  for (const auto& [pose, score] : {std::pair{b, score_b}, std::pair{c, score_c}}) {
+    EXPECT_EQ(pose.x, a.x);
+    EXPECT_EQ(pose.y, a.y);
+    EXPECT_EQ(pose.yaw, a.yaw);
+    EXPECT_EQ(score, score_a);
+  }
+  EXPECT_EQ(first.level(first.depth() - 1).cells, second.level(second.depth() - 1).cells);
+}
+
+TEST(BranchAndBoundMatcherTest, EachLevelHoldsTheMaxOfItsBlockOfLikelihoods) {
+  BranchAndBoundSettings settings;
+  settings.depth = 5;
+  const BranchAndBoundMatcher matcher(roomMapPoints(), settings);
+  ASSERT_EQ(matcher.depth(), 5);
+  const MaxGrid& likelihood = matcher.level(0);
+  EXPECT_GT(*std::max_element(likelihood.cells.begin(), likelihood.cells.end()), 200);
+  for (int h = 1; h < matcher.depth(); ++h) {
+    SCOPED_TRACE(h);
+    const MaxGrid& level = matcher.level(h);
+    const int size = 1 << h;
+    ASSERT_EQ(level.pad, size - 1);
+    ASSERT_EQ(level.width, likelihood.width + level.pad);
+    ASSERT_EQ(level.height, likelihood.height + level.pad);
+    int mismatches = 0;
+    for (int y = -level.pad; y < likelihood.height; ++y) {
+      for (int x = -level.pad; x < likelihood.width; ++x) {
+        uint8_t block = 0;
+        for (int dy = 0; dy < size; ++dy) {
+          for (int dx = 0; dx < size; ++dx) block = std::max(block, likelihood.at(x + dx, y + dy));
+        }
+        mismatches += level.at(x, y) != block;
+      }
+    }
+    EXPECT_EQ(mismatches, 0);
+  }
+}
+
+TEST(BranchAndBoundMatcherTest, EmptyMapOrEmptyScanFindsNothing) {
+  Pose2 found;
+  double score = 0.0;
+  const BranchAndBoundMatcher empty(std::vector<Eigen::Vector2d>{});
+  EXPECT_FALSE(empty.match(roomScan(kTruth), kMapPose, 1.0, 1.0, 0.0, &found, &score));
+  EXPECT_FALSE(empty.matchFullSearch(roomScan(kTruth), 0.0, &found, &score));
+  const BranchAndBoundMatcher room(roomMapPoints());
+  EXPECT_FALSE(room.match({}, kMapPose, 1.0, 1.0, 0.0, &found, &score));
+}
+
+TEST(BranchAndBoundMatcherTest, AngularStepMovesTheFarthestPointByOneCell) {
+  // Eq. (7): the chord of the step at the max range is the resolution.
+  const double step = angularSearchStep(0.05, 10.0);
+  EXPECT_NEAR(2.0 * 10.0 * std::sin(step / 2.0), 0.05, 1e-12);
+  EXPECT_DOUBLE_EQ(angularSearchStep(0.05, 0.0), M_PI);
+}
+
+}  // namespace
+}  // namespace slamsim::core
