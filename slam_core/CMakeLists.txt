@@ -25,6 +25,7 @@ add_library(slam_core
   src/odometry/WheelOdometry.cpp
   src/pipelines/EkfOdometry.cpp
   src/pipelines/EkfOdometryPipeline.cpp
+  src/pipelines/GraphSlamPipeline.cpp
   src/pipelines/LidarOdometry.cpp
   src/pipelines/LidarOdometryPipeline.cpp
   src/pipelines/PipelineRegistry.cpp

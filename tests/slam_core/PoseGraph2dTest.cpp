@@ -1,5 +1,3 @@
-#include "slam_core/graph/PoseGraph2d.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +5,8 @@
 #include <random>
 #include <stdexcept>
 #include <vector>
+
+#include "slam_core/graph/PoseGraph2d.h"
 
 namespace slamsim::core {
 namespace {
@@ -107,15 +107,16 @@ TEST(PoseGraph2dTest, SingleEdgeMovesTheFreeVertexOntoTheMeasurement) {
 }
 
 TEST(PoseGraph2dTest, YawResidualWrapsAcrossPi) {
-  // The measured turn carries vertex 1 across +pi; its initial guess sits just below -pi.
-  // An unwrapped residual would see ~2*pi of error and wind the pose round the circle.
+  // The measured turn carries vertex 1 across +pi; its initial guess sits just past -pi, only
+  // 0.22 rad from the answer. An unwrapped residual would see 6.5 rad instead.
   PoseGraph2d graph;
   graph.addVertex({0.0, 0.0, 3.0});
   graph.addVertex({0.0, 0.0, -3.1});
   graph.addEdge({0, 1, {0.0, 0.0, 0.4}, Eigen::Matrix3d::Identity(), false});
-  graph.optimize();
+  const PoseGraphSummary summary = graph.optimize();
+  const double gap = normalizeAngle(3.4) - -3.1;
+  EXPECT_NEAR(summary.initial_cost, 0.5 * gap * gap, 1e-12);
   EXPECT_NEAR(graph.vertex(1).yaw, normalizeAngle(3.4), 1e-9);
-  EXPECT_LT(graph.vertex(1).yaw, -2.8);  // stays in [-pi, pi)
 }
 
 TEST(PoseGraph2dTest, ParallelEdgesGiveTheInformationWeightedMean) {
@@ -130,6 +131,22 @@ TEST(PoseGraph2dTest, ParallelEdgesGiveTheInformationWeightedMean) {
   EXPECT_NEAR(graph.vertex(1).x, 1.75, 1e-6);
   EXPECT_NEAR(graph.vertex(1).y, 0.0, 1e-6);
   EXPECT_NEAR(graph.vertex(1).yaw, 0.0, 1e-6);
+}
+
+TEST(PoseGraph2dTest, InformationIsInTheMeasurementFrame) {
+  // g2o's convention: the error is m⁻¹ ∘ (a⁻¹ ∘ b), so with a measured quarter turn the
+  // information's y entry weighs the error along a's x axis. Two measurements of the forward
+  // step, x = 1 with (ixx, iyy) = (1, 3) and x = 2 with (3, 1), give (3*1 + 1*2) / 4 = 1.25;
+  // information taken in a's frame would give 1.75.
+  PoseGraph2d graph;
+  graph.addVertex({});
+  graph.addVertex({});
+  graph.addEdge({0, 1, {1.0, 0.0, M_PI / 2}, Eigen::Vector3d(1, 3, 1).asDiagonal(), false});
+  graph.addEdge({0, 1, {2.0, 0.0, M_PI / 2}, Eigen::Vector3d(3, 1, 1).asDiagonal(), false});
+  graph.optimize();
+  EXPECT_NEAR(graph.vertex(1).x, 1.25, 1e-6);
+  EXPECT_NEAR(graph.vertex(1).y, 0.0, 1e-6);
+  EXPECT_NEAR(graph.vertex(1).yaw, M_PI / 2, 1e-6);
 }
 
 TEST(PoseGraph2dTest, LoopClosuresRemoveTheOdometryDrift) {

@@ -86,7 +86,8 @@ double squaredError(const PoseGraphEdge& edge, const State& state) {
 // Ceres' cost 0.5 * sum rho(s), with `closure_loss` (nullptr: quadratic) on loop closures;
 // fills `closures` with each closure's chi2 and weight rho'(s) when given.
 double evaluate(const std::vector<PoseGraphEdge>& edges, const State& state,
-                const ceres::LossFunction* closure_loss, std::vector<LoopClosureResidual>* closures) {
+                const ceres::LossFunction* closure_loss,
+                std::vector<LoopClosureResidual>* closures) {
   double cost = 0.0;
   for (std::size_t i = 0; i < edges.size(); ++i) {
     const double chi2 = squaredError(edges[i], state);
@@ -154,9 +155,7 @@ ceres::Solver::Options solverOptions(int max_iterations, bool final_stage) {
   return options;
 }
 
-bool isVertex(int id, std::size_t count) {
-  return id >= 0 && static_cast<std::size_t>(id) < count;
-}
+bool isVertex(int id, std::size_t count) { return id >= 0 && static_cast<std::size_t>(id) < count; }
 
 std::string notAVertex(const char* what, int id, std::size_t count) {
   return std::string("PoseGraph2d: ") + what + " " + std::to_string(id) +
@@ -177,7 +176,9 @@ void PoseGraph2d::addEdge(const PoseGraphEdge& edge) {
   if (!isVertex(edge.to, vertices_.size())) {
     throw std::invalid_argument(notAVertex("edge.to", edge.to, vertices_.size()));
   }
-  if (edge.from == edge.to) throw std::invalid_argument("PoseGraph2d: edge joins a vertex to itself");
+  if (edge.from == edge.to) {
+    throw std::invalid_argument("PoseGraph2d: edge joins a vertex to itself");
+  }
   const Eigen::Matrix3d& info = edge.information;
   const bool symmetric = info.allFinite() && (info - info.transpose()).cwiseAbs().maxCoeff() <=
                                                  1e-9 * info.cwiseAbs().maxCoeff();
@@ -188,12 +189,16 @@ void PoseGraph2d::addEdge(const PoseGraphEdge& edge) {
 }
 
 void PoseGraph2d::setVertex(int id, const Pose2& pose) {
-  if (!isVertex(id, vertices_.size())) throw std::out_of_range(notAVertex("id", id, vertices_.size()));
+  if (!isVertex(id, vertices_.size())) {
+    throw std::out_of_range(notAVertex("id", id, vertices_.size()));
+  }
   vertices_[static_cast<std::size_t>(id)] = pose;
 }
 
 const Pose2& PoseGraph2d::vertex(int id) const {
-  if (!isVertex(id, vertices_.size())) throw std::out_of_range(notAVertex("id", id, vertices_.size()));
+  if (!isVertex(id, vertices_.size())) {
+    throw std::out_of_range(notAVertex("id", id, vertices_.size()));
+  }
   return vertices_[static_cast<std::size_t>(id)];
 }
 
@@ -207,8 +212,7 @@ PoseGraphSummary PoseGraph2d::optimize(const PoseGraphOptions& options) {
   PoseGraphSummary summary;
   if (vertices_.empty()) return summary;
   if (!isVertex(options.fixed_vertex, vertices_.size())) {
-    throw std::invalid_argument(
-        notAVertex("fixed_vertex", options.fixed_vertex, vertices_.size()));
+    throw std::invalid_argument(notAVertex("fixed_vertex", options.fixed_vertex, vertices_.size()));
   }
 
   // Ceres works on raw arrays; one (x, y, yaw) block per vertex keeps the problem small.

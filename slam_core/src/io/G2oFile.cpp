@@ -90,8 +90,8 @@ std::string formatG2o(const PoseGraph2d& graph) {
     const Eigen::Matrix3d& info = e.information;
     std::snprintf(line, sizeof(line),
                   "EDGE_SE2 %d %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", e.from,
-                  e.to, m.x, m.y, m.yaw, info(0, 0), info(0, 1), info(0, 2), info(1, 1),
-                  info(1, 2), info(2, 2));
+                  e.to, m.x, m.y, m.yaw, info(0, 0), info(0, 1), info(0, 2), info(1, 1), info(1, 2),
+                  info(2, 2));
     out += line;
   }
   return out;
@@ -133,7 +133,8 @@ PoseGraph2d readG2o(const std::string& path) {
       info(1, 2) = info(2, 1) = parse.number(10);
       info(2, 2) = parse.number(11);
       if (info.llt().info() != Eigen::Success) parse.fail("information is not positive definite");
-      if (e.from_id == e.to_id) parse.fail("edge joins vertex " + std::to_string(e.from_id) + " to itself");
+      if (e.from_id == e.to_id)
+        parse.fail("edge joins vertex " + std::to_string(e.from_id) + " to itself");
       edges.push_back(std::move(e));
     }
   }

@@ -1,6 +1,7 @@
 #include "slam_core/pipelines/PipelineRegistry.h"
 
 #include "slam_core/pipelines/EkfOdometryPipeline.h"
+#include "slam_core/pipelines/GraphSlamPipeline.h"
 #include "slam_core/pipelines/LidarOdometryPipeline.h"
 
 namespace slamsim::core {
@@ -26,6 +27,11 @@ PipelineRegistry makeRegistry() {
         settings.use_imu = true;
         settings.imu = s.imu_noise;
         return std::make_unique<EkfOdometryPipeline>(settings, origin);
+      }));
+  r.add(makePipelineEntry<GraphSlamSettings>(
+      "graph", "pose graph of scan-matched keyframes with loop closure (Ceres)",
+      {false, false, true}, [](const GraphSlamSettings& s, const Pose2& origin) {
+        return std::make_unique<GraphSlamPipeline>(s, origin);
       }));
   return r;
 }

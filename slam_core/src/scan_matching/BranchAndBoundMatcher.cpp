@@ -9,8 +9,6 @@ namespace slamsim::core {
 namespace {
 
 constexpr double kMaxValue = 255.0;
-// Levels by which the yaw grouping of a node lags its translation level.
-constexpr int kYawLag = 2;
 
 // Translations are whole cells: one discretised scan per yaw serves every translation, and a
 // candidate's score is a sum of cell lookups.
@@ -35,9 +33,13 @@ bool searchedFirst(const Candidate& a, const Candidate& b) {
   return a.sum != b.sum ? a.sum > b.sum : a.key < b.key;
 }
 
-int cellIndex(double coordinate, double resolution) {
-  // Clamped so that a far outlier cannot overflow int; it lands off the grid either way.
-  return static_cast<int>(std::floor(std::clamp(coordinate / resolution, -1e8, 1e8)));
+// floor() of a coordinate in cells. Clamped so that a far outlier cannot overflow int (it lands
+// off the grid either way); truncation and a correction instead of std::floor, which is a library
+// call without SSE4.1 and dominated the search.
+int cellIndex(double cells) {
+  const double v = std::min(std::max(cells, -1e8), 1e8);
+  const int t = static_cast<int>(v);
+  return t - (v < t);
 }
 
 // Likelihood exp(-d^2 / 2 sigma^2) of the nearest map point at each cell centre, cut at 3 sigma:
@@ -63,7 +65,8 @@ MaxGrid likelihoodGrid(const std::vector<Eigen::Vector2d>& points,
   const float far = static_cast<float>(cutoff * cutoff);
   std::vector<float> nearest(cells, std::numeric_limits<float>::infinity());
   for (const Eigen::Vector2d& p : points) {
-    const int c0 = cellIndex(p.x() - origin->x(), res), r0 = cellIndex(p.y() - origin->y(), res);
+    const int c0 = cellIndex((p.x() - origin->x()) / res);
+    const int r0 = cellIndex((p.y() - origin->y()) / res);
     for (int r = std::max(0, r0 - radius); r <= std::min(grid.height - 1, r0 + radius); ++r) {
       const double dy = origin->y() + (r + 0.5) * res - p.y();
       for (int c = std::max(0, c0 - radius); c <= std::min(grid.width - 1, c0 + radius); ++c) {
@@ -145,6 +148,11 @@ struct CellBox {
 // Max of a level over the cells [x0, x1 + 2^h) x [y0, y1 + 2^h) shifted by (i, j): blocks of the
 // level starting every 2^h cells from x0 up to x1 (and from y0 to y1) cover it.
 uint8_t maxOverBox(const MaxGrid& level, int size, const CellBox& box, int i, int j) {
+  if (box.x1 - box.x0 <= size && box.y1 - box.y0 <= size) {
+    // Two starts per axis: the common case, where the sweep is at most a block wide.
+    return std::max(std::max(level.at(box.x0 + i, box.y0 + j), level.at(box.x1 + i, box.y0 + j)),
+                    std::max(level.at(box.x0 + i, box.y1 + j), level.at(box.x1 + i, box.y1 + j)));
+  }
   uint8_t value = 0;
   for (int y = box.y0;; y = std::min(y + size, box.y1)) {
     for (int x = box.x0;; x = std::min(x + size, box.x1)) {
@@ -157,36 +165,42 @@ uint8_t maxOverBox(const MaxGrid& level, int size, const CellBox& box, int i, in
 }
 
 // Depth-first branch and bound (Hess et al. 2016, Algorithm 3) over yaws and translations. The
-// paper scores every yaw of the window at the top level; with the step of eq. (7) that is
-// thousands of yaws for long ranges and a wide window, so yaws are grouped too: a node of 2^a
-// yaws is bounded at level h by the boxes each point sweeps over the group, then split in two
-// until single yaws are split into translation blocks as in the paper. Children are searched best
-// first; a node is dropped when its bound cannot beat the best pose so far. `best_` starts as the
-// bar set by min_score with an infinite key, so a pose must reach min_score to be kept.
+// paper scores every yaw of the window on the top level; with the step of eq. (7) that is
+// thousands of yaws for long ranges and a wide window, and that first pass alone would exceed the
+// time budget. So a node of level h also groups 2^h yaws: the farthest point sweeps about 2^h
+// cells over them (one per step), and the node is bounded on level h over the box each point
+// sweeps, widened by the block. Splitting a node halves its translations and its yaws, down to
+// single poses on level 0 (measured against grouping 2^(h-1) or 2^(h-2) yaws per level: fewest
+// lookups). Children are searched best first; a node is dropped when its bound cannot beat the
+// best pose so far. `best_` starts as the bar set by min_score with an infinite key, so a pose
+// must reach min_score to be kept.
 class BranchAndBound {
  public:
   BranchAndBound(const std::vector<MaxGrid>& levels, const std::vector<Eigen::Vector2d>& points,
                  const Pose2& center, const SearchWindow& window, const Eigen::Vector2d& origin,
                  double resolution, uint32_t min_sum)
       : levels_(levels),
-        points_(points),
         center_(center),
         window_(window),
-        offset_(Eigen::Vector2d(center.x, center.y) - origin),
-        resolution_(resolution),
+        offset_((Eigen::Vector2d(center.x, center.y) - origin) / resolution),
         slot_(static_cast<size_t>(window.yaws()), -1) {
     best_.sum = min_sum;
     best_.key = std::numeric_limits<int64_t>::max();
+    // In cells from here on: a cell index is then one floor, no division.
+    points_.reserve(points.size());
     ranges_.reserve(points.size());
-    for (const Eigen::Vector2d& p : points) ranges_.push_back(p.norm());
+    for (const Eigen::Vector2d& p : points) {
+      points_.push_back(p / resolution);
+      ranges_.push_back(points_.back().norm());
+    }
   }
 
   void run() {
     const int top = static_cast<int>(levels_.size()) - 1;
-    const int a = groupLogAt(top), size = 1 << top, n = window_.linear_cells;
+    const int size = 1 << top, n = window_.linear_cells;
     std::vector<Candidate> candidates;
-    for (int k = 0; k < window_.yaws(); k += 1 << a) {
-      const int group = groupLog(k, a);
+    for (int k = 0; k < window_.yaws(); k += size) {
+      const int group = groupLog(k, top);
       if (group > 0) sweptBoxes(k, group, &boxes_);
       for (int j = -n; j <= n; j += size) {
         for (int i = -n; i <= n; i += size) {
@@ -239,7 +253,6 @@ class BranchAndBound {
   // The group of 2^a yaws from k shrinks to a single yaw (a = 0) at the window's end.
   int groupLog(int k, int a) const { return k + 1 < window_.yaws() ? a : 0; }
 
-  // Yaws per node at level h: 2^(h - kYawLag), whose sweep at the farthest point is a fraction
   // of the node's block, so grouping loosens the bound little.
   static int groupLogAt(int h) { return std::max(0, h - kYawLag); }
 
@@ -251,8 +264,8 @@ class BranchAndBound {
       slot = static_cast<int>(cells_.size());
       const double c = std::cos(yaw(k)), s = std::sin(yaw(k));
       for (const Eigen::Vector2d& p : points_) {
-        cells_.push_back(cellIndex(c * p.x() - s * p.y() + offset_.x(), resolution_));
-        cells_.push_back(cellIndex(s * p.x() + c * p.y() + offset_.y(), resolution_));
+        cells_.push_back(cellIndex(c * p.x() - s * p.y() + offset_.x()));
+        cells_.push_back(cellIndex(s * p.x() + c * p.y() + offset_.y()));
       }
     }
     return cells_.data() + slot;
@@ -287,8 +300,8 @@ class BranchAndBound {
       const Eigen::Vector2d& p = points_[n];
       const double x = c * p.x() - s * p.y() + offset_.x(), y = s * p.x() + c * p.y() + offset_.y();
       const double reach = chord * ranges_[n] + 1e-6;
-      (*boxes)[n] = {cellIndex(x - reach, resolution_), cellIndex(y - reach, resolution_),
-                     cellIndex(x + reach, resolution_), cellIndex(y + reach, resolution_)};
+      (*boxes)[n] = {cellIndex(x - reach), cellIndex(y - reach), cellIndex(x + reach),
+                     cellIndex(y + reach)};
     }
   }
 
@@ -312,7 +325,7 @@ class BranchAndBound {
       }
       // Translations halve; so do yaws while the group is wider than the next level's.
       const int child_h = h - 1, s = 1 << child_h, n = window_.linear_cells;
-      const int child_a = std::min(parent.a, groupLogAt(child_h));
+      const int child_a = std::min(parent.a, child_h);
       std::array<Candidate, 8> children;
       size_t kept = 0;
       const int end = std::min(parent.k + (1 << parent.a), window_.yaws());
@@ -340,13 +353,12 @@ class BranchAndBound {
   }
 
   const std::vector<MaxGrid>& levels_;
-  const std::vector<Eigen::Vector2d>& points_;
   Pose2 center_;
   SearchWindow window_;
-  Eigen::Vector2d offset_;  // window centre from the grid origin
-  double resolution_;
-  std::vector<double> ranges_;
-  std::vector<int> slot_;  // per yaw: offset into cells_, or -1
+  Eigen::Vector2d offset_;               // window centre from the grid origin, cells
+  std::vector<Eigen::Vector2d> points_;  // sensor frame, cells
+  std::vector<double> ranges_;           // cells
+  std::vector<int> slot_;                // per yaw: offset into cells_, or -1
   std::vector<int> cells_;
   std::vector<CellBox> boxes_;
   Candidate best_;
