@@ -13,6 +13,7 @@ endfunction()
 
 slamsim_test(config_tests
   SOURCES
+    config/ConfigFieldsTest.cpp
     config/ConfigNodeTest.cpp
   LIBS slamsim_config)
 
@@ -21,6 +22,11 @@ slamsim_test(slam_core_tests
     slam_core/BranchAndBoundMatcherTest.cpp
     slam_core/CarmenLogReaderTest.cpp
     slam_core/G2oFileTest.cpp
+    slam_core/GraphSlamPipelineTest.cpp
+    slam_core/LoopClosureLabelsTest.cpp
+    slam_core/OdometryBufferTest.cpp
+    slam_core/PipelineRegistryTest.cpp
+    slam_core/ScanArchiveTest.cpp
     slam_core/PoseGraph2dTest.cpp
     slam_core/MapServerFormatTest.cpp
     slam_core/MecanumKinematicsMathTest.cpp

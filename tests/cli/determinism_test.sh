@@ -30,6 +30,13 @@ fusion_scenario="$(dirname "$scenario")/office_corridor_slam.yaml"
 for f in estimate.tum map.pgm overlay.png sensors/imu.csv sensors/encoders.csv sensors/log.clf; do
   cmp "$work/f1/$f" "$work/f2/$f"
 done
+# The graph back end (Ceres, loop closures), with output paths of different lengths.
+"$bin" run "$slam_scenario" --set slam.pipeline=graph --out "$work/g1" >/dev/null
+"$bin" run "$slam_scenario" --set slam.pipeline=graph --out "$work/graph_second_run" >/dev/null
+for f in estimate.tum estimate_online.tum graph.g2o map.pgm overlay.png; do
+  cmp "$work/g1/$f" "$work/graph_second_run/$f"
+done
+cmp <(strip_timing "$work/g1/metrics.json") <(strip_timing "$work/graph_second_run/metrics.json")
 # The seed is echoed in run.json, so another seed gives another run.json.
 ! cmp -s "$work/a/run.json" "$work/c/run.json"
 echo "1 passed, 0 failed"

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "SyntheticRoom.h"
 #include "slam_core/scan_matching/BranchAndBoundMatcher.h"
@@ -136,6 +137,12 @@ TEST(BranchAndBoundMatcherTest, EqualsAnExhaustiveSearchOnASmallWindow) {
       {7, {3.0, 2.0, 0.0}, 0.4, 0.2, 0.0, squareScanAt({1.4, 1.6, 0.4}, 180)},
       // Many top-level blocks of a shallow stack, and a bar only some poses reach.
       {3, {2.5, 2.5, 0.3}, 1.0, 0.2, 0.3, roomScan(kTruth)},
+      // No stack at all: the search is the exhaustive one.
+      {1, {2.7, 2.5, 0.5}, 0.2, 0.1, 0.0, roomScan(kTruth)},
+      // Every yaw: groups of yaws whose sweep is wider than a block.
+      {7, {2.9, 2.5, 3.0}, 0.2, M_PI, 0.0, roomScan(kTruth)},
+      // At a corner of the map: most points off the grid, blocks over its edge.
+      {7, {-0.3, 4.2, 2.0}, 0.6, 0.4, 0.0, roomScan(kTruth)},
   };
   const std::vector<Eigen::Vector2d> map = roomMapPoints();
   for (size_t n = 0; n < cases.size(); ++n) {
@@ -153,6 +160,77 @@ TEST(BranchAndBoundMatcherTest, EqualsAnExhaustiveSearchOnASmallWindow) {
                                 &exhaustive, &exhaustive_score);
     ASSERT_TRUE(exhaustive_found);
     ASSERT_EQ(bnb_found, exhaustive_found);
+    EXPECT_EQ(bnb_score, exhaustive_score);
+    EXPECT_EQ(bnb.x, exhaustive.x);
+    EXPECT_EQ(bnb.y, exhaustive.y);
+    EXPECT_EQ(bnb.yaw, exhaustive.yaw);
+  }
+}
+
+TEST(BranchAndBoundMatcherTest, EqualsAnExhaustiveSearchAtScatteredWindows) {
+  // Mostly windows without the truth: flat fields of near-equal poses, where a bound that is too
+  // tight anywhere (a sweep cut short, a block edge) loses the optimum sooner or later.
+  const BranchAndBoundMatcher matcher(roomMapPoints());
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> x(0.3, 5.7), y(0.3, 3.7), yaw(-M_PI, M_PI);
+  const double windows[][2] = {{0.3, 0.3}, {0.5, 1.0}, {0.2, M_PI}};
+  for (int n = 0; n < 24; ++n) {
+    SCOPED_TRACE(n);
+    const std::vector<Eigen::Vector2d> scan = roomScan({x(rng), y(rng), yaw(rng)});
+    const Pose2 center{x(rng), y(rng), yaw(rng)};
+    const double linear = windows[n % 3][0], angular = windows[n % 3][1];
+    Pose2 bnb, exhaustive;
+    double bnb_score = -1.0, exhaustive_score = -2.0;
+    ASSERT_TRUE(matcher.match(scan, center, linear, angular, 0.0, &bnb, &bnb_score));
+    ASSERT_TRUE(matcher.matchExhaustive(scan, center, linear, angular, 0.0, &exhaustive,
+                                        &exhaustive_score));
+    EXPECT_EQ(bnb_score, exhaustive_score);
+    EXPECT_EQ(bnb.x, exhaustive.x);
+    EXPECT_EQ(bnb.y, exhaustive.y);
+    EXPECT_EQ(bnb.yaw, exhaustive.yaw);
+    // With the bar at the optimum, every node on the way to it must be kept: one bound below
+    // the optimum's score loses it.
+    Pose2 barred;
+    double barred_score = -3.0;
+    ASSERT_TRUE(
+        matcher.match(scan, center, linear, angular, exhaustive_score, &barred, &barred_score));
+    EXPECT_EQ(barred_score, exhaustive_score);
+    EXPECT_EQ(barred.yaw, exhaustive.yaw);
+  }
+}
+
+TEST(BranchAndBoundMatcherTest, EqualsAnExhaustiveSearchOnSharpDots) {
+  // Isolated dots with a kernel far narrower than a cell: each dot lights its own cell only, so a
+  // point whose sweep a bound misses by one cell loses all of its value, and with the bar at the
+  // optimum one such miss on the way to it loses the optimum.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> x(0.0, 6.0), y(0.0, 4.0), yaw(-M_PI, M_PI);
+  std::uniform_real_distribution<double> local(-4.0, 4.0), unit(-1.0, 1.0);
+  std::vector<Eigen::Vector2d> dots;
+  for (int n = 0; n < 400; ++n) dots.emplace_back(x(rng), y(rng));
+  BranchAndBoundSettings settings;
+  settings.sigma = 0.01;
+  const BranchAndBoundMatcher matcher(dots, settings);
+  const double windows[][2] = {{0.3, 0.5}, {0.6, 0.2}, {0.2, M_PI}};
+  for (int n = 0; n < 12; ++n) {
+    SCOPED_TRACE(n);
+    // Half of the scan is dots seen from `truth`, half clutter.
+    const Pose2 truth{x(rng), y(rng), yaw(rng)};
+    std::vector<Eigen::Vector2d> scan;
+    for (int p = 0; p < 60; ++p) {
+      const Pose2 dot =
+          truth.inverse().compose({dots[p * 6 + n % 6].x(), dots[p * 6 + n % 6].y(), 0});
+      scan.emplace_back(dot.x, dot.y);
+      scan.emplace_back(local(rng), local(rng));
+    }
+    const double linear = windows[n % 3][0], angular = windows[n % 3][1];
+    const Pose2 center{truth.x + 0.5 * linear * unit(rng), truth.y + 0.5 * linear * unit(rng),
+                       truth.yaw + 0.5 * std::min(angular, 1.0) * unit(rng)};
+    Pose2 exhaustive, bnb;
+    double exhaustive_score = -1.0, bnb_score = -2.0;
+    ASSERT_TRUE(matcher.matchExhaustive(scan, center, linear, angular, 0.0, &exhaustive,
+                                        &exhaustive_score));
+    ASSERT_TRUE(matcher.match(scan, center, linear, angular, exhaustive_score, &bnb, &bnb_score));
     EXPECT_EQ(bnb_score, exhaustive_score);
     EXPECT_EQ(bnb.x, exhaustive.x);
     EXPECT_EQ(bnb.y, exhaustive.y);
@@ -204,6 +282,32 @@ TEST(BranchAndBoundMatcherTest, EachLevelHoldsTheMaxOfItsBlockOfLikelihoods) {
     }
     EXPECT_EQ(mismatches, 0);
   }
+}
+
+TEST(BranchAndBoundMatcherTest, AHugeWindowIsCappedWhereTheScanLeavesTheGrid) {
+  const BranchAndBoundMatcher matcher(roomMapPoints());
+  const std::vector<Eigen::Vector2d> scan = roomScan(kTruth);
+  Pose2 found;
+  double score = 0.0;
+  ASSERT_TRUE(matcher.match(scan, kMapPose, 1e6, M_PI / 3, 0.6, &found, &score));
+  expectWithinOneStep(found, kTruth, matcher.resolution(),
+                      angularSearchStep(matcher.resolution(), maxRange(scan)));
+}
+
+TEST(BranchAndBoundMatcherTest, NonFinitePointsAreLeftOut) {
+  const BranchAndBoundMatcher matcher(roomMapPoints());
+  const std::vector<Eigen::Vector2d> scan = roomScan(kTruth);
+  std::vector<Eigen::Vector2d> dirty = scan;
+  dirty.emplace_back(std::numeric_limits<double>::infinity(), 0.0);
+  dirty.emplace_back(std::numeric_limits<double>::quiet_NaN(), 1.0);
+  Pose2 clean_pose, dirty_pose;
+  double clean_score = 0.0, dirty_score = 0.0;
+  ASSERT_TRUE(matcher.match(scan, kMapPose, 2.0, M_PI / 3, 0.6, &clean_pose, &clean_score));
+  ASSERT_TRUE(matcher.match(dirty, kMapPose, 2.0, M_PI / 3, 0.6, &dirty_pose, &dirty_score));
+  EXPECT_EQ(dirty_score, clean_score);
+  EXPECT_EQ(dirty_pose.x, clean_pose.x);
+  EXPECT_EQ(dirty_pose.y, clean_pose.y);
+  EXPECT_EQ(dirty_pose.yaw, clean_pose.yaw);
 }
 
 TEST(BranchAndBoundMatcherTest, EmptyMapOrEmptyScanFindsNothing) {

@@ -28,8 +28,28 @@ TEST(OccupancyGridTest, WallIsOccupiedAndTheSpaceBeforeItFree) {
   EXPECT_EQ(r.atPoint(2.01, 0.0), OccupancyRaster::Cell::kOccupied);
   EXPECT_EQ(r.atPoint(2.01, 1.5), OccupancyRaster::Cell::kOccupied);
   EXPECT_EQ(r.atPoint(1.0, 0.0), OccupancyRaster::Cell::kFree);
-  EXPECT_EQ(r.atPoint(-2.0, 0.0), OccupancyRaster::Cell::kFree);    // cleared by no-returns
-  EXPECT_EQ(r.atPoint(3.0, 0.0), OccupancyRaster::Cell::kUnknown);  // behind the wall
+  EXPECT_EQ(r.atPoint(-2.0, 0.0), OccupancyRaster::Cell::kUnknown);  // no return: no evidence
+  EXPECT_EQ(r.atPoint(3.0, 0.0), OccupancyRaster::Cell::kUnknown);   // behind the wall
+}
+
+// Beams without a return clear free space only when asked to (max_clear_range > 0).
+TEST(OccupancyGridTest, NoReturnBeamsClearOnlyWhenConfigured) {
+  OccupancyGrid::Settings settings;
+  settings.max_clear_range = 6.0;
+  OccupancyGrid grid(settings);
+  for (int k = 0; k < 3; ++k) grid.insert(wallScan(), {0.0, 0.0, 0.0});
+  EXPECT_EQ(grid.toRaster().atPoint(-2.0, 0.0), OccupancyRaster::Cell::kFree);
+}
+
+// A dropout (a beam that missed a wall other scans see) must not erase the wall: by default a
+// no-return beam is no evidence of free space.
+TEST(OccupancyGridTest, DropoutsDoNotEraseWalls) {
+  OccupancyGrid grid;
+  LidarScan dropouts = wallScan();
+  for (double& r : dropouts.ranges) r = LidarScan::kNoReturn;
+  grid.insert(wallScan(), {0.0, 0.0, 0.0});
+  for (int k = 0; k < 20; ++k) grid.insert(dropouts, {0.0, 0.0, 0.0});
+  EXPECT_EQ(grid.toRaster().atPoint(2.01, 0.0), OccupancyRaster::Cell::kOccupied);
 }
 
 TEST(OccupancyGridTest, MapAgreementOfAPerfectMapIsOne) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace slamsim::core {
 
@@ -36,15 +37,23 @@ void OccupancyGrid::ensure(int col, int row) {
 }
 
 void OccupancyGrid::insert(const LidarScan& scan, const Pose2& sensor) {
+  insertRays(sensor, scan.ranges.size(), [&](size_t i) {
+    return std::pair<double, double>(scan.angle_min + static_cast<double>(i) * scan.angle_increment,
+                                     scan.ranges[i]);
+  });
+}
+
+void OccupancyGrid::insertRays(const Pose2& sensor, size_t count,
+                               const std::function<std::pair<double, double>(size_t)>& ray) {
   const float clamp = static_cast<float>(settings_.clamp);
   const int c0 = cellOf(sensor.x), r0 = cellOf(sensor.y);
   ensure(c0, r0);
-  for (size_t i = 0; i < scan.ranges.size(); ++i) {
-    const double range = scan.ranges[i];
+  for (size_t i = 0; i < count; ++i) {
+    const auto [angle, range] = ray(i);
     const bool hit = std::isfinite(range);
     const double length = hit ? range : settings_.max_clear_range;
     if (length <= 0.0) continue;
-    const double a = sensor.yaw + scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    const double a = sensor.yaw + angle;
     const int c1 = cellOf(sensor.x + length * std::cos(a)),
               r1 = cellOf(sensor.y + length * std::sin(a));
     ensure(c1, r1);

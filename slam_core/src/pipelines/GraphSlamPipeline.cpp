@@ -63,8 +63,11 @@ PoseEstimate GraphSlamPipeline::addScan(const LidarScan& scan, const Pose2& lase
   }
   front_end_of_scan_.push_back(front_end_pose);
   scan_times_.push_back(scan.time);
-  scans_.add(scan, laser_in_base);
-  if (isKeyframe(front_end_pose)) addKeyframe(scan, front_end_pose, laser_in_base);
+  scans_.add(scan, laser_in_base, odometry ? odometry->velocity : std::nullopt);
+  if (isKeyframe(front_end_pose)) {
+    addKeyframe(scan, front_end_pose, laser_in_base,
+                odometry ? odometry->velocity : std::optional<Twist2>());
+  }
   keyframe_of_scan_.push_back(static_cast<int>(keyframes_.size()) - 1);
   return {scan.time, correction_.compose(front_end_pose)};
 }
@@ -84,12 +87,14 @@ Eigen::Matrix3d GraphSlamPipeline::odometryInformation(const Pose2& step) const 
 }
 
 void GraphSlamPipeline::addKeyframe(const LidarScan& scan, const Pose2& front_end_pose,
-                                    const Pose2& laser_in_base) {
+                                    const Pose2& laser_in_base,
+                                    const std::optional<Twist2>& velocity) {
   Keyframe k;
   k.scan = front_end_of_scan_.size() - 1;
   k.front_end = front_end_pose;
   k.laser_in_base = laser_in_base;
-  k.points = front_end_.scanPoints(scan, std::nullopt, laser_in_base);
+  // De-skewed to the first beam like the front end's points, the instant the pose refers to.
+  k.points = front_end_.scanPoints(scan, velocity, laser_in_base);
   const int id = graph_.addVertex(correction_.compose(front_end_pose));
   if (!keyframes_.empty()) {
     const Pose2 step = keyframes_.back().front_end.between(front_end_pose);

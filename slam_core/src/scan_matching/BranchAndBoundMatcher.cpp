@@ -122,14 +122,23 @@ MaxGrid nextLevel(const MaxGrid& below, int h) {
   return up;
 }
 
+// `center_cells`: the window centre from the grid origin, in cells.
 SearchWindow searchWindow(const std::vector<Eigen::Vector2d>& points, double resolution,
+                          const MaxGrid& grid, const Eigen::Vector2d& center_cells,
                           double linear_window, double angular_window) {
   SearchWindow window;
-  // The epsilon keeps a window that is a whole number of cells from losing its last one.
-  window.linear_cells =
-      static_cast<int>(std::floor(std::max(0.0, linear_window) / resolution + 1e-9));
   double max_range = 0.0;
   for (const Eigen::Vector2d& p : points) max_range = std::max(max_range, p.norm());
+  // A translation farther from every cell of the grid than the scan reaches puts every point off
+  // it: capping there keeps a huge window (a "search everywhere") finite.
+  const double far_x =
+      std::max(std::abs(center_cells.x()), std::abs(grid.width - center_cells.x()));
+  const double far_y =
+      std::max(std::abs(center_cells.y()), std::abs(grid.height - center_cells.y()));
+  const double useful = std::max(far_x, far_y) * resolution + max_range + resolution;
+  // The epsilon keeps a window that is a whole number of cells from losing its last one.
+  window.linear_cells = static_cast<int>(
+      std::floor(std::min(std::max(0.0, linear_window), useful) / resolution + 1e-9));
   const double half = std::min(std::max(0.0, angular_window), M_PI);
   const double step = angularSearchStep(resolution, max_range);
   if (half > 0.0 && step > 0.0) {
@@ -148,11 +157,6 @@ struct CellBox {
 // Max of a level over the cells [x0, x1 + 2^h) x [y0, y1 + 2^h) shifted by (i, j): blocks of the
 // level starting every 2^h cells from x0 up to x1 (and from y0 to y1) cover it.
 uint8_t maxOverBox(const MaxGrid& level, int size, const CellBox& box, int i, int j) {
-  if (box.x1 - box.x0 <= size && box.y1 - box.y0 <= size) {
-    // Two starts per axis: the common case, where the sweep is at most a block wide.
-    return std::max(std::max(level.at(box.x0 + i, box.y0 + j), level.at(box.x1 + i, box.y0 + j)),
-                    std::max(level.at(box.x0 + i, box.y1 + j), level.at(box.x1 + i, box.y1 + j)));
-  }
   uint8_t value = 0;
   for (int y = box.y0;; y = std::min(y + size, box.y1)) {
     for (int x = box.x0;; x = std::min(x + size, box.x1)) {
@@ -183,7 +187,8 @@ class BranchAndBound {
         center_(center),
         window_(window),
         offset_((Eigen::Vector2d(center.x, center.y) - origin) / resolution),
-        slot_(static_cast<size_t>(window.yaws()), -1) {
+        slot_(static_cast<size_t>(window.yaws()), -1),
+        box_slot_(static_cast<size_t>(window.yaws()) * levels.size(), -1) {
     best_.sum = min_sum;
     best_.key = std::numeric_limits<int64_t>::max();
     // In cells from here on: a cell index is then one floor, no division.
@@ -201,10 +206,10 @@ class BranchAndBound {
     std::vector<Candidate> candidates;
     for (int k = 0; k < window_.yaws(); k += size) {
       const int group = groupLog(k, top);
-      if (group > 0) sweptBoxes(k, group, &boxes_);
+      const CellBox* boxes = group > 0 ? sweptBoxes(k, group) : nullptr;
       for (int j = -n; j <= n; j += size) {
         for (int i = -n; i <= n; i += size) {
-          const Candidate c = group > 0 ? swept(top, k, group, i, j) : exact(top, k, i, j);
+          const Candidate c = boxes ? swept(top, k, group, boxes, i, j) : exact(top, k, i, j);
           if (!pruned(c)) candidates.push_back(c);
         }
       }
@@ -253,9 +258,6 @@ class BranchAndBound {
   // The group of 2^a yaws from k shrinks to a single yaw (a = 0) at the window's end.
   int groupLog(int k, int a) const { return k + 1 < window_.yaws() ? a : 0; }
 
-  // of the node's block, so grouping loosens the bound little.
-  static int groupLogAt(int h) { return std::max(0, h - kYawLag); }
-
   // Cells of the points for yaw k at translation (0, 0), interleaved x, y; computed on first use
   // (most yaws of a wide window are pruned as groups and never discretised).
   const int* cells(int k) {
@@ -287,29 +289,52 @@ class BranchAndBound {
     return {k, 0, i, j, sum, key(k, i, j)};
   }
 
-  // Each point of yaw k' in the group stays within the chord 2 rho sin(phi / 2) of its position
-  // at the group's middle yaw, phi the half-width of the group; the margin absorbs rounding.
-  void sweptBoxes(int k, int a, std::vector<CellBox>* boxes) const {
+  // The boxes of the group of 2^a yaws from k, one per point; computed on first use, as a group
+  // is met again under each translation block it is searched with. Each point of a yaw in the
+  // group stays within the chord 2 rho sin(phi / 2) of its position at the group's middle yaw, phi
+  // the half-width of the group; the margin absorbs rounding.
+  const CellBox* sweptBoxes(int k, int a) {
+    // Groups of 2^a yaws start at multiples of 2^a: one slot per (a, k / 2^a).
+    int& slot = box_slot_[static_cast<size_t>(a) * window_.yaws() + (k >> a)];
+    if (slot >= 0) return box_cells_.data() + slot;
+    slot = static_cast<int>(box_cells_.size());
     const int last = std::min(k + (1 << a), window_.yaws()) - 1;
     const double middle = yaw(0.5 * (k + last));
     const double half = 0.5 * (last - k) * window_.angular_step;
     const double chord = 2.0 * std::sin(0.5 * half);
     const double c = std::cos(middle), s = std::sin(middle);
-    boxes->resize(points_.size());
     for (size_t n = 0; n < points_.size(); ++n) {
       const Eigen::Vector2d& p = points_[n];
       const double x = c * p.x() - s * p.y() + offset_.x(), y = s * p.x() + c * p.y() + offset_.y();
       const double reach = chord * ranges_[n] + 1e-6;
-      (*boxes)[n] = {cellIndex(x - reach), cellIndex(y - reach), cellIndex(x + reach),
-                     cellIndex(y + reach)};
+      box_cells_.push_back(
+          {cellIndex(x - reach), cellIndex(y - reach), cellIndex(x + reach), cellIndex(y + reach)});
     }
+    return box_cells_.data() + slot;
   }
 
-  // Bound of the group whose boxes_ are current.
-  Candidate swept(int h, int k, int a, int i, int j) const {
+  // Bound of a group of yaws from its boxes. This loop is most of the search time: the
+  // common case (a box at most a block wide, on the grid) takes four lookups and no bounds checks.
+  Candidate swept(int h, int k, int a, const CellBox* boxes, int i, int j) const {
     const MaxGrid& level = levels_[static_cast<size_t>(h)];
+    const int size = 1 << h, dx = i + level.pad, dy = j + level.pad;
+    const auto width = static_cast<unsigned>(level.width);
+    const auto height = static_cast<unsigned>(level.height);
+    const uint8_t* values = level.cells.data();
     uint32_t sum = 0;
-    for (const CellBox& box : boxes_) sum += maxOverBox(level, 1 << h, box, i, j);
+    for (size_t n = 0; n < points_.size(); ++n) {
+      const CellBox& box = boxes[n];
+      const auto c0 = static_cast<unsigned>(box.x0 + dx), c1 = static_cast<unsigned>(box.x1 + dx);
+      const auto r0 = static_cast<unsigned>(box.y0 + dy), r1 = static_cast<unsigned>(box.y1 + dy);
+      if (box.x1 - box.x0 <= size && box.y1 - box.y0 <= size && c0 < width && c1 < width &&
+          r0 < height && r1 < height) {
+        const uint8_t* low = values + static_cast<size_t>(r0) * width;
+        const uint8_t* high = values + static_cast<size_t>(r1) * width;
+        sum += std::max(std::max(low[c0], low[c1]), std::max(high[c0], high[c1]));
+      } else {
+        sum += maxOverBox(level, size, box, i, j);
+      }
+    }
     return {k, a, i, j, sum, key(k, i, j)};
   }
 
@@ -331,13 +356,13 @@ class BranchAndBound {
       const int end = std::min(parent.k + (1 << parent.a), window_.yaws());
       for (int k = parent.k; k < end; k += 1 << child_a) {
         const int group = groupLog(k, child_a);
-        if (group > 0) sweptBoxes(k, group, &boxes_);
+        const CellBox* boxes = group > 0 ? sweptBoxes(k, group) : nullptr;
         for (int dj = 0; dj <= s; dj += s) {
           for (int di = 0; di <= s; di += s) {
             const int i = parent.i + di, j = parent.j + dj;
             if (i > n || j > n) continue;
             const Candidate child =
-                group > 0 ? swept(child_h, k, group, i, j) : exact(child_h, k, i, j);
+                boxes ? swept(child_h, k, group, boxes, i, j) : exact(child_h, k, i, j);
             if (pruned(child)) continue;
             // Insertion into the sorted prefix: at most eight children.
             size_t at = kept++;
@@ -360,7 +385,8 @@ class BranchAndBound {
   std::vector<double> ranges_;           // cells
   std::vector<int> slot_;                // per yaw: offset into cells_, or -1
   std::vector<int> cells_;
-  std::vector<CellBox> boxes_;
+  std::vector<int> box_slot_;  // per (a, k / 2^a): offset into box_cells_, or -1
+  std::vector<CellBox> box_cells_;
   Candidate best_;
   bool found_ = false;
 };
@@ -378,8 +404,9 @@ BranchAndBoundMatcher::BranchAndBoundMatcher(const std::vector<Eigen::Vector2d>&
     : settings_(settings) {
   levels_.push_back(likelihoodGrid(map_points, settings_, &origin_));
   if (levels_.front().cells.empty()) return;
-  for (int h = 1; h < std::max(1, settings_.depth); ++h)
+  for (int h = 1; h < std::max(1, settings_.depth); ++h) {
     levels_.push_back(nextLevel(levels_.back(), h));
+  }
 }
 
 size_t BranchAndBoundMatcher::memoryBytes() const {
@@ -416,15 +443,21 @@ bool BranchAndBoundMatcher::search(const std::vector<Eigen::Vector2d>& scan_poin
                                    const Pose2& center, double linear_window, double angular_window,
                                    double min_score, bool exhaustive, Pose2* result,
                                    double* score) const {
-  if (levels_.front().cells.empty() || scan_points.empty()) return false;
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(scan_points.size());
+  for (const Eigen::Vector2d& p : scan_points) {
+    if (p.allFinite()) points.push_back(p);
+  }
+  if (levels_.front().cells.empty() || points.empty()) return false;
   const double res = settings_.resolution;
-  const SearchWindow window = searchWindow(scan_points, res, linear_window, angular_window);
+  const Eigen::Vector2d center_cells = (Eigen::Vector2d(center.x, center.y) - origin_) / res;
+  const SearchWindow window =
+      searchWindow(points, res, levels_.front(), center_cells, linear_window, angular_window);
   // Scores compare as integer sums; a pose reaches min_score when its sum reaches this.
-  const double full = kMaxValue * static_cast<double>(scan_points.size());
+  const double full = kMaxValue * static_cast<double>(points.size());
   const double bar = std::ceil(std::max(0.0, min_score) * full - 1e-6);
   if (bar > full) return false;
-  BranchAndBound bnb(levels_, scan_points, center, window, origin_, res,
-                     static_cast<uint32_t>(bar));
+  BranchAndBound bnb(levels_, points, center, window, origin_, res, static_cast<uint32_t>(bar));
   if (exhaustive) {
     bnb.exhaustive();
   } else {

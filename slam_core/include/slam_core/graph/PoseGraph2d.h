@@ -54,10 +54,12 @@ struct LoopClosureResidual {
 
 struct PoseGraphSummary {
   int iterations = 0;  // summed over the graduated stages
-  // Ceres' cost, 0.5 * sum of rho(s) over all edges, before and after.
+  // Ceres' cost, 0.5 * sum of rho(s) over all edges with the requested loss, before and after
+  // (so the two compare even when graduated stages used wider scales in between).
   double initial_cost = 0.0;
   double final_cost = 0.0;
-  // True when the solver stopped on a convergence tolerance (not on max_iterations/failure).
+  // True when the last solve stopped on a convergence tolerance (not on max_iterations or a
+  // failure), or when there was nothing to solve.
   bool converged = false;
   std::vector<LoopClosureResidual> loop_closures;  // in edge order
 };

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <utility>
 #include <vector>
 
 #include "slam_core/geometry/Pose2.h"
@@ -20,12 +22,18 @@ class OccupancyGrid {
     double log_odds_hit = 0.85;   // ln(0.7 / 0.3)
     double log_odds_miss = -0.2;  // ln(0.45 / 0.55): beams grazing a wall must not erase it
     double clamp = 3.5;
-    double max_clear_range = 6.0;  // m cleared along beams without a return
+    // m cleared along beams without a return. None by default: a missing return is as often a
+    // dropout, glass or a dark surface as open space, and clearing along dropouts erased
+    // walls (living room map IoU 0.85 with 6 m, 0.98 without).
+    double max_clear_range = 0.0;
   };
   OccupancyGrid();
   explicit OccupancyGrid(const Settings& settings);
 
   void insert(const LidarScan& scan, const Pose2& sensor_pose);
+  // `count` rays from the sensor: ray(i) is (angle in the sensor frame, range; +inf: no return).
+  void insertRays(const Pose2& sensor_pose, size_t count,
+                  const std::function<std::pair<double, double>(size_t)>& ray);
   // Occupied above probability 0.65, free below 0.35, unknown otherwise (map_server's
   // thresholds); the raster covers every cell touched.
   OccupancyRaster toRaster() const;

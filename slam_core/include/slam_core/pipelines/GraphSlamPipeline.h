@@ -129,7 +129,8 @@ class GraphSlamPipeline : public SlamPipeline {
   struct Submap;
 
   bool isKeyframe(const Pose2& front_end_pose) const;
-  void addKeyframe(const LidarScan& scan, const Pose2& front_end_pose, const Pose2& laser_in_base);
+  void addKeyframe(const LidarScan& scan, const Pose2& front_end_pose, const Pose2& laser_in_base,
+                   const std::optional<Twist2>& velocity);
   void addToSubmap(int keyframe);
   void searchLoopClosures(int keyframe);
   bool tryClosure(int keyframe, const Submap& submap, double linear_window, double angular_window);

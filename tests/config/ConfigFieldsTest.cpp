@@ -1,0 +1,83 @@
+#include <gtest/gtest.h>
+
+#include "config/ConfigFields.h"
+
+namespace slamsim::config {
+namespace {
+
+enum class Mode { kFast, kExact };
+
+struct Inner {
+  double sigma = 0.5;
+  template <class Fields>
+  void fields(Fields& f) {
+    f("sigma", sigma, Range::positive());
+  }
+};
+
+struct Outer {
+  int count = 3;
+  bool flag = false;
+  std::string name = "a";
+  Mode mode = Mode::kFast;
+  Inner inner;
+  template <class Fields>
+  void fields(Fields& f) {
+    f("count", count, Range::closed(1, 10));
+    f("flag", flag);
+    f("name", name, std::vector<std::string>{"a", "b"});
+    f.choice("mode", mode, {{"fast", Mode::kFast}, {"exact", Mode::kExact}});
+    f.section("inner", inner);
+  }
+};
+
+Outer read(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
+  const ConfigNode node = ConfigNode::loadString(yaml, "t.yaml", overrides);
+  Outer out;
+  readFields(node, out);
+  node.done();
+  return out;
+}
+
+TEST(ConfigFieldsTest, DefaultsWhenAbsentValuesWhenGiven) {
+  const Outer d = read("{}");
+  EXPECT_EQ(d.count, 3);
+  EXPECT_EQ(d.mode, Mode::kFast);
+  const Outer o = read("count: 7\nflag: true\nname: b\nmode: exact\ninner: {sigma: 0.25}\n");
+  EXPECT_EQ(o.count, 7);
+  EXPECT_TRUE(o.flag);
+  EXPECT_EQ(o.name, "b");
+  EXPECT_EQ(o.mode, Mode::kExact);
+  EXPECT_EQ(o.inner.sigma, 0.25);
+}
+
+TEST(ConfigFieldsTest, EchoIsInFieldOrderWithNestedSections) {
+  const nlohmann::ordered_json j = echoFields(read("mode: exact\n"));
+  EXPECT_EQ(j.dump(),
+            R"({"count":3,"flag":false,"name":"a","mode":"exact","inner":{"sigma":0.5}})");
+}
+
+// read -> echo -> read gives the same settings (the echo is valid YAML, being JSON).
+TEST(ConfigFieldsTest, EchoReadsBackToTheSameSettings) {
+  const Outer first = read("count: 9\nname: b\nmode: exact\ninner: {sigma: 0.125}\n");
+  const std::string echoed = echoFields(first).dump();
+  const Outer second = read(echoed);
+  EXPECT_EQ(echoFields(second).dump(), echoed);
+}
+
+TEST(ConfigFieldsTest, BadValuesNameTheKeyPath) {
+  try {
+    read("inner: {sigma: -1}\n");
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("inner.sigma"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read("mode: slow\n"), ConfigError);
+  EXPECT_THROW(read("count: 11\n"), ConfigError);
+  EXPECT_THROW(read("typo: 1\n"), ConfigError);
+  EXPECT_THROW(read("inner: {typo: 1}\n"), ConfigError);
+  EXPECT_THROW(read("{}", {"count=x"}), ConfigError);
+}
+
+}  // namespace
+}  // namespace slamsim::config

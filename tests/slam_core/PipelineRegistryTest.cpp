@@ -1,0 +1,105 @@
+#include <gtest/gtest.h>
+
+#include "SyntheticRoom.h"
+#include "slam_core/pipelines/PipelineRegistry.h"
+
+namespace slamsim::core {
+namespace {
+
+std::shared_ptr<const PipelineSettings> readSettings(const PipelineEntry& entry,
+                                                     const std::string& yaml,
+                                                     const std::vector<std::string>& set = {}) {
+  const config::ConfigNode node = config::ConfigNode::loadString(yaml, "slam.yaml", set);
+  auto settings = entry.read(node);
+  node.done();
+  return settings;
+}
+
+TEST(PipelineRegistryTest, KnowsEveryPipelineByName) {
+  const std::vector<std::string> names = PipelineRegistry::instance().names();
+  for (const char* n : {"lidar_odom", "ekf_le", "ekf_lei", "graph"}) {
+    EXPECT_TRUE(PipelineRegistry::instance().has(n)) << n;
+    EXPECT_EQ(PipelineRegistry::instance().find(n).name, n);
+  }
+  EXPECT_EQ(names.size(), 4u);
+}
+
+TEST(PipelineRegistryTest, UnknownNameListsTheKnownOnes) {
+  try {
+    PipelineRegistry::instance().find("magic");
+    FAIL() << "expected a ConfigError";
+  } catch (const config::ConfigError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("magic"), std::string::npos);
+    for (const std::string& n : PipelineRegistry::instance().names()) {
+      EXPECT_NE(message.find(n), std::string::npos) << message;
+    }
+  }
+}
+
+TEST(PipelineRegistryTest, InputsEachPipelineNeeds) {
+  const auto& r = PipelineRegistry::instance();
+  EXPECT_TRUE(r.find("ekf_lei").needs.imu);
+  EXPECT_TRUE(r.find("ekf_lei").needs.wheel_odometry);
+  EXPECT_TRUE(r.find("ekf_le").needs.wheel_odometry);
+  EXPECT_FALSE(r.find("ekf_le").needs.imu);
+  EXPECT_FALSE(r.find("lidar_odom").needs.wheel_odometry);
+  EXPECT_FALSE(r.find("graph").needs.wheel_odometry);
+  for (const std::string& n : r.names()) EXPECT_TRUE(r.find(n).needs.lidar2d) << n;
+}
+
+// Every pipeline's settings: read -> echo -> read gives the same echo, with defaults and with
+// a key changed.
+TEST(PipelineRegistryTest, SettingsRoundTripThroughTheirEcho) {
+  for (const std::string& n : PipelineRegistry::instance().names()) {
+    const PipelineEntry& entry = PipelineRegistry::instance().find(n);
+    const std::string echoed = entry.read(config::ConfigNode::loadString("{}", "d"))->echo().dump();
+    EXPECT_EQ(readSettings(entry, echoed)->echo().dump(), echoed) << n;
+  }
+  const PipelineEntry& graph = PipelineRegistry::instance().find("graph");
+  const auto changed =
+      readSettings(graph, "{}", {"loop_closure.threshold=0.7", "loop_closure.search_radius=3.5"});
+  const nlohmann::ordered_json j = changed->echo();
+  EXPECT_EQ(j["loop_closure"]["threshold"], 0.7);
+  EXPECT_EQ(j["loop_closure"]["search_radius"], 3.5);
+  EXPECT_EQ(readSettings(graph, j.dump())->echo(), j);
+}
+
+TEST(PipelineRegistryTest, BadSettingsAreConfigErrors) {
+  const PipelineEntry& graph = PipelineRegistry::instance().find("graph");
+  EXPECT_THROW(readSettings(graph, "{}", {"loop_closure.threshold=1.5"}), config::ConfigError);
+  EXPECT_THROW(readSettings(graph, "{}", {"loop_closure.typo=1"}), config::ConfigError);
+  EXPECT_THROW(readSettings(PipelineRegistry::instance().find("lidar_odom"), "{matcher: magic}"),
+               config::ConfigError);
+}
+
+// Each pipeline, built from its entry, maps the synthetic room from a resting robot: one pose
+// per scan, at the origin it was given.
+TEST(PipelineRegistryTest, EveryPipelineRunsFromItsEntry) {
+  const Pose2 origin{1.0, 2.0, 0.3};
+  for (const std::string& n : PipelineRegistry::instance().names()) {
+    const PipelineEntry& entry = PipelineRegistry::instance().find(n);
+    auto settings = entry.read(config::ConfigNode::loadString("{}", "d"));
+    std::unique_ptr<SlamPipeline> p = entry.create(*settings, origin);
+    for (int i = 0; i < 5; ++i) {
+      p->addOdometry({0.1 * i, {0.0, 0.0, 0.0}, Twist2{}});
+      ImuSample imu;
+      imu.time = 0.1 * i;
+      imu.accel.z() = 9.81;
+      p->addImu(imu);
+      LidarScan scan = test::roomScanAt(origin);
+      scan.time = 0.1 * i;
+      const PoseEstimate online = p->addScan(scan, {});
+      EXPECT_NEAR(online.pose.x, origin.x, 1e-3) << n;
+      EXPECT_NEAR(online.pose.yaw, origin.yaw, 1e-3) << n;
+    }
+    p->finish();
+    const std::vector<PoseEstimate> t = p->trajectory();
+    ASSERT_EQ(t.size(), 5u) << n;
+    EXPECT_NEAR(t.back().pose.y, origin.y, 1e-3) << n;
+    EXPECT_GT(p->map().width(), 1) << n;
+  }
+}
+
+}  // namespace
+}  // namespace slamsim::core
