@@ -230,10 +230,13 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (!matcher.empty()) dataset_options.overrides.push_back("matcher=" + matcher);
+    if (*dataset) return datasetCommand(dataset_options, dataset_out);
+#ifdef SLAMSIM_WITH_SIM
     if (*run) return runCommand(run_args);
     if (app.got_subcommand("list")) return listCommand();
-    if (*dataset) return datasetCommand(dataset_options, dataset_out);
     if (*floorplan) return floorplanCommand(world, out_stem, settings);
+#endif
   } catch (const slamsim::config::ConfigError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitBadInput;

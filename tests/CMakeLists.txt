@@ -41,6 +41,11 @@ slamsim_test(slam_core_tests
     slam_core/TumTrajectoryTest.cpp
   LIBS slam_core)
 
+slamsim_test(dataset_tests
+  SOURCES
+    harness/DatasetRunTest.cpp
+  LIBS slamsim_dataset)
+
 if(SLAMSIM_WITH_SIM)
   slamsim_test(sim_tests
     SOURCES
@@ -88,6 +93,12 @@ if(SLAMSIM_WITH_SIM)
   add_test(NAME cli.default_scenario
            COMMAND $<TARGET_FILE:slamsim> run ${CMAKE_SOURCE_DIR}/scenarios/living_room_loop.yaml
                    --out ${CMAKE_BINARY_DIR}/test_out/living_room_loop)
+endif()
+
+if(SLAMSIM_WITH_SIM)
+  add_test(NAME build.without_sim
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/without_sim_test.sh ${CMAKE_SOURCE_DIR}
+                   ${CMAKE_BINARY_DIR}/without_sim)
 endif()
 
 find_program(CLANG_FORMAT clang-format)

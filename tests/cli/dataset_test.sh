@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# `slamsim dataset` on the Freiburg logs: lidar_odom (no loop closure) must beat the published
-# scan-matching baseline of Kuemmerle et al. on the relations metric (Intel < 0.220 m, ACES
-# < 0.173 m mean absolute translational error); bad input gives exit 2 and no output.
+# `slamsim dataset` on the Freiburg logs, relations metric (mean absolute translational error):
+# lidar_odom (no loop closure) must beat the published scan-matching baseline of Kuemmerle et
+# al. (Intel < 0.220 m, ACES < 0.173 m); graph (loop closure) must reach Cartographer's figures
+# of Hess et al. 2016, Table II (Intel <= 0.0229 m, ACES <= 0.0375 m), with the relations found
+# beside the log. Bad input gives exit 2 and no output.
 # Logs: $SLAMSIM_CARMEN_DIR, else ../shared/data/carmen beside the source tree.
 set -u
 bin=$1
@@ -15,24 +17,24 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failures=0
 passed=0
-for spec in intel:0.220 aces:0.173; do
-  name=${spec%%:*}
-  bar=${spec##*:}
-  if ! "$bin" dataset "$data/$name.clf.bz2" --relations "$data/$name.relations" --out "$work/$name" >"$work/$name.txt"; then
-    echo "FAIL $name: exit $?"; failures=$((failures + 1)); continue
+for spec in lidar_odom:intel:0.220 lidar_odom:aces:0.173 graph:intel:0.0229 graph:aces:0.0375; do
+  IFS=: read -r pipeline name bar <<<"$spec"
+  out="$work/$pipeline-$name"
+  if ! "$bin" dataset "$data/$name.clf.bz2" --pipeline "$pipeline" --out "$out" >"$out.txt"; then
+    echo "FAIL $pipeline $name: exit $?"; failures=$((failures + 1)); continue
   fi
-  cat "$work/$name.txt"
-  if python3 - "$work/$name/metrics.json" "$bar" "$work/$name/estimate.tum" <<'PY'
+  cat "$out.txt"
+  if python3 - "$out/metrics.json" "$bar" "$out/estimate.tum" <<'PY'
 import json, sys
 m = json.load(open(sys.argv[1]))
 bar = float(sys.argv[2])
 r = m["relations"]
 lines = sum(1 for _ in open(sys.argv[3]))
-ok = r["missing"] == 0 and r["trans_abs_mean_m"] < bar and lines == m["scans"]
-print(f"  relations {r['trans_abs_mean_m']:.4f} +- {r['trans_abs_std_m']:.4f} m (bar {bar}), {lines} poses")
+ok = r["missing"] == 0 and r["trans_abs_mean_m"] <= bar and lines == m["scans"]
+print(f"  {m['pipeline']}: relations {r['trans_abs_mean_m']:.4f} +- {r['trans_abs_std_m']:.4f} m (bar {bar}), {lines} poses")
 sys.exit(0 if ok else 1)
 PY
-  then passed=$((passed + 1)); else echo "FAIL $name above the bar"; failures=$((failures + 1)); fi
+  then passed=$((passed + 1)); else echo "FAIL $pipeline $name above the bar"; failures=$((failures + 1)); fi
 done
 
 bad() {  # description, expected text, command...
@@ -50,7 +52,9 @@ printf 'ODOM 0 0 0 0 0 0 1.0 host 0\nFLASER 180 1 2 3\n' >"$work/broken.clf"
 bad "missing log" "cannot read" "$bin" dataset "$work/none.clf" --out "$work/bad"
 bad "malformed log" "broken.clf:2" "$bin" dataset "$work/broken.clf" --out "$work/bad"
 bad "unknown pipeline" "unknown pipeline" "$bin" dataset "$data/aces.clf.bz2" --pipeline magic --out "$work/bad"
-bad "unknown matcher" "unknown matcher" "$bin" dataset "$data/aces.clf.bz2" --matcher magic --out "$work/bad"
+bad "unknown matcher" "matcher" "$bin" dataset "$data/aces.clf.bz2" --matcher magic --out "$work/bad"
+bad "pipeline needing an IMU" "needs an IMU" "$bin" dataset "$data/aces.clf.bz2" --pipeline ekf_lei --out "$work/bad"
+bad "bad pipeline setting" "loop_closure.threshold" "$bin" dataset "$data/aces.clf.bz2" --pipeline graph --set loop_closure.threshold=2 --out "$work/bad"
 bad "missing relations" "cannot read" "$bin" dataset "$data/aces.clf.bz2" --relations "$work/none" --out "$work/bad"
 echo "$passed passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -92,6 +92,28 @@ TEST(ScenarioRunTest, EkfLeiBeatsLidarOdometryAlongTheCorridorAxis) {
   EXPECT_TRUE(fused.allExpectationsPassed());
 }
 
+// The graph back end on the same run: loop closures bring the ATE below every front end's
+// (0.013-0.018 m), every accepted closure is true by the ground truth, and the map, drawn from
+// the optimised poses, matches the floor plan.
+TEST(ScenarioRunTest, GraphClosesTrueLoopsInTheLivingRoom) {
+  const ScenarioConfig c = loadScenario(test::sourceDir() + "/scenarios/living_room_slam.yaml",
+                                        {"slam.pipeline=graph"}, kResources);
+  const RunResult r = runScenario(c);
+  ASSERT_TRUE(r.trajectory_errors.has_value());
+  ASSERT_TRUE(r.online_errors.has_value());
+  ASSERT_TRUE(r.loop_closures.has_value());
+  std::printf("graph: ATE %.4f m (online %.4f), IoU %.3f, %zu closures, precision %.3f\n",
+              r.trajectory_errors->ate_rmse, r.online_errors->ate_rmse, r.map_agreement->iou,
+              r.loop_closures->accepted, r.loop_closures->precision);
+  EXPECT_LE(r.trajectory_errors->ate_rmse, 0.010);
+  EXPECT_GE(r.map_agreement->iou, 0.85);
+  EXPECT_GE(r.loop_closures->accepted, 1u);
+  EXPECT_DOUBLE_EQ(r.loop_closures->precision, 1.0);
+  EXPECT_EQ(r.estimate.size(), r.estimate_online.size());
+  ASSERT_EQ(r.slam_files.size(), 1u);
+  EXPECT_EQ(r.slam_files[0].name, "graph.g2o");
+}
+
 TEST(ScenarioRunTest, ExpectationFailureIsReported) {
   const ScenarioConfig c = loadScenario(test::sourceDir() + "/scenarios/living_room_loop.yaml",
                                         {"duration=5"}, kResources);

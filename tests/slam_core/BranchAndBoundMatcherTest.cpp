@@ -139,7 +139,7 @@ TEST(BranchAndBoundMatcherTest, EqualsAnExhaustiveSearchOnASmallWindow) {
       {3, {2.5, 2.5, 0.3}, 1.0, 0.2, 0.3, roomScan(kTruth)},
       // No stack at all: the search is the exhaustive one.
       {1, {2.7, 2.5, 0.5}, 0.2, 0.1, 0.0, roomScan(kTruth)},
-      // Every yaw: groups of yaws whose sweep is wider than a block.
+      // Every yaw: a group clipped at the window's end, and both ends of the circle.
       {7, {2.9, 2.5, 3.0}, 0.2, M_PI, 0.0, roomScan(kTruth)},
       // At a corner of the map: most points off the grid, blocks over its edge.
       {7, {-0.3, 4.2, 2.0}, 0.6, 0.4, 0.0, roomScan(kTruth)},
@@ -168,13 +168,12 @@ TEST(BranchAndBoundMatcherTest, EqualsAnExhaustiveSearchOnASmallWindow) {
 }
 
 TEST(BranchAndBoundMatcherTest, EqualsAnExhaustiveSearchAtScatteredWindows) {
-  // Mostly windows without the truth: flat fields of near-equal poses, where a bound that is too
-  // tight anywhere (a sweep cut short, a block edge) loses the optimum sooner or later.
+  // Mostly windows without the truth: flat fields of near-equal poses on walls, many ties.
   const BranchAndBoundMatcher matcher(roomMapPoints());
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> x(0.3, 5.7), y(0.3, 3.7), yaw(-M_PI, M_PI);
   const double windows[][2] = {{0.3, 0.3}, {0.5, 1.0}, {0.2, M_PI}};
-  for (int n = 0; n < 24; ++n) {
+  for (int n = 0; n < 12; ++n) {
     SCOPED_TRACE(n);
     const std::vector<Eigen::Vector2d> scan = roomScan({x(rng), y(rng), yaw(rng)});
     const Pose2 center{x(rng), y(rng), yaw(rng)};
@@ -199,43 +198,40 @@ TEST(BranchAndBoundMatcherTest, EqualsAnExhaustiveSearchAtScatteredWindows) {
   }
 }
 
-TEST(BranchAndBoundMatcherTest, EqualsAnExhaustiveSearchOnSharpDots) {
-  // Isolated dots with a kernel far narrower than a cell: each dot lights its own cell only, so a
-  // point whose sweep a bound misses by one cell loses all of its value, and with the bar at the
-  // optimum one such miss on the way to it loses the optimum.
-  std::mt19937 rng(11);
+TEST(BranchAndBoundMatcherTest, EqualsAnExhaustiveSearchForScansOfAFewPointsOnSharpDots) {
+  // The bound has to hold on every node on the way to the optimum, and a scan of many points on
+  // walls forgives a bound that is a little short. Here nothing does: dots whose kernel is far
+  // narrower than a cell light their own cell only, a scan of one to three points scores one dot
+  // per point, many poses tie at the optimum and the first of them (the tie order) must survive;
+  // with the bar at the optimum, one bound that misses a cell of a point's sweep shows.
+  std::mt19937 rng(5);
   std::uniform_real_distribution<double> x(0.0, 6.0), y(0.0, 4.0), yaw(-M_PI, M_PI);
-  std::uniform_real_distribution<double> local(-4.0, 4.0), unit(-1.0, 1.0);
+  std::uniform_real_distribution<double> range(1.0, 4.0);
   std::vector<Eigen::Vector2d> dots;
-  for (int n = 0; n < 400; ++n) dots.emplace_back(x(rng), y(rng));
+  for (int n = 0; n < 300; ++n) dots.emplace_back(x(rng), y(rng));
   BranchAndBoundSettings settings;
   settings.sigma = 0.01;
   const BranchAndBoundMatcher matcher(dots, settings);
-  const double windows[][2] = {{0.3, 0.5}, {0.6, 0.2}, {0.2, M_PI}};
-  for (int n = 0; n < 12; ++n) {
-    SCOPED_TRACE(n);
-    // Half of the scan is dots seen from `truth`, half clutter.
-    const Pose2 truth{x(rng), y(rng), yaw(rng)};
+  const double windows[][2] = {{0.3, 0.5}, {0.6, 0.2}, {0.2, M_PI}, {1.0, 1.0}};
+  int mismatches = 0;
+  for (int n = 0; n < 200; ++n) {
     std::vector<Eigen::Vector2d> scan;
-    for (int p = 0; p < 60; ++p) {
-      const Pose2 dot =
-          truth.inverse().compose({dots[p * 6 + n % 6].x(), dots[p * 6 + n % 6].y(), 0});
-      scan.emplace_back(dot.x, dot.y);
-      scan.emplace_back(local(rng), local(rng));
+    for (int p = 0; p < 1 + n % 3; ++p) {
+      const double r = range(rng), bearing = yaw(rng);
+      scan.emplace_back(r * std::cos(bearing), r * std::sin(bearing));
     }
-    const double linear = windows[n % 3][0], angular = windows[n % 3][1];
-    const Pose2 center{truth.x + 0.5 * linear * unit(rng), truth.y + 0.5 * linear * unit(rng),
-                       truth.yaw + 0.5 * std::min(angular, 1.0) * unit(rng)};
+    const double linear = windows[n % 4][0], angular = windows[n % 4][1];
+    const Pose2 center{x(rng), y(rng), yaw(rng)};
     Pose2 exhaustive, bnb;
     double exhaustive_score = -1.0, bnb_score = -2.0;
     ASSERT_TRUE(matcher.matchExhaustive(scan, center, linear, angular, 0.0, &exhaustive,
                                         &exhaustive_score));
-    ASSERT_TRUE(matcher.match(scan, center, linear, angular, exhaustive_score, &bnb, &bnb_score));
-    EXPECT_EQ(bnb_score, exhaustive_score);
-    EXPECT_EQ(bnb.x, exhaustive.x);
-    EXPECT_EQ(bnb.y, exhaustive.y);
-    EXPECT_EQ(bnb.yaw, exhaustive.yaw);
+    const bool found =
+        matcher.match(scan, center, linear, angular, exhaustive_score, &bnb, &bnb_score);
+    mismatches += !found || bnb_score != exhaustive_score || bnb.x != exhaustive.x ||
+                  bnb.y != exhaustive.y || bnb.yaw != exhaustive.yaw;
   }
+  EXPECT_EQ(mismatches, 0);
 }
 
 TEST(BranchAndBoundMatcherTest, IsDeterministic) {

@@ -21,6 +21,10 @@ Eigen::Matrix3d diagonalInformation(double sigma_translation, double sigma_rotat
   return information;
 }
 
+// Closures whose whitened error is within this many loss scales of the estimate are optimised
+// without the graduated schedule.
+constexpr double kGraduateAboveSigmas = 3.0;
+
 std::vector<Eigen::Vector2d> transformed(const std::vector<Eigen::Vector2d>& points,
                                          const Pose2& pose) {
   const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
@@ -77,6 +81,13 @@ bool GraphSlamPipeline::isKeyframe(const Pose2& front_end_pose) const {
   const Pose2 step = keyframes_.back().front_end.between(front_end_pose);
   return std::hypot(step.x, step.y) >= settings_.keyframe_distance ||
          std::abs(step.yaw) >= settings_.keyframe_angle;
+}
+
+double GraphSlamPipeline::whitenedSquaredError(const PoseGraphEdge& edge) const {
+  const Pose2 predicted = graph_.vertex(edge.from).between(graph_.vertex(edge.to));
+  const Pose2 e = edge.measurement.between(predicted);
+  const Eigen::Vector3d r(e.x, e.y, normalizeAngle(e.yaw));
+  return r.dot(edge.information * r);
 }
 
 Eigen::Matrix3d GraphSlamPipeline::odometryInformation(const Pose2& step) const {
@@ -204,6 +215,7 @@ bool GraphSlamPipeline::tryClosure(int keyframe, const Submap& submap, double li
   edge.information = diagonalInformation(lc.sigma_translation, lc.sigma_rotation);
   edge.loop_closure = true;
   graph_.addEdge(edge);
+  largest_pending_chi2_ = std::max(largest_pending_chi2_, whitenedSquaredError(edge));
   closures_.push_back({keyframes_[submap.anchor].scan, k.scan, edge.measurement});
   travelled_at_closure_ = travelled_;
   ++pending_closures_;
@@ -216,7 +228,15 @@ void GraphSlamPipeline::optimize() {
   options.loop_closure_loss =
       settings_.loop_closure.loss == "huber" ? RobustLoss::kHuber : RobustLoss::kCauchy;
   options.loop_closure_loss_scale = settings_.loop_closure.loss_scale;
+  // The graduated schedule (several solves) is only needed when a closure is far from the
+  // current estimate (after a long loop), where the narrow loss would reject it outright.
+  // Closures that agree with the estimate are judged at once (one solve, 20x cheaper), and
+  // the closures judged before keep their weights.
+  const double wide = kGraduateAboveSigmas * settings_.loop_closure.loss_scale;
+  options.graduated_loss = optimizations_ == 0 || largest_pending_chi2_ > wide * wide;
+  if (options.graduated_loss) ++graduated_optimizations_;
   const PoseGraphSummary summary = graph_.optimize(options);
+  largest_pending_chi2_ = 0.0;
   last_residuals_ = summary.loop_closures;
   // The front end keeps its own frame; from now on its poses are mapped through the newest
   // keyframe's correction.
@@ -267,6 +287,7 @@ std::vector<PipelineCounter> GraphSlamPipeline::counters() const {
           {"closures_accepted", static_cast<double>(closures_.size())},
           {"closures_downweighted", static_cast<double>(downweighted)},
           {"optimizations", static_cast<double>(optimizations_)},
+          {"graduated_optimizations", static_cast<double>(graduated_optimizations_)},
           {"front_end_failed_matches", static_cast<double>(front_end_.failedMatches())},
           {"optimization_time_s", optimization_seconds_, true},
           {"last_optimization_time_s", last_optimization_seconds_, true},

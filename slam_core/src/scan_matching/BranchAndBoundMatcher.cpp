@@ -313,8 +313,9 @@ class BranchAndBound {
     return box_cells_.data() + slot;
   }
 
-  // Bound of a group of yaws from its boxes. This loop is most of the search time: the
-  // common case (a box at most a block wide, on the grid) takes four lookups and no bounds checks.
+  // Bound of a group of yaws from its boxes. This loop is most of the search time: the common
+  // case, a box on the grid and at most a block wide (the step of eq. (7) keeps every sweep of 2^h
+  // yaws under 2^h cells), takes four lookups and no bounds checks.
   Candidate swept(int h, int k, int a, const CellBox* boxes, int i, int j) const {
     const MaxGrid& level = levels_[static_cast<size_t>(h)];
     const int size = 1 << h, dx = i + level.pad, dy = j + level.pad;

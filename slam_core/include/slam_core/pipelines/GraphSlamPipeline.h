@@ -61,11 +61,11 @@ struct LoopClosureSettings {
 
 struct GraphSlamSettings {
   LidarOdometrySettings front_end;
-  double keyframe_distance = 0.25;  // m travelled before a scan becomes a keyframe
-  double keyframe_angle = 0.15;     // rad turned, likewise
-  int submap_keyframes = 25;        // keyframes per submap
-  double submap_voxel = 0.05;       // m, submap point spacing
-  int optimize_every = 10;          // keyframes between optimisations when closures wait
+  double keyframe_distance = 0.2;  // m travelled before a scan becomes a keyframe
+  double keyframe_angle = 0.15;    // rad turned, likewise
+  int submap_keyframes = 25;       // keyframes per submap
+  double submap_voxel = 0.05;      // m, submap point spacing
+  int optimize_every = 10;         // keyframes between optimisations when closures wait
   // Front-end (odometry) edges: sigma = base + per_m * distance of the step.
   double odometry_sigma_translation = 0.01;  // m
   double odometry_sigma_translation_per_m = 0.02;
@@ -137,6 +137,8 @@ class GraphSlamPipeline : public SlamPipeline {
   void optimize();
   Pose2 globalPose(int keyframe) const { return graph_.vertex(keyframe); }
   Eigen::Matrix3d odometryInformation(const Pose2& step) const;
+  // The closure's chi-square against the current estimates.
+  double whitenedSquaredError(const PoseGraphEdge& edge) const;
 
   GraphSlamSettings settings_;
   LidarOdometry front_end_;
@@ -153,6 +155,7 @@ class GraphSlamPipeline : public SlamPipeline {
   double travelled_ = 0.0;
   double travelled_at_closure_ = 0.0;
   int pending_closures_ = 0;
+  double largest_pending_chi2_ = 0.0;
   int keyframes_since_optimization_ = 0;
 
   // Counters.
@@ -160,6 +163,7 @@ class GraphSlamPipeline : public SlamPipeline {
   int candidates_found_ = 0;
   int refinements_rejected_ = 0;
   int optimizations_ = 0;
+  int graduated_optimizations_ = 0;
   double optimization_seconds_ = 0.0;
   double search_seconds_ = 0.0;
   double last_optimization_seconds_ = 0.0;

@@ -40,9 +40,12 @@ double angularSearchStep(double resolution, double max_range);
 // Global 2D scan matching for loop closure (Olson 2009; Hess et al. 2016, "Real-time loop closure
 // in 2D LIDAR SLAM"): built once per submap, it finds the sensor pose of a scan anywhere in a wide
 // window without a good guess. The score of a pose is the mean likelihood of the scan points on a
-// grid blurred from the map points; a depth-first branch and bound over translations, bounded by
-// the max-grid stack, returns the same pose as scoring every pose of the window, at a small
-// fraction of the cost. Quantised to a cell and an angular step: refine the result with ICP.
+// grid blurred from the map points; a depth-first branch and bound over translations and yaws,
+// bounded by the max-grid stack, returns the same pose as scoring every pose of the window, at a
+// small fraction of the cost. Quantised to a cell and an angular step: refine the result with ICP.
+// Memory: a byte per cell and level, about `depth` bytes per cell of the points' bounding box
+// (4.8 MB for 40 x 40 m at 5 cm and depth 7). Searches are const and share no state: one matcher
+// may serve several threads.
 class BranchAndBoundMatcher {
  public:
   // Builds the likelihood grid from the map points (map frame) and the max-grid stack over it.
@@ -52,9 +55,10 @@ class BranchAndBoundMatcher {
   // Best sensor pose for scan_points (sensor frame) among x = center.x + i r, y = center.y + j r
   // with |x - center.x|, |y - center.y| <= linear_window, and yaw = center.yaw + k step with
   // |yaw - center.yaw| <= angular_window (capped at pi), step the largest divisor of the window
-  // not above eq. (7) for the scan's farthest point. Score: mean cell likelihood over all points
-  // (points off the grid score 0). Ties go to the lowest (k, j, i). Returns false, leaving
-  // result and score untouched, when no pose scores at least min_score.
+  // not above eq. (7) for the scan's farthest point. Score: mean cell likelihood over the finite
+  // points (points off the grid score 0). Ties go to the lowest (k, j, i). Returns false, leaving
+  // result and score untouched, when no pose scores at least min_score (or the map or the scan is
+  // empty).
   bool match(const std::vector<Eigen::Vector2d>& scan_points, const Pose2& center,
              double linear_window, double angular_window, double min_score, Pose2* result,
              double* score = nullptr) const;
@@ -63,7 +67,8 @@ class BranchAndBoundMatcher {
   bool matchFullSearch(const std::vector<Eigen::Vector2d>& scan_points, double min_score,
                        Pose2* result, double* score = nullptr) const;
 
-  // match() by scoring every pose of the window: the reference the bounds are checked against.
+  // match() by scoring every pose of the window (slow): the reference the bounds are checked
+  // against.
   bool matchExhaustive(const std::vector<Eigen::Vector2d>& scan_points, const Pose2& center,
                        double linear_window, double angular_window, double min_score, Pose2* result,
                        double* score = nullptr) const;

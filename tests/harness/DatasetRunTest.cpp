@@ -1,0 +1,167 @@
+// `slamsim dataset` through the library: a synthetic CARMEN log of the synthetic room, run by
+// every pipeline. Needs slam_core only (built with SLAMSIM_WITH_SIM=OFF too).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "TestPaths.h"
+#include "config/ConfigNode.h"
+#include "harness/DatasetRun.h"
+#include "slam_core/SyntheticRoom.h"
+#include "slam_core/geometry/TrajectoryInterpolation.h"
+#include "slam_core/pipelines/PipelineRegistry.h"
+
+namespace slamsim::harness {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The robot's true pose along a 1 m circle in the room, one scan every 5 cm.
+core::Pose2 truePose(int i) {
+  const double a = 0.05 * i;
+  return {2.0 + std::cos(a), 2.0 + std::sin(a), core::normalizeAngle(a + M_PI / 2)};
+}
+
+// Odometry in its own frame (it starts at (10, -5, 1), not at the robot's map pose) with a
+// 2 % scale error: what the pipelines must not depend on.
+core::Pose2 odometryPose(int i) {
+  const core::Pose2 odom_origin{10.0, -5.0, 1.0};
+  core::Pose2 step = truePose(0).between(truePose(i));
+  step.x *= 1.02;
+  step.y *= 1.02;
+  return odom_origin.compose(step);
+}
+
+constexpr int kScans = 180;
+constexpr double kLaserX = 0.1;  // laser mounted 10 cm ahead of the base
+
+// FLASER lines: 180 beams, 1 degree steps from -90 degrees, the laser pose then the odometry.
+std::string syntheticLog() {
+  std::string text = "# synthetic room\n";
+  char buf[64];
+  for (int i = 0; i < kScans; ++i) {
+    const core::Pose2 laser_true = truePose(i).compose({kLaserX, 0.0, 0.0});
+    const core::Pose2 odom = odometryPose(i);
+    const core::Pose2 laser_odom = odom.compose({kLaserX, 0.0, 0.0});
+    text += "FLASER 180";
+    for (int b = 0; b < 180; ++b) {
+      const double a = laser_true.yaw + (-90.0 + b) * M_PI / 180.0;
+      std::snprintf(buf, sizeof buf, " %.4f", core::test::castRoom(laser_true.x, laser_true.y, a));
+      text += buf;
+    }
+    std::snprintf(buf, sizeof buf, " %.6f %.6f %.6f", laser_odom.x, laser_odom.y, laser_odom.yaw);
+    text += buf;
+    std::snprintf(buf, sizeof buf, " %.6f %.6f %.6f", odom.x, odom.y, odom.yaw);
+    text += buf;
+    std::snprintf(buf, sizeof buf, " %.3f host %.3f\n", 100.0 + 0.1 * i, 100.0 + 0.1 * i);
+    text += buf;
+  }
+  return text;
+}
+
+class DatasetRunTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(test::binaryDir()) / "test_out" /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    log_ = (dir_ / "room.clf").string();
+    std::ofstream(log_) << syntheticLog();
+  }
+  DatasetOptions options(const std::string& pipeline) const {
+    DatasetOptions o;
+    o.log_path = log_;
+    o.pipeline = pipeline;
+    return o;
+  }
+  fs::path dir_;
+  std::string log_;
+};
+
+// Every pipeline that needs no IMU runs on the log: one pose per scan with the log's stamps,
+// in the frame of the first odometry pose, and the shape of the true path.
+TEST_F(DatasetRunTest, EveryPipelineWithoutImuRunsOnTheLog) {
+  for (const std::string& name : core::PipelineRegistry::instance().names()) {
+    if (core::PipelineRegistry::instance().find(name).needs.imu) continue;
+    const DatasetResult r = runDataset(options(name));
+    ASSERT_EQ(r.scans, kScans) << name;
+    ASSERT_EQ(r.estimate.size(), static_cast<size_t>(kScans));
+    ASSERT_EQ(r.estimate_online.size(), static_cast<size_t>(kScans));
+    const core::Pose2 first = core::toPose2(r.estimate.front());
+    EXPECT_NEAR(first.distanceTo(odometryPose(0)), 0.0, 1e-9) << name;
+    EXPECT_NEAR(r.estimate.back().time, 100.0 + 0.1 * (kScans - 1), 1e-9);
+    // The path's shape (not its frame): relative motion from the first scan matches the truth
+    // to 2 cm, though the odometry's scale is 2 % off.
+    for (int i = 0; i < kScans; i += 20) {
+      const core::Pose2 est = first.between(core::toPose2(r.estimate[i]));
+      const core::Pose2 truth = truePose(0).between(truePose(i));
+      EXPECT_LT(est.distanceTo(truth), 0.02) << name << " scan " << i;
+    }
+    EXPECT_GT(r.map.width(), 1);
+  }
+}
+
+TEST_F(DatasetRunTest, PipelineThatNeedsAnImuIsABadInput) {
+  try {
+    runDataset(options("ekf_lei"));
+    FAIL() << "expected a ConfigError";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("needs an IMU"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(DatasetRunTest, UnknownPipelineListsTheKnownOnes) {
+  try {
+    runDataset(options("magic"));
+    FAIL() << "expected a ConfigError";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("graph"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(DatasetRunTest, SettingsOverridesReachThePipelineAndItsEcho) {
+  DatasetOptions o = options("graph");
+  o.overrides = {"loop_closure.threshold=0.7"};
+  EXPECT_EQ(runDataset(o).settings["loop_closure"]["threshold"], 0.7);
+  o.overrides = {"loop_closure.threshold=2"};
+  EXPECT_THROW(runDataset(o), config::ConfigError);
+  o.overrides = {"no_such_key=1"};
+  EXPECT_THROW(runDataset(o), config::ConfigError);
+}
+
+// A relations file beside the log (same stem) is scored without being named.
+TEST_F(DatasetRunTest, RelationsBesideTheLogAreScored) {
+  {
+    std::ofstream rel(dir_ / "room.relations");
+    for (int i = 0; i + 10 < kScans; i += 10) {
+      const core::Pose2 m = truePose(i).between(truePose(i + 10));
+      rel << std::fixed << 100.0 + 0.1 * i << " " << 100.0 + 0.1 * (i + 10) << " " << m.x << " "
+          << m.y << " 0 0 0 " << m.yaw << "\n";
+    }
+  }
+  const DatasetResult r = runDataset(options("lidar_odom"));
+  EXPECT_EQ(r.relations_path, (dir_ / "room.relations").string());
+  ASSERT_TRUE(r.relations.has_value());
+  EXPECT_EQ(r.relations->missing, 0u);
+  EXPECT_LT(r.relations->trans_mean, 0.01);
+  EXPECT_GT(r.odometry_relations->trans_mean, 0.005);  // the odometry's 2 % scale error
+}
+
+TEST_F(DatasetRunTest, WritesEveryOutputFile) {
+  const DatasetOptions o = options("graph");
+  const DatasetResult r = runDataset(o);
+  const fs::path out = dir_ / "out";
+  fs::create_directories(out);
+  writeDatasetOutputs(out.string(), o, r);
+  for (const char* f : {"estimate.tum", "estimate_online.tum", "map.pgm", "map.yaml", "map.png",
+                        "metrics.json", "graph.g2o"}) {
+    EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
+  }
+}
+
+}  // namespace
+}  // namespace slamsim::harness
