@@ -34,13 +34,15 @@ struct RunArgs {
   long long seed = -1;
   std::vector<std::string> overrides;
   bool record_sensors = false;
+  bool force = false;
 };
 
 int runCommand(const RunArgs& args) {
   const sim::ResourceLocator resources;
   std::vector<std::string> overrides = args.overrides;
   if (args.seed >= 0) overrides.push_back("seed=" + std::to_string(args.seed));
-  const harness::ScenarioConfig config = harness::loadScenario(args.scenario, overrides, resources);
+  const harness::ScenarioConfig config =
+      harness::loadScenario(resources.scenarioPath(args.scenario), overrides, resources);
 
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   harness::ProgressCallback progress;
@@ -50,8 +52,18 @@ int runCommand(const RunArgs& args) {
                    wall > 0.0 ? t / wall : 0.0);
       std::fflush(stderr);
     };
+  } else {
+    // Redirected (CI logs, sweeps): one plain line per tenth of the run, so a long run shows
+    // it is alive without filling the log with carriage returns.
+    progress = [next = 0.1](double t, double total, double wall) mutable {
+      if (total <= 0.0 || t < next * total - 1e-9) return;
+      std::fprintf(stderr, "progress: %.1f / %.1f s simulated (%.0f %%), %.1fx real time\n", t,
+                   total, 100.0 * t / total, wall > 0.0 ? t / wall : 0.0);
+      std::fflush(stderr);
+      while (next * total <= t + 1e-9) next += 0.1;
+    };
   }
-  harness::OutputStaging staging(args.out);
+  harness::OutputStaging staging(args.out, args.force);
   harness::RunOptions options;
   options.progress = progress;
   if (args.record_sensors) options.record_dir = staging.path() + "/sensors";
@@ -103,7 +115,11 @@ int listCommand() {
   const sim::ResourceLocator resources;
   std::printf("resources: %s\n", resources.root().c_str());
   std::printf("scenarios:\n");
-  for (const std::string& s : resources.scenarios()) std::printf("  %s\n", s.c_str());
+  // Names `run` accepts from any directory, and where the files are.
+  for (const std::string& s : resources.scenarios()) {
+    const std::string name = std::filesystem::path(s).stem().string();
+    std::printf("  %-24s %s/%s\n", name.c_str(), resources.root().c_str(), s.c_str());
+  }
   std::printf("worlds:\n");
   for (const std::string& w : resources.worlds()) std::printf("  %s\n", w.c_str());
   std::printf("robots:\n");
@@ -135,9 +151,9 @@ void printRelations(const char* label, const core::RelationsResult& r) {
               r.rot_std * 180 / M_PI);
 }
 
-int datasetCommand(const harness::DatasetOptions& options, const std::string& out) {
+int datasetCommand(const harness::DatasetOptions& options, const std::string& out, bool force) {
+  harness::OutputStaging staging(out, force);
   const harness::DatasetResult result = harness::runDataset(options);
-  harness::OutputStaging staging(out);
   harness::writeDatasetOutputs(staging.path(), options, result);
   staging.commit();
   std::printf("%s: %d scans, %.0f s of data in %.2f s wall (%.0fx real time), pipeline %s\n",
@@ -176,7 +192,10 @@ int main(int argc, char** argv) {
 #ifdef SLAMSIM_WITH_SIM
   RunArgs run_args;
   CLI::App* run = app.add_subcommand("run", "run a scenario in lockstep and write its outputs");
-  run->add_option("scenario", run_args.scenario, "scenario YAML file")->required();
+  run->add_option("scenario", run_args.scenario,
+                  "scenario YAML file, or a shipped scenario's name (see slamsim list)")
+      ->required();
+  run->add_flag("--force", run_args.force, "replace an existing output directory");
   run->add_option("--out", run_args.out, "output directory")->required();
   run->add_option("--seed", run_args.seed, "override the scenario's seed")
       ->check(CLI::NonNegativeNumber);
@@ -187,6 +206,7 @@ int main(int argc, char** argv) {
 #endif
   harness::DatasetOptions dataset_options;
   std::string matcher;
+  bool dataset_force = false;
   std::string dataset_out;
   CLI::App* dataset = app.add_subcommand(
       "dataset", "run a SLAM pipeline on a CARMEN log (.clf or .clf.bz2) without physics");
@@ -200,6 +220,7 @@ int main(int argc, char** argv) {
   dataset->add_option("--matcher", matcher,
                       "short for --set matcher=VALUE: icp or correlative (search, then ICP)");
   dataset->add_option("--out", dataset_out, "output directory")->required();
+  dataset->add_flag("--force", dataset_force, "replace an existing output directory");
 
 #ifdef SLAMSIM_WITH_SIM
   app.add_subcommand("list", "list scenarios, worlds and robots");
@@ -231,7 +252,7 @@ int main(int argc, char** argv) {
 
   try {
     if (!matcher.empty()) dataset_options.overrides.push_back("matcher=" + matcher);
-    if (*dataset) return datasetCommand(dataset_options, dataset_out);
+    if (*dataset) return datasetCommand(dataset_options, dataset_out, dataset_force);
 #ifdef SLAMSIM_WITH_SIM
     if (*run) return runCommand(run_args);
     if (app.got_subcommand("list")) return listCommand();

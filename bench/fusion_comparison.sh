@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Fusion comparison for docs/RESULTS.md, seeds 1-5, mean +- std, two runs at a time:
+# Pipeline comparison for docs/RESULTS.md, seeds 1-5, mean +- std, two runs at a time (graph,
+# the pose-graph back end, runs beside the front ends):
 #  1. living_room_slam with a 200 Hz IMU added: lidar_odom, ekf_le, ekf_lei and ekf_lei with the
 #     accelerometer de-weighted (slam.imu_noise.accel_noise_density 10): ATE, RPE, map IoU.
 #  2. office_corridor_slam (scan matching degenerate along x): the same four, RMSE along the
@@ -14,7 +15,7 @@ imu='sensors.imu={rate: 200, noise: {gyro_noise_density: 1.7e-4, gyro_random_wal
 no_accel='slam.imu_noise={accel_noise_density: 10}'
 jobs=()
 for seed in 1 2 3 4 5; do
-  for variant in lidar_odom ekf_le ekf_lei ekf_lei_no_accel; do
+  for variant in lidar_odom ekf_le ekf_lei ekf_lei_no_accel graph; do
     jobs+=("room $variant $seed" "corridor $variant $seed")
   done
 done
@@ -29,7 +30,7 @@ run_one() {  # scene variant seed
   local pipeline=${variant%_no_accel}
   [ "$variant" = ekf_lei_no_accel ] && extra+=(--set "$no_accel")
   "$bin" run "$scenario" --out "$work/$scene-$variant-$seed" --seed "$seed" \
-    --set slam.pipeline="$pipeline" "${extra[@]}" >/dev/null || true
+    --set slam.pipeline="$pipeline" "${extra[@]}" >/dev/null || [ $? -eq 1 ]  # 1: an expectation
 }
 export -f run_one
 export bin root work imu no_accel
@@ -37,7 +38,7 @@ printf '%s\n' "${jobs[@]}" | xargs -P 2 -L 1 bash -c 'run_one $0 $1 $2'
 python3 - "$work" <<'PY'
 import bisect, json, math, os, statistics, sys
 work = sys.argv[1]
-variants = ["lidar_odom", "ekf_le", "ekf_lei", "ekf_lei_no_accel"]
+variants = ["lidar_odom", "ekf_le", "ekf_lei", "ekf_lei_no_accel", "graph"]
 def ms(v):
     return f"{statistics.mean(v):.4f} ± {statistics.stdev(v):.4f}"
 def tum(path):

@@ -79,6 +79,19 @@ void BM_OptimizeWarm(benchmark::State& state) {
   }
 }
 
+// Warm without the graduated schedule: what the pipeline runs when every new closure agrees
+// with the estimate (most optimisations).
+void BM_OptimizeWarmSingleSolve(benchmark::State& state) {
+  PoseGraph2d graph = makeGraph(static_cast<int>(state.range(0)));
+  graph.optimize();
+  slamsim::core::PoseGraphOptions options;
+  options.graduated_loss = false;
+  for (auto _ : state) {
+    PoseGraph2d g = graph;
+    benchmark::DoNotOptimize(g.optimize(options));
+  }
+}
+
 BENCHMARK(BM_OptimizeCold)
     ->Arg(500)
     ->Arg(1000)
@@ -86,6 +99,12 @@ BENCHMARK(BM_OptimizeCold)
     ->Arg(4000)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OptimizeWarm)
+    ->Arg(500)
+    ->Arg(1000)
+    ->Arg(2000)
+    ->Arg(4000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OptimizeWarmSingleSolve)
     ->Arg(500)
     ->Arg(1000)
     ->Arg(2000)

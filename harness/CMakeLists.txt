@@ -14,6 +14,7 @@ if(SLAMSIM_WITH_SIM)
     src/ScenarioConfig.cpp
     src/ScenarioRunner.cpp
     src/SensorRecorder.cpp
+    src/SensorRegistry.cpp
   )
   target_include_directories(slamsim_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_link_libraries(slamsim_harness PUBLIC slamsim_dataset slamsim_sensors slamsim_sim slam_core

@@ -1,5 +1,5 @@
-# Every sensor with default noise on a ~20 s route through the living room, the total station
-# at the room's centre seeing the prism for most of it. `slamsim run scenarios/all_sensors.yaml
+# Every sensor with default noise on a 10.8 m route (about 22 s at 0.5 m/s) through the living
+# room, the total station at the room's centre seeing the prism for most of it. `slamsim run scenarios/all_sensors.yaml
 # --out out/all --record-sensors` writes the streams to out/all/sensors/.
 name: all_sensors
 description: every simulated sensor with its default noise, recorded on a short route

@@ -69,6 +69,7 @@ if(SLAMSIM_WITH_SIM)
     SOURCES
       harness/ScenarioConfigTest.cpp
       harness/ScenarioRunTest.cpp
+      harness/SensorRegistryTest.cpp
     LIBS slamsim_harness)
   # End-to-end checks of the slamsim binary (exit codes, messages, outputs).
   add_test(NAME cli.bad_scenarios
@@ -91,7 +92,7 @@ if(SLAMSIM_WITH_SIM)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/floorplan_test.sh $<TARGET_FILE:slamsim>
                    ${CMAKE_SOURCE_DIR})
   add_test(NAME cli.default_scenario
-           COMMAND $<TARGET_FILE:slamsim> run ${CMAKE_SOURCE_DIR}/scenarios/living_room_loop.yaml
+           COMMAND $<TARGET_FILE:slamsim> run ${CMAKE_SOURCE_DIR}/scenarios/living_room_loop.yaml --force
                    --out ${CMAKE_BINARY_DIR}/test_out/living_room_loop)
 endif()
 

@@ -159,7 +159,15 @@ std::string ConfigNode::location(const std::string& key) const {
   }
   if (node_.IsMap()) {
     for (const auto& entry : node_) {
-      if (entry.first.Scalar() == key) return markText(source_->file, entry.first.Mark());
+      if (entry.first.Scalar() != key) continue;
+      // A key without a place in the file was made by an override of a key below it
+      // (`--set rout.speed=0.5` makes `rout`): name that override.
+      if (entry.first.Mark().line < 0) {
+        for (const auto& [path, text] : source_->overrides) {
+          if (path.compare(0, full.size() + 1, full + ".") == 0) return text;
+        }
+      }
+      return markText(source_->file, entry.first.Mark());
     }
   }
   return markText(source_->file, node_.Mark());

@@ -4,13 +4,19 @@
 
 #include <filesystem>
 
+#include "config/ConfigNode.h"
 #include "slam_core/io/AtomicFile.h"
 
 namespace slamsim::harness {
 namespace fs = std::filesystem;
 
-OutputStaging::OutputStaging(std::string out_dir) : out_dir_(std::move(out_dir)) {
+OutputStaging::OutputStaging(std::string out_dir, bool replace_existing)
+    : out_dir_(std::move(out_dir)), replace_existing_(replace_existing) {
   while (out_dir_.size() > 1 && out_dir_.back() == '/') out_dir_.pop_back();
+  if (fs::exists(out_dir_) && !replace_existing_) {
+    throw config::ConfigError("--out " + out_dir_ +
+                              ": already exists; pass --force to replace it, or choose another");
+  }
   staging_ = out_dir_ + ".partial-" + std::to_string(::getpid());
   std::error_code ec;
   fs::remove_all(staging_, ec);
@@ -27,15 +33,15 @@ OutputStaging::~OutputStaging() {
 
 void OutputStaging::commit() {
   try {
-    if (!fs::exists(out_dir_)) {
+    if (fs::exists(out_dir_)) {
+      // --force: the old run moves aside first, so DIR is never a mix of two runs.
+      const std::string old = out_dir_ + ".replaced-" + std::to_string(::getpid());
+      fs::remove_all(old);
+      fs::rename(out_dir_, old);
       fs::rename(staging_, out_dir_);
+      fs::remove_all(old);
     } else {
-      for (const auto& entry : fs::directory_iterator(staging_)) {
-        const fs::path target = fs::path(out_dir_) / entry.path().filename();
-        if (fs::is_directory(target) && entry.is_directory()) fs::remove_all(target);
-        fs::rename(entry.path(), target);
-      }
-      fs::remove_all(staging_);
+      fs::rename(staging_, out_dir_);
     }
   } catch (const fs::filesystem_error& e) {
     throw core::IoError("cannot move outputs into " + out_dir_ + ": " + e.what());

@@ -1,8 +1,7 @@
 #include "harness/ScenarioConfig.h"
 
-#include <algorithm>
-
 #include "config/ConfigNode.h"
+#include "harness/SensorRegistry.h"
 
 namespace slamsim::harness {
 namespace {
@@ -57,47 +56,14 @@ void readRoute(const ConfigNode& node, ScenarioConfig& config) {
 
 void readSensors(const ConfigNode& node, ScenarioConfig& config,
                  const sim::ResourceLocator& resources) {
-  const auto& known = knownSensorNames();
-  const double physics_rate = 1.0 / config.physics.dt;
-  SensorsConfig& out = config.sensors;
+  const SensorRegistry& registry = SensorRegistry::instance();
+  const SensorReadContext context{1.0 / config.physics.dt, config.world,
+                                  resources.worldDir(config.world)};
   for (const std::string& name : node.keys()) {
-    if (std::find(known.begin(), known.end(), name) == known.end()) {
-      node.fail(name, "unknown sensor (expected one of: " + joined(known) + ")");
+    if (!registry.has(name)) {
+      node.fail(name, "unknown sensor (expected one of: " + joined(registry.names()) + ")");
     }
-    const ConfigNode sensor = node.child(name);
-    const bool enabled = sensor.getBool("enabled", true);
-    // A disabled sensor is still validated, so a typo never hides behind enabled: false.
-    if (name == "lidar2d") {
-      const auto c = sensors::Lidar2dConfig::read(sensor, physics_rate);
-      if (enabled) out.lidar2d = c;
-    } else if (name == "lidar3d") {
-      const auto c = sensors::Lidar3dConfig::read(sensor, physics_rate);
-      if (enabled) out.lidar3d = c;
-    } else if (name == "rgbd") {
-      const auto c = sensors::RgbdConfig::read(sensor, physics_rate);
-      if (enabled) out.rgbd = c;
-    } else if (name == "imu") {
-      const auto c = sensors::ImuConfig::read(sensor, physics_rate);
-      if (enabled) out.imu = c;
-    } else if (name == "encoders") {
-      const auto c = sensors::WheelEncoderConfig::read(sensor, physics_rate);
-      if (enabled) out.encoders = c;
-    } else if (name == "total_station") {
-      const auto c = sensors::TotalStationConfig::read(sensor, physics_rate);
-      const std::string survey = resources.worldDir(config.world) + "/survey.yaml";
-      if (!sim::fileExists(survey)) {
-        node.fail(name, "world '" + config.world + "' has no survey.yaml for a total station");
-      }
-      const sensors::Survey parsed = sensors::Survey::load(survey);
-      if (!c.station.empty() && parsed.station(c.station) == nullptr) {
-        sensor.fail("station", "no station '" + c.station + "' in " + survey);
-      }
-      if (parsed.stations.empty()) node.fail(name, survey + " lists no station");
-      if (enabled) {
-        out.total_station = c;
-        out.survey_yaml = survey;
-      }
-    }
+    registry.find(name).read(node, context, config.sensors);
   }
   node.done();
 }
@@ -134,12 +100,6 @@ void readExpect(const ConfigNode& node, ExpectConfig& expect) {
 }
 
 }  // namespace
-
-const std::vector<std::string>& knownSensorNames() {
-  static const std::vector<std::string> names = {"lidar2d",  "lidar3d", "imu",
-                                                 "encoders", "rgbd",    "total_station"};
-  return names;
-}
 
 const std::vector<std::string>& knownPipelineNames() {
   static const std::vector<std::string> names = [] {
@@ -212,92 +172,8 @@ ScenarioConfig loadScenario(const std::string& path, const std::vector<std::stri
 
 nlohmann::ordered_json SensorsConfig::toJson() const {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  if (lidar2d) {
-    const auto& c = *lidar2d;
-    j["lidar2d"] = {{"rate", c.rate},
-                    {"beams", c.beams},
-                    {"angle_min", c.angle_min},
-                    {"fov", c.fov},
-                    {"range_min", c.range_min},
-                    {"range_max", c.range_max},
-                    {"mount", c.mount},
-                    {"motion_distortion", c.motion_distortion},
-                    {"noise",
-                     {{"range_sigma", c.range_sigma},
-                      {"range_sigma_per_m", c.range_sigma_per_m},
-                      {"bias_mean", c.bias_mean},
-                      {"bias_stddev", c.bias_stddev},
-                      {"precision", c.precision},
-                      {"dropout", c.dropout},
-                      {"outlier", c.outlier}}}};
-  }
-  if (lidar3d) {
-    const auto& c = *lidar3d;
-    j["lidar3d"] = {
-        {"pattern",
-         c.pattern == sensors::Lidar3dConfig::Pattern::kRosette ? "rosette" : "spinning"},
-        {"rate", c.rate},
-        {"mount", c.mount},
-        {"range_min", c.range_min},
-        {"range_max", c.range_max},
-        {"rings", c.rings},
-        {"vertical_min_deg", c.vertical_min_deg},
-        {"vertical_max_deg", c.vertical_max_deg},
-        {"azimuth_steps", c.azimuth_steps},
-        {"fov_horizontal_deg", c.fov_horizontal_deg},
-        {"fov_vertical_deg", c.fov_vertical_deg},
-        {"points_per_scan", c.points_per_scan},
-        {"noise",
-         {{"range_sigma", c.range_sigma},
-          {"range_sigma_per_m", c.range_sigma_per_m},
-          {"dropout", c.dropout}}}};
-  }
-  if (rgbd) {
-    const auto& c = *rgbd;
-    j["rgbd"] = {{"rate", c.rate},
-                 {"width", c.width},
-                 {"height", c.height},
-                 {"camera", c.camera},
-                 {"fovy_deg", c.fovy_deg},
-                 {"range_min", c.range_min},
-                 {"range_max", c.range_max},
-                 {"noise",
-                  {{"depth_sigma_a", c.depth_sigma_a},
-                   {"depth_sigma_b", c.depth_sigma_b},
-                   {"edge_threshold", c.edge_threshold},
-                   {"grazing_angle_deg", c.grazing_angle_deg},
-                   {"dropout", c.dropout}}}};
-  }
-  if (imu) {
-    const auto axis = [](const sensors::ImuAxisNoise& a, const std::string& p) {
-      return nlohmann::ordered_json{{p + "_noise_density", a.noise_density},
-                                    {p + "_random_walk", a.random_walk},
-                                    {p + "_turn_on_bias_sigma", a.turn_on_bias_sigma},
-                                    {p + "_scale_factor_sigma", a.scale_factor_sigma},
-                                    {p + "_quantization", a.quantization},
-                                    {p + "_saturation", a.saturation}};
-    };
-    nlohmann::ordered_json noise = axis(imu->accel, "accel");
-    noise.update(axis(imu->gyro, "gyro"));
-    j["imu"] = {{"rate", imu->rate}, {"mount", imu->mount}, {"noise", noise}};
-  }
-  if (encoders) {
-    j["encoders"] = {{"rate", encoders->rate},
-                     {"ticks_per_rev", encoders->ticks_per_rev},
-                     {"noise", {{"missed_tick", encoders->missed_tick}}}};
-  }
-  if (total_station) {
-    const auto& c = *total_station;
-    j["total_station"] = {{"station", c.station},
-                          {"mount", c.mount},
-                          {"rate", c.rate},
-                          {"latency", c.latency},
-                          {"max_range", c.max_range},
-                          {"survey_control_points", c.survey_control_points},
-                          {"noise",
-                           {{"angle_sigma_arcsec", c.angle_sigma_arcsec},
-                            {"distance_sigma_mm", c.distance_sigma_mm},
-                            {"distance_sigma_ppm", c.distance_sigma_ppm}}}};
+  for (const SensorEntry& entry : SensorRegistry::instance().entries()) {
+    if (const auto echo = entry.echo(*this)) j[entry.name] = *echo;
   }
   return j;
 }

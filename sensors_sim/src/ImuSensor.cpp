@@ -8,23 +8,6 @@
 namespace slamsim::sensors {
 namespace {
 
-using config::Range;
-
-ImuAxisNoise readAxis(const config::ConfigNode& noise, const std::string& prefix,
-                      const ImuAxisNoise& defaults) {
-  ImuAxisNoise a = defaults;
-  a.noise_density =
-      noise.getDouble(prefix + "_noise_density", a.noise_density, Range::nonNegative());
-  a.random_walk = noise.getDouble(prefix + "_random_walk", a.random_walk, Range::nonNegative());
-  a.turn_on_bias_sigma =
-      noise.getDouble(prefix + "_turn_on_bias_sigma", a.turn_on_bias_sigma, Range::nonNegative());
-  a.scale_factor_sigma =
-      noise.getDouble(prefix + "_scale_factor_sigma", a.scale_factor_sigma, {0.0, 0.1});
-  a.quantization = noise.getDouble(prefix + "_quantization", a.quantization, Range::nonNegative());
-  a.saturation = noise.getDouble(prefix + "_saturation", a.saturation, Range::nonNegative());
-  return a;
-}
-
 std::unique_ptr<ScalarNoise> makeAxis(const ImuAxisNoise& a, double rate, NoiseRng& rng) {
   ScalarNoiseSpec spec;
   spec.stddev = a.noise_density * std::sqrt(rate);
@@ -41,17 +24,10 @@ std::unique_ptr<ScalarNoise> makeAxis(const ImuAxisNoise& a, double rate, NoiseR
 
 }  // namespace
 
-ImuConfig ImuConfig::read(const config::ConfigNode& node, double max_rate) {
-  ImuConfig c;
-  c.rate = node.getDouble("rate", c.rate, {0.0, max_rate, true, false});
-  c.mount = node.getString("mount", c.mount);
-  node.getBool("enabled", true);
-  const config::ConfigNode noise = node.child("noise");
-  c.accel = readAxis(noise, "accel", c.accel);
-  c.gyro = readAxis(noise, "gyro", c.gyro);
-  noise.done();
-  node.done();
-  return c;
+void ImuConfig::validate(const config::ConfigNode& node, double max_rate) const {
+  // The physics rate bounds the rate, which fields() cannot know: a rate given in the file is
+  // checked here, with the message of any other range.
+  node.getDouble("rate", rate, {0.0, max_rate, true, false});
 }
 
 ImuSensor::ImuSensor(const ImuConfig& config, const sim::Scene& scene, std::uint64_t seed)

@@ -8,32 +8,11 @@
 
 namespace slamsim::sensors {
 
-using config::Range;
-
-Lidar2dConfig Lidar2dConfig::read(const config::ConfigNode& node, double max_rate) {
-  Lidar2dConfig c;
-  c.rate = node.getDouble("rate", c.rate, {0.0, max_rate, true, false});
-  c.beams = static_cast<int>(node.getInt("beams", c.beams, {1, 100000}));
-  c.angle_min = node.getDouble("angle_min", c.angle_min, Range::closed(-M_PI, M_PI));
-  c.fov = node.getDouble("fov", c.fov, {0.0, 2.0 * M_PI, true, false});
-  c.range_min = node.getDouble("range_min", c.range_min, Range::nonNegative());
-  c.range_max = node.getDouble("range_max", c.range_max, Range::positive());
-  if (c.range_max <= c.range_min) node.fail("range_max", "must be greater than range_min");
-  c.mount = node.getString("mount", c.mount);
-  c.motion_distortion = node.getBool("motion_distortion", c.motion_distortion);
-  node.getBool("enabled", true);
-  const config::ConfigNode noise = node.child("noise");
-  c.range_sigma = noise.getDouble("range_sigma", c.range_sigma, Range::nonNegative());
-  c.range_sigma_per_m =
-      noise.getDouble("range_sigma_per_m", c.range_sigma_per_m, Range::nonNegative());
-  c.bias_mean = noise.getDouble("bias_mean", c.bias_mean);
-  c.bias_stddev = noise.getDouble("bias_stddev", c.bias_stddev, Range::nonNegative());
-  c.precision = noise.getDouble("precision", c.precision, Range::nonNegative());
-  c.dropout = noise.getDouble("dropout", c.dropout, Range::closed(0.0, 1.0));
-  c.outlier = noise.getDouble("outlier", c.outlier, Range::closed(0.0, 1.0));
-  noise.done();
-  node.done();
-  return c;
+void Lidar2dConfig::validate(const config::ConfigNode& node, double max_rate) const {
+  // The physics rate bounds the rate, which fields() cannot know: a rate given in the file is
+  // checked here, with the message of any other range.
+  node.getDouble("rate", rate, {0.0, max_rate, true, false});
+  if (range_max <= range_min) node.fail("range_max", "must be greater than range_min");
 }
 
 Lidar2dSensor::Lidar2dSensor(const Lidar2dConfig& config, const sim::Scene& scene,

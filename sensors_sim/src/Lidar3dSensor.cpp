@@ -16,38 +16,14 @@ constexpr double kPrismRate2 = -2.0 * M_PI * 97.0 * 0.6180339887498949;
 
 }  // namespace
 
-Lidar3dConfig Lidar3dConfig::read(const config::ConfigNode& node, double max_rate) {
-  using config::Range;
-  Lidar3dConfig c;
-  c.pattern = node.getString("pattern", "spinning", {"spinning", "rosette"}) == "rosette"
-                  ? Pattern::kRosette
-                  : Pattern::kSpinning;
-  c.rate = node.getDouble("rate", c.rate, {0.0, max_rate, true, false});
-  c.mount = node.getString("mount", c.mount);
-  c.range_min = node.getDouble("range_min", c.range_min, Range::nonNegative());
-  c.range_max = node.getDouble("range_max", c.range_max, Range::positive());
-  if (c.range_max <= c.range_min) node.fail("range_max", "must be greater than range_min");
-  c.rings = static_cast<int>(node.getInt("rings", c.rings, {1, 256}));
-  c.vertical_min_deg = node.getDouble("vertical_min_deg", c.vertical_min_deg, {-90.0, 90.0});
-  c.vertical_max_deg = node.getDouble("vertical_max_deg", c.vertical_max_deg, {-90.0, 90.0});
-  if (c.vertical_max_deg < c.vertical_min_deg) {
+void Lidar3dConfig::validate(const config::ConfigNode& node, double max_rate) const {
+  // The physics rate bounds the rate, which fields() cannot know: a rate given in the file is
+  // checked here, with the message of any other range.
+  node.getDouble("rate", rate, {0.0, max_rate, true, false});
+  if (range_max <= range_min) node.fail("range_max", "must be greater than range_min");
+  if (vertical_max_deg < vertical_min_deg) {
     node.fail("vertical_max_deg", "must not be below vertical_min_deg");
   }
-  c.azimuth_steps = static_cast<int>(node.getInt("azimuth_steps", c.azimuth_steps, {1, 100000}));
-  c.fov_horizontal_deg =
-      node.getDouble("fov_horizontal_deg", c.fov_horizontal_deg, {0.0, 180.0, true});
-  c.fov_vertical_deg = node.getDouble("fov_vertical_deg", c.fov_vertical_deg, {0.0, 180.0, true});
-  c.points_per_scan =
-      static_cast<int>(node.getInt("points_per_scan", c.points_per_scan, {1, 2000000}));
-  node.getBool("enabled", true);
-  const config::ConfigNode noise = node.child("noise");
-  c.range_sigma = noise.getDouble("range_sigma", c.range_sigma, Range::nonNegative());
-  c.range_sigma_per_m =
-      noise.getDouble("range_sigma_per_m", c.range_sigma_per_m, Range::nonNegative());
-  c.dropout = noise.getDouble("dropout", c.dropout, Range::closed(0.0, 1.0));
-  noise.done();
-  node.done();
-  return c;
 }
 
 Lidar3dSensor::Lidar3dSensor(const Lidar3dConfig& config, const sim::Scene& scene,

@@ -7,27 +7,11 @@
 
 namespace slamsim::sensors {
 
-RgbdConfig RgbdConfig::read(const config::ConfigNode& node, double max_rate) {
-  using config::Range;
-  RgbdConfig c;
-  c.rate = node.getDouble("rate", c.rate, {0.0, max_rate, true, false});
-  c.width = static_cast<int>(node.getInt("width", c.width, {16, 4096}));
-  c.height = static_cast<int>(node.getInt("height", c.height, {16, 4096}));
-  c.camera = node.getString("camera", c.camera);
-  c.fovy_deg = node.getDouble("fovy_deg", c.fovy_deg, {0.0, 170.0});
-  c.range_min = node.getDouble("range_min", c.range_min, Range::nonNegative());
-  c.range_max = node.getDouble("range_max", c.range_max, {0.0, 65.0, true});
-  if (c.range_max <= c.range_min) node.fail("range_max", "must be greater than range_min");
-  node.getBool("enabled", true);
-  const config::ConfigNode noise = node.child("noise");
-  c.depth_sigma_a = noise.getDouble("depth_sigma_a", c.depth_sigma_a, Range::nonNegative());
-  c.depth_sigma_b = noise.getDouble("depth_sigma_b", c.depth_sigma_b, Range::nonNegative());
-  c.edge_threshold = noise.getDouble("edge_threshold", c.edge_threshold, Range::nonNegative());
-  c.grazing_angle_deg = noise.getDouble("grazing_angle_deg", c.grazing_angle_deg, {0.0, 90.0});
-  c.dropout = noise.getDouble("dropout", c.dropout, Range::closed(0.0, 1.0));
-  noise.done();
-  node.done();
-  return c;
+void RgbdConfig::validate(const config::ConfigNode& node, double max_rate) const {
+  // The physics rate bounds the rate, which fields() cannot know: a rate given in the file is
+  // checked here, with the message of any other range.
+  node.getDouble("rate", rate, {0.0, max_rate, true, false});
+  if (range_max <= range_min) node.fail("range_max", "must be greater than range_min");
 }
 
 RgbdCamera::RgbdCamera(const RgbdConfig& config, sim::Scene& scene, std::uint64_t seed)

@@ -17,26 +17,10 @@ double wrapTwoPi(double a) {
 
 }  // namespace
 
-TotalStationConfig TotalStationConfig::read(const config::ConfigNode& node, double max_rate) {
-  using config::Range;
-  TotalStationConfig c;
-  c.station = node.getString("station", c.station);
-  c.mount = node.getString("mount", c.mount);
-  c.rate = node.getDouble("rate", c.rate, {0.0, max_rate, true, false});
-  c.latency = node.getDouble("latency", c.latency, {0.0, 10.0});
-  c.max_range = node.getDouble("max_range", c.max_range, Range::positive());
-  c.survey_control_points = node.getBool("survey_control_points", c.survey_control_points);
-  node.getBool("enabled", true);
-  const config::ConfigNode noise = node.child("noise");
-  c.angle_sigma_arcsec =
-      noise.getDouble("angle_sigma_arcsec", c.angle_sigma_arcsec, Range::nonNegative());
-  c.distance_sigma_mm =
-      noise.getDouble("distance_sigma_mm", c.distance_sigma_mm, Range::nonNegative());
-  c.distance_sigma_ppm =
-      noise.getDouble("distance_sigma_ppm", c.distance_sigma_ppm, Range::nonNegative());
-  noise.done();
-  node.done();
-  return c;
+void TotalStationConfig::validate(const config::ConfigNode& node, double max_rate) const {
+  // The physics rate bounds the rate, which fields() cannot know: a rate given in the file is
+  // checked here, with the message of any other range.
+  node.getDouble("rate", rate, {0.0, max_rate, true, false});
 }
 
 TotalStationSensor::TotalStationSensor(const TotalStationConfig& config, const Survey& survey,

@@ -7,16 +7,10 @@
 
 namespace slamsim::sensors {
 
-WheelEncoderConfig WheelEncoderConfig::read(const config::ConfigNode& node, double max_rate) {
-  WheelEncoderConfig c;
-  c.rate = node.getDouble("rate", c.rate, {0.0, max_rate, true, false});
-  c.ticks_per_rev = static_cast<int>(node.getInt("ticks_per_rev", c.ticks_per_rev, {0, 1e7}));
-  node.getBool("enabled", true);
-  const config::ConfigNode noise = node.child("noise");
-  c.missed_tick = noise.getDouble("missed_tick", c.missed_tick, config::Range::closed(0.0, 1.0));
-  noise.done();
-  node.done();
-  return c;
+void WheelEncoderConfig::validate(const config::ConfigNode& node, double max_rate) const {
+  // The physics rate bounds the rate, which fields() cannot know: a rate given in the file is
+  // checked here, with the message of any other range.
+  node.getDouble("rate", rate, {0.0, max_rate, true, false});
 }
 
 WheelEncoderSensor::WheelEncoderSensor(const WheelEncoderConfig& config, const sim::Scene& scene,

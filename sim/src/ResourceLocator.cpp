@@ -69,4 +69,13 @@ std::vector<std::string> ResourceLocator::scenarios() const {
   return paths;
 }
 
+std::string ResourceLocator::scenarioPath(const std::string& typed) const {
+  if (fileExists(typed)) return typed;
+  for (const fs::path& candidate : {fs::path(root_) / typed, fs::path(root_) / "scenarios" / typed,
+                                    fs::path(root_) / "scenarios" / (typed + ".yaml")}) {
+    if (fileExists(candidate.string())) return candidate.string();
+  }
+  return typed;
+}
+
 }  // namespace slamsim::sim

@@ -79,5 +79,46 @@ TEST(ConfigFieldsTest, BadValuesNameTheKeyPath) {
   EXPECT_THROW(read("{}", {"count=x"}), ConfigError);
 }
 
+// A nested section whose keys are members of the struct itself, and a free-form string.
+struct Flat {
+  std::string mount = "lidar";
+  double sigma = 0.0;
+  double dropout = 0.0;
+  template <class Fields>
+  void fields(Fields& f) {
+    f("mount", mount);
+    f.group("noise", [&](auto& noise) {
+      noise("sigma", sigma, Range::nonNegative());
+      noise("dropout", dropout, Range::closed(0.0, 1.0));
+    });
+  }
+};
+
+Flat readFlat(const std::string& yaml) {
+  const ConfigNode node = ConfigNode::loadString(yaml, "t.yaml");
+  Flat out;
+  readFields(node, out);
+  node.done();
+  return out;
+}
+
+TEST(ConfigFieldsTest, GroupReadsAndEchoesANestedSectionOfOwnMembers) {
+  const Flat f = readFlat("mount: top\nnoise: {dropout: 0.5}\n");
+  EXPECT_EQ(f.mount, "top");
+  EXPECT_EQ(f.dropout, 0.5);
+  const std::string echoed = echoFields(f).dump();
+  EXPECT_EQ(echoed, R"({"mount":"top","noise":{"sigma":0.0,"dropout":0.5}})");
+  EXPECT_EQ(echoFields(readFlat(echoed)).dump(), echoed);
+  EXPECT_EQ(echoFields(readFlat("{}")).dump(),
+            R"({"mount":"lidar","noise":{"sigma":0.0,"dropout":0.0}})");
+  try {
+    readFlat("noise: {sigma: -1}\n");
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("noise.sigma: must be >= 0"), std::string::npos);
+  }
+  EXPECT_THROW(readFlat("noise: {typo: 1}\n"), ConfigError);
+}
+
 }  // namespace
 }  // namespace slamsim::config

@@ -66,6 +66,19 @@ TEST(ConfigNodeTest, ErrorsInOverriddenValuesNameTheOverride) {
             "--set route.speed=-2: route.speed: must be > 0, got -2");
 }
 
+// A typo in an override's path makes a key the file never had: the error names the override.
+TEST(ConfigNodeTest, UnknownKeyMadeByAnOverrideNamesTheOverride) {
+  const ConfigNode root =
+      ConfigNode::loadString("route: {speed: 1}\n", "t.yaml", {"rout.speed=0.5"});
+  root.child("route").getDouble("speed", 0.0);
+  EXPECT_EQ(errorOf([&] { root.done(); }), "--set rout.speed=0.5: rout: unknown key");
+  const ConfigNode nested =
+      ConfigNode::loadString("route: {speed: 1}\n", "t.yaml", {"route.sped=0.5"});
+  const ConfigNode route = nested.child("route");
+  route.getDouble("speed", 0.0);
+  EXPECT_EQ(errorOf([&] { route.done(); }), "--set route.sped=0.5: route.sped: unknown key");
+}
+
 TEST(ConfigNodeTest, MalformedOverride) {
   EXPECT_NE(errorOf([] { ConfigNode::loadString("a: 1\n", "t.yaml", {"novalue"}); }), "");
   EXPECT_NE(

@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "TestPaths.h"
 #include "config/ConfigNode.h"
 #include "harness/ScenarioConfig.h"
+#include "harness/SensorRegistry.h"
 #include "slam_core/fusion/InertialOdometryEkf2d.h"
 
 namespace slamsim::harness {
@@ -70,6 +73,23 @@ TEST(ScenarioConfigTest, EveryShippedScenarioIsValid) {
   for (const std::string& s : kResources.scenarios()) {
     EXPECT_NO_THROW(loadScenario(test::sourceDir() + "/" + s, {}, kResources)) << s;
   }
+}
+
+// The sensors run.json echoes, given back as the scenario's sensors, give the same sensors and
+// the same effective config; between them the shipped scenarios use every registered sensor.
+TEST(ScenarioConfigTest, EveryShippedScenarioReadsBackItsEchoedSensors) {
+  std::set<std::string> used;
+  for (const std::string& s : kResources.scenarios()) {
+    const std::string path = test::sourceDir() + "/" + s;
+    const ScenarioConfig first = loadScenario(path, {}, kResources);
+    const nlohmann::ordered_json sensors = first.toJson()["sensors"];
+    for (const auto& [name, echo] : sensors.items()) used.insert(name);
+    const ScenarioConfig again = loadScenario(path, {"sensors=" + sensors.dump()}, kResources);
+    EXPECT_EQ(again.toJson()["sensors"].dump(), sensors.dump()) << s;
+    EXPECT_EQ(again.toJson().dump(), first.toJson().dump()) << s;
+  }
+  const std::vector<std::string> names = SensorRegistry::instance().names();
+  EXPECT_EQ(used, std::set<std::string>(names.begin(), names.end()));
 }
 
 }  // namespace

@@ -46,6 +46,7 @@ TEST(Lidar2dSensorTest, NoReturnIsInfinityAndNeverGetsNoise) {
   config.outlier = 0.0;
   Lidar2dSensor lidar(config, scene, 1);
   const auto scan = lidar.update(0.0);
+  ASSERT_TRUE(scan.has_value());
   // Backwards (beam 0 = -pi) there is nothing within 12 m.
   EXPECT_TRUE(std::isinf(scan->ranges[0]) && scan->ranges[0] > 0);
 }
@@ -60,6 +61,7 @@ TEST(Lidar2dSensorTest, RangeSigmaMatchesConfigurationAtAKnownRange) {
   std::vector<double> samples;
   for (int k = 0; k < 12000; ++k) {
     const auto scan = lidar.update(k / config.rate);
+    ASSERT_TRUE(scan.has_value()) << "scan " << k;
     samples.push_back(scan->ranges[2]);
   }
   const double expected_sigma = 0.01 + 0.002 * truth;
@@ -77,7 +79,11 @@ TEST(Lidar2dSensorTest, DropoutRateMatches) {
   Lidar2dSensor lidar(config, scene, 2);
   int lost = 0;
   const int n = 20000;
-  for (int k = 0; k < n; ++k) lost += std::isinf(lidar.update(k / config.rate)->ranges[2]);
+  for (int k = 0; k < n; ++k) {
+    const auto scan = lidar.update(k / config.rate);
+    ASSERT_TRUE(scan.has_value()) << "scan " << k;
+    lost += std::isinf(scan->ranges[2]);
+  }
   EXPECT_NEAR(lost / double(n), 0.1, 0.1 * 0.05);
 }
 
@@ -107,7 +113,8 @@ TEST(Lidar2dSensorTest, MotionDistortionFollowsBeamTiming) {
     std::optional<core::LidarScan> scan = lidar.update(t);
     if (scan && capturing && !distorted) distorted = scan;
   });
-  while (!distorted) clock.run(1, [&] { scene.step(); });
+  for (int step = 0; !distorted && step < 2000; ++step) clock.run(1, [&] { scene.step(); });
+  ASSERT_TRUE(distorted.has_value()) << "no distorted scan within 2000 steps";
   int compared = 0;
   for (int i = 0; i < config.beams; ++i) {
     const double beam_time = distorted->time + distorted->beam_time[i];
@@ -136,6 +143,7 @@ TEST(Lidar2dSensorTest, SameSeedSameNoiseOtherSeedOther) {
   config.range_sigma = 0.01;
   Lidar2dSensor a(config, scene, 5), b(config, scene, 5), c(config, scene, 6);
   const auto sa = a.update(0.0), sb = b.update(0.0), sc = c.update(0.0);
+  ASSERT_TRUE(sa && sb && sc);
   EXPECT_EQ(sa->ranges, sb->ranges);
   EXPECT_NE(sa->ranges, sc->ranges);
 }

@@ -9,16 +9,18 @@
 namespace slamsim::sensors {
 namespace {
 
-// Runs update() once per 2 ms step (the state is held) until a scan completes.
+// Runs update() once per 2 ms step (the state is held) until a scan completes; gives up (a
+// failure and an empty cloud) after two scan periods, so a broken sensor cannot hang the test.
 core::PointCloud oneScan(Lidar3dSensor& lidar, double rate, double* end_time = nullptr) {
-  for (int step = 1;; ++step) {
+  for (int step = 1; step * 0.002 <= 2.0 / rate; ++step) {
     const double t = step * 0.002;
     if (auto cloud = lidar.update(t)) {
       if (end_time) *end_time = t;
       return *cloud;
     }
-    if (t > 2.0 / rate) ADD_FAILURE() << "no scan completed";
   }
+  ADD_FAILURE() << "no scan completed within two scan periods";
+  return {};
 }
 
 TEST(Lidar3dSensorTest, SpinningRingsSeeTheWallAtItsGeometricRange) {

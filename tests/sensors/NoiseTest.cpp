@@ -21,15 +21,17 @@ TEST(NoiseRngTest, StreamsDependOnSeedAndNameOnly) {
 }
 
 TEST(NoiseRngTest, KnownFirstValuesPinTheSequenceAcrossPlatforms) {
-  // If this changes, every recorded noise stream changes: a deliberate, visible decision.
+  // Golden values of the stream (seed 1, "lidar2d"), recorded once: xoshiro256** and the
+  // polar method use only integer and IEEE arithmetic, so every platform must give these
+  // exact numbers. If they change, every recorded noise stream changes: a deliberate decision.
+  NoiseRng raw(1, "lidar2d");
+  EXPECT_EQ(raw.next(), 0x606e15f2f6bd4594ULL);
+  EXPECT_EQ(raw.next(), 0xc3cea0f723657efdULL);
+  EXPECT_EQ(raw.next(), 0xe32d1afa6f8bb494ULL);
   NoiseRng rng(1, "lidar2d");
-  const double u = rng.uniform();
-  const double g = rng.gaussian();
-  NoiseRng again(1, "lidar2d");
-  EXPECT_EQ(u, again.uniform());
-  EXPECT_EQ(g, again.gaussian());
-  EXPECT_GE(u, 0.0);
-  EXPECT_LT(u, 1.0);
+  EXPECT_EQ(rng.uniform(), 0.3766797750638391);
+  EXPECT_EQ(rng.gaussian(), 0.28415423309100502);
+  EXPECT_EQ(rng.gaussian(), 0.41561011900049272);
 }
 
 TEST(NoiseRngTest, GaussianHasUnitMomentsOver200kSamples) {

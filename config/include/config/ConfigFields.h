@@ -15,6 +15,9 @@ namespace slamsim::config {
 //     f("key_distance", key_distance, Range::positive());
 //     f.choice("matcher", matcher, {{"icp", Matcher::kIcp}, {"correlative", ...}});
 //     f.section("icp", icp);  // a nested struct with its own fields()
+//     f.group("noise", [&](auto& noise) {  // a nested section of this struct's own members
+//       noise("dropout", dropout, Range::closed(0, 1));
+//     });
 //   }
 //
 // and both the reader (YAML -> struct, validated) and the echo (struct -> JSON, for run.json)
@@ -36,6 +39,7 @@ class FieldReader {
     value = static_cast<size_t>(node_.getInt(key, static_cast<long long>(value), range));
   }
   void operator()(const char* key, bool& value) { value = node_.getBool(key, value); }
+  void operator()(const char* key, std::string& value) { value = node_.getString(key, value); }
   void operator()(const char* key, std::string& value, const std::vector<std::string>& allowed) {
     value = node_.getString(key, value, allowed);
   }
@@ -58,6 +62,13 @@ class FieldReader {
     const ConfigNode child = node_.child(key);
     FieldReader reader(child);
     settings.fields(reader);
+    child.done();
+  }
+  template <class ListFields>
+  void group(const char* key, ListFields list) {
+    const ConfigNode child = node_.child(key);
+    FieldReader reader(child);
+    list(reader);
     child.done();
   }
 
@@ -88,6 +99,13 @@ class FieldEcho {
     FieldEcho echo(child);
     Settings copy = settings;  // fields() takes its members by reference, for the reader
     copy.fields(echo);
+    out_[key] = child;
+  }
+  template <class ListFields>
+  void group(const char* key, ListFields list) {
+    nlohmann::ordered_json child = nlohmann::ordered_json::object();
+    FieldEcho echo(child);
+    list(echo);
     out_[key] = child;
   }
 

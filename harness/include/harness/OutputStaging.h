@@ -6,20 +6,22 @@ namespace slamsim::harness {
 
 // A run's outputs are written into a staging folder beside the output folder and moved into
 // place only when the run succeeded, so a failed or interrupted run leaves no partial output.
+// An existing output folder is refused (config::ConfigError, before any work) unless
+// `replace_existing` (the CLI's --force), which replaces it whole on commit.
 class OutputStaging {
  public:
-  explicit OutputStaging(std::string out_dir);
+  explicit OutputStaging(std::string out_dir, bool replace_existing = false);
   ~OutputStaging();
   OutputStaging(const OutputStaging&) = delete;
   OutputStaging& operator=(const OutputStaging&) = delete;
 
   const std::string& path() const { return staging_; }
-  // Moves the staged files into the output folder (creating it; an existing folder keeps its
-  // other files, each output replaces its old file).
+  // Moves the staged folder into place as the output folder.
   void commit();
 
  private:
   std::string out_dir_;
+  bool replace_existing_ = false;
   std::string staging_;
   bool committed_ = false;
 };

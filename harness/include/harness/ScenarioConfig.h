@@ -22,7 +22,8 @@
 
 namespace slamsim::harness {
 
-// The enabled sensors of `sensors:`, each validated by its own reader.
+// The enabled sensors of `sensors:`. Each member belongs to one SensorRegistry entry, which
+// reads it and echoes it (harness/SensorRegistry.h).
 struct SensorsConfig {
   std::optional<sensors::Lidar2dConfig> lidar2d;
   std::optional<sensors::Lidar3dConfig> lidar3d;
@@ -32,6 +33,7 @@ struct SensorsConfig {
   std::optional<sensors::TotalStationConfig> total_station;
   std::string survey_yaml;  // the world's survey.yaml, when a total station is enabled
 
+  // Every enabled sensor's echo, in registry order.
   nlohmann::ordered_json toJson() const;
 };
 
@@ -70,8 +72,7 @@ struct ScenarioConfig {
   nlohmann::ordered_json toJson() const;
 };
 
-// Sensor names the `sensors:` section accepts, and pipeline names `slam.pipeline` accepts.
-const std::vector<std::string>& knownSensorNames();
+// Pipeline names `slam.pipeline` accepts (sensor names are SensorRegistry::names()).
 const std::vector<std::string>& knownPipelineNames();
 
 // Loads and validates a scenario file. Throws config::ConfigError naming file, line and key.

@@ -6,14 +6,11 @@
 #include <memory>
 #include <string>
 
+#include "config/ConfigNode.h"
 #include "sensors_sim/noise/NoiseRng.h"
 #include "sensors_sim/noise/ScalarNoise.h"
 #include "sim/Scene.h"
 #include "slam_core/messages/ImuSample.h"
-
-namespace slamsim::config {
-class ConfigNode;
-}
 
 namespace slamsim::sensors {
 
@@ -27,6 +24,19 @@ struct ImuAxisNoise {
   double scale_factor_sigma = 0.0;  // per-axis scale error ~ N(0, sigma^2), drawn once
   double quantization = 0.0;
   double saturation = 0.0;  // 0 = none
+
+  // The keys of one axis in `sensors.imu.noise`, each prefixed by the axis ("gyro_random_walk").
+  template <class Fields>
+  void fields(Fields& f, const std::string& axis) {
+    using config::Range;
+    const auto key = [&axis](const char* name) { return axis + "_" + name; };
+    f(key("noise_density").c_str(), noise_density, Range::nonNegative());
+    f(key("random_walk").c_str(), random_walk, Range::nonNegative());
+    f(key("turn_on_bias_sigma").c_str(), turn_on_bias_sigma, Range::nonNegative());
+    f(key("scale_factor_sigma").c_str(), scale_factor_sigma, Range::closed(0.0, 0.1));
+    f(key("quantization").c_str(), quantization, Range::nonNegative());
+    f(key("saturation").c_str(), saturation, Range::nonNegative());
+  }
 };
 
 struct ImuConfig {
@@ -35,7 +45,18 @@ struct ImuConfig {
   ImuAxisNoise accel;
   ImuAxisNoise gyro;
 
-  static ImuConfig read(const config::ConfigNode& node, double max_rate);
+  // The keys of `sensors.imu` (config/ConfigFields.h).
+  template <class Fields>
+  void fields(Fields& f) {
+    f("rate", rate);  // in (0, physics rate], checked by validate()
+    f("mount", mount);
+    f.group("noise", [&](auto& noise) {
+      accel.fields(noise, "accel");
+      gyro.fields(noise, "gyro");
+    });
+  }
+  // Checks the rate against the physics rate `max_rate`, after fields().
+  void validate(const config::ConfigNode& node, double max_rate) const;
 };
 
 // Each sample is the mean angular rate and mean specific force over the interval since the

@@ -4,14 +4,11 @@
 #include <optional>
 #include <string>
 
+#include "config/ConfigNode.h"
 #include "sensors_sim/RayCaster.h"
 #include "sensors_sim/noise/NoiseRng.h"
 #include "sim/Scene.h"
 #include "slam_core/messages/LidarScan.h"
-
-namespace slamsim::config {
-class ConfigNode;
-}
 
 namespace slamsim::sensors {
 
@@ -34,8 +31,30 @@ struct Lidar2dConfig {
   double dropout = 0.0;    // probability a return is lost (reported as no return)
   double outlier = 0.0;    // probability a return is replaced by a spurious one, U(range_min, r)
 
-  // Reads `sensors.lidar2d`; `max_rate` is the physics rate.
-  static Lidar2dConfig read(const config::ConfigNode& node, double max_rate);
+  // The keys of `sensors.lidar2d` (config/ConfigFields.h).
+  template <class Fields>
+  void fields(Fields& f) {
+    using config::Range;
+    f("rate", rate);  // in (0, physics rate], checked by validate()
+    f("beams", beams, Range::closed(1, 100000));
+    f("angle_min", angle_min, Range::closed(-M_PI, M_PI));
+    f("fov", fov, Range{0.0, 2.0 * M_PI, true, false});
+    f("range_min", range_min, Range::nonNegative());
+    f("range_max", range_max, Range::positive());
+    f("mount", mount);
+    f("motion_distortion", motion_distortion);
+    f.group("noise", [&](auto& noise) {
+      noise("range_sigma", range_sigma, Range::nonNegative());
+      noise("range_sigma_per_m", range_sigma_per_m, Range::nonNegative());
+      noise("bias_mean", bias_mean);
+      noise("bias_stddev", bias_stddev, Range::nonNegative());
+      noise("precision", precision, Range::nonNegative());
+      noise("dropout", dropout, Range::closed(0.0, 1.0));
+      noise("outlier", outlier, Range::closed(0.0, 1.0));
+    });
+  }
+  // Checks across keys, and the rate against the physics rate `max_rate`, after fields().
+  void validate(const config::ConfigNode& node, double max_rate) const;
 };
 
 class Lidar2dSensor {

@@ -5,14 +5,11 @@
 #include <string>
 #include <vector>
 
+#include "config/ConfigNode.h"
 #include "sensors_sim/RayCaster.h"
 #include "sensors_sim/noise/NoiseRng.h"
 #include "sim/Scene.h"
 #include "slam_core/messages/PointCloud.h"
-
-namespace slamsim::config {
-class ConfigNode;
-}
 
 namespace slamsim::sensors {
 
@@ -42,7 +39,31 @@ struct Lidar3dConfig {
   int pointsPerScan() const {
     return pattern == Pattern::kSpinning ? rings * azimuth_steps : points_per_scan;
   }
-  static Lidar3dConfig read(const config::ConfigNode& node, double max_rate);
+  // The keys of `sensors.lidar3d` (config/ConfigFields.h).
+  template <class Fields>
+  void fields(Fields& f) {
+    using config::Range;
+    f.choice("pattern", pattern,
+             {{"spinning", Pattern::kSpinning}, {"rosette", Pattern::kRosette}});
+    f("rate", rate);  // in (0, physics rate], checked by validate()
+    f("mount", mount);
+    f("range_min", range_min, Range::nonNegative());
+    f("range_max", range_max, Range::positive());
+    f("rings", rings, Range::closed(1, 256));
+    f("vertical_min_deg", vertical_min_deg, Range::closed(-90.0, 90.0));
+    f("vertical_max_deg", vertical_max_deg, Range::closed(-90.0, 90.0));
+    f("azimuth_steps", azimuth_steps, Range::closed(1, 100000));
+    f("fov_horizontal_deg", fov_horizontal_deg, Range{0.0, 180.0, true, false});
+    f("fov_vertical_deg", fov_vertical_deg, Range{0.0, 180.0, true, false});
+    f("points_per_scan", points_per_scan, Range::closed(1, 2000000));
+    f.group("noise", [&](auto& noise) {
+      noise("range_sigma", range_sigma, Range::nonNegative());
+      noise("range_sigma_per_m", range_sigma_per_m, Range::nonNegative());
+      noise("dropout", dropout, Range::closed(0.0, 1.0));
+    });
+  }
+  // Checks across keys, and the rate against the physics rate `max_rate`, after fields().
+  void validate(const config::ConfigNode& node, double max_rate) const;
 };
 
 // A 3D lidar whose rays are cast at the physics step in which each one falls, so a moving

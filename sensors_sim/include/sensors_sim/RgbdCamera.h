@@ -7,14 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "config/ConfigNode.h"
 #include "sensors_sim/EglContext.h"
 #include "sensors_sim/noise/NoiseRng.h"
 #include "sim/Scene.h"
 #include "slam_core/messages/RgbdFrame.h"
-
-namespace slamsim::config {
-class ConfigNode;
-}
 
 namespace slamsim::sensors {
 
@@ -34,7 +31,27 @@ struct RgbdConfig {
   double grazing_angle_deg = 0.0;  // surfaces seen more obliquely than this are holes; 0 = off
   double dropout = 0.0;            // probability a valid pixel is lost
 
-  static RgbdConfig read(const config::ConfigNode& node, double max_rate);
+  // The keys of `sensors.rgbd` (config/ConfigFields.h).
+  template <class Fields>
+  void fields(Fields& f) {
+    using config::Range;
+    f("rate", rate);  // in (0, physics rate], checked by validate()
+    f("width", width, Range::closed(16, 4096));
+    f("height", height, Range::closed(16, 4096));
+    f("camera", camera);
+    f("fovy_deg", fovy_deg, Range::closed(0.0, 170.0));
+    f("range_min", range_min, Range::nonNegative());
+    f("range_max", range_max, Range{0.0, 65.0, true, false});
+    f.group("noise", [&](auto& noise) {
+      noise("depth_sigma_a", depth_sigma_a, Range::nonNegative());
+      noise("depth_sigma_b", depth_sigma_b, Range::nonNegative());
+      noise("edge_threshold", edge_threshold, Range::nonNegative());
+      noise("grazing_angle_deg", grazing_angle_deg, Range::closed(0.0, 90.0));
+      noise("dropout", dropout, Range::closed(0.0, 1.0));
+    });
+  }
+  // Checks across keys, and the rate against the physics rate `max_rate`, after fields().
+  void validate(const config::ConfigNode& node, double max_rate) const;
 };
 
 // An RGB-D camera rendered offscreen by MuJoCo through a headless EGL context: metric z-depth

@@ -5,15 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "config/ConfigNode.h"
 #include "sensors_sim/RayCaster.h"
 #include "sensors_sim/Survey.h"
 #include "sensors_sim/noise/NoiseRng.h"
 #include "sim/Scene.h"
 #include "slam_core/messages/TotalStationObservation.h"
-
-namespace slamsim::config {
-class ConfigNode;
-}
 
 namespace slamsim::sensors {
 
@@ -28,7 +25,25 @@ struct TotalStationConfig {
   double distance_sigma_ppm = 2.0;
   bool survey_control_points = true;  // one-off measurement of every control point at t = 0
 
-  static TotalStationConfig read(const config::ConfigNode& node, double max_rate);
+  // The keys of `sensors.total_station` (config/ConfigFields.h). Whether the station exists in
+  // the world's survey.yaml is the scenario loader's check.
+  template <class Fields>
+  void fields(Fields& f) {
+    using config::Range;
+    f("station", station);
+    f("mount", mount);
+    f("rate", rate);  // in (0, physics rate], checked by validate()
+    f("latency", latency, Range::closed(0.0, 10.0));
+    f("max_range", max_range, Range::positive());
+    f("survey_control_points", survey_control_points);
+    f.group("noise", [&](auto& noise) {
+      noise("angle_sigma_arcsec", angle_sigma_arcsec, Range::nonNegative());
+      noise("distance_sigma_mm", distance_sigma_mm, Range::nonNegative());
+      noise("distance_sigma_ppm", distance_sigma_ppm, Range::nonNegative());
+    });
+  }
+  // Checks the rate against the physics rate `max_rate`, after fields().
+  void validate(const config::ConfigNode& node, double max_rate) const;
 };
 
 // A robotic total station at a surveyed setup tracking the robot's prism. Each measurement is

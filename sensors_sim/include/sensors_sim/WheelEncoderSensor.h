@@ -3,13 +3,10 @@
 #include <array>
 #include <cstdint>
 
+#include "config/ConfigNode.h"
 #include "sensors_sim/noise/NoiseRng.h"
 #include "sim/Scene.h"
 #include "slam_core/messages/WheelEncoderSample.h"
-
-namespace slamsim::config {
-class ConfigNode;
-}
 
 namespace slamsim::sensors {
 
@@ -18,7 +15,17 @@ struct WheelEncoderConfig {
   int ticks_per_rev = 0;     // 0 = robot.yaml's (a 520 gear motor's 1320)
   double missed_tick = 0.0;  // probability that one tick is not counted
 
-  static WheelEncoderConfig read(const config::ConfigNode& node, double max_rate);
+  // The keys of `sensors.encoders` (config/ConfigFields.h).
+  template <class Fields>
+  void fields(Fields& f) {
+    f("rate", rate);  // in (0, physics rate], checked by validate()
+    f("ticks_per_rev", ticks_per_rev, config::Range::closed(0, 1e7));
+    f.group("noise", [&](auto& noise) {
+      noise("missed_tick", missed_tick, config::Range::closed(0.0, 1.0));
+    });
+  }
+  // Checks the rate against the physics rate `max_rate`, after fields().
+  void validate(const config::ConfigNode& node, double max_rate) const;
 };
 
 // Quadrature encoders on the four hubs: the tick count follows the hub joint angle (relative to

@@ -3,33 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "config/ConfigNode.h"
-
 namespace slamsim::sensors {
-
-using config::Range;
 
 bool ScalarNoiseSpec::isZero() const {
   return mean == 0.0 && stddev == 0.0 && bias_mean == 0.0 && bias_stddev == 0.0 &&
          dynamic_bias_stddev == 0.0 && random_walk == 0.0 && scale_factor == 0.0 &&
          precision == 0.0;
-}
-
-ScalarNoiseSpec ScalarNoiseSpec::read(const config::ConfigNode& node,
-                                      const ScalarNoiseSpec& defaults) {
-  ScalarNoiseSpec s = defaults;
-  s.mean = node.getDouble("mean", s.mean);
-  s.stddev = node.getDouble("stddev", s.stddev, Range::nonNegative());
-  s.bias_mean = node.getDouble("bias_mean", s.bias_mean);
-  s.bias_stddev = node.getDouble("bias_stddev", s.bias_stddev, Range::nonNegative());
-  s.dynamic_bias_stddev =
-      node.getDouble("dynamic_bias_stddev", s.dynamic_bias_stddev, Range::nonNegative());
-  s.dynamic_bias_correlation_time = node.getDouble(
-      "dynamic_bias_correlation_time", s.dynamic_bias_correlation_time, Range::nonNegative());
-  s.random_walk = node.getDouble("random_walk", s.random_walk, Range::nonNegative());
-  s.scale_factor = node.getDouble("scale_factor", s.scale_factor, {-0.5, 0.5});
-  s.precision = node.getDouble("precision", s.precision, Range::nonNegative());
-  return s;
 }
 
 ScalarNoise::ScalarNoise(const ScalarNoiseSpec& spec, NoiseRng& rng) : spec_(spec), rng_(rng) {

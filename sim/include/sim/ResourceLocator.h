@@ -22,6 +22,12 @@ class ResourceLocator {
   std::vector<std::string> robots() const;
   std::vector<std::string> scenarios() const;  // paths relative to the root
 
+  // The scenario file `run` opens for what the user typed: an existing path as it is, else a
+  // shipped scenario by name (`living_room_loop`) or by its path under the root
+  // (`scenarios/living_room_loop.yaml`), so `slamsim list`'s names work from any directory.
+  // Unresolvable input comes back unchanged (the loader then reports it).
+  std::string scenarioPath(const std::string& typed) const;
+
  private:
   std::string root_;
 };

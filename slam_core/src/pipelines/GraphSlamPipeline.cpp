@@ -135,7 +135,14 @@ void GraphSlamPipeline::addToSubmap(int keyframe) {
   const Keyframe& k = keyframes_[keyframe];
   // Within a submap the front end's relative poses are trusted as they are.
   const Pose2 sensor = keyframes_[s.anchor].front_end.between(k.front_end).compose(k.laser_in_base);
-  const std::vector<Eigen::Vector2d> points = transformed(k.points, sensor);
+  // Far points are sparse and noisy, and they would stretch the submap's grids (memory grows
+  // with the square of the extent); the search leaves them out of the query scans too.
+  std::vector<Eigen::Vector2d> near;
+  near.reserve(k.points.size());
+  for (const Eigen::Vector2d& p : k.points) {
+    if (p.norm() <= settings_.loop_closure.max_range) near.push_back(p);
+  }
+  const std::vector<Eigen::Vector2d> points = transformed(near, sensor);
   s.points.insert(s.points.end(), points.begin(), points.end());
   s.last = keyframe;
   if (s.last - s.anchor + 1 < settings_.submap_keyframes) return;

@@ -36,39 +36,11 @@ PipelineRegistry makeRegistry() {
   return r;
 }
 
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
 }  // namespace
 
 const PipelineRegistry& PipelineRegistry::instance() {
   static const PipelineRegistry registry = makeRegistry();
   return registry;
-}
-
-void PipelineRegistry::add(PipelineEntry entry) { entries_.push_back(std::move(entry)); }
-
-bool PipelineRegistry::has(const std::string& name) const {
-  for (const PipelineEntry& e : entries_) {
-    if (e.name == name) return true;
-  }
-  return false;
-}
-
-const PipelineEntry& PipelineRegistry::find(const std::string& name) const {
-  for (const PipelineEntry& e : entries_) {
-    if (e.name == name) return e;
-  }
-  throw config::ConfigError("unknown pipeline '" + name + "' (known: " + joined(names()) + ")");
-}
-
-std::vector<std::string> PipelineRegistry::names() const {
-  std::vector<std::string> out;
-  for (const PipelineEntry& e : entries_) out.push_back(e.name);
-  return out;
 }
 
 }  // namespace slamsim::core

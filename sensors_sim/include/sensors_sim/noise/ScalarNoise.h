@@ -2,11 +2,8 @@
 
 #include <limits>
 
+#include "config/ConfigNode.h"
 #include "sensors_sim/noise/NoiseRng.h"
-
-namespace slamsim::config {
-class ConfigNode;
-}
 
 namespace slamsim::sensors {
 
@@ -27,8 +24,20 @@ struct ScalarNoiseSpec {
   double max = std::numeric_limits<double>::infinity();
 
   bool isZero() const;
-  // Reads the keys above from a `noise:` section (each optional); `done()` is the caller's.
-  static ScalarNoiseSpec read(const config::ConfigNode& node, const ScalarNoiseSpec& defaults);
+  // The keys of a `noise:` section (config/ConfigFields.h); saturation is not one of them.
+  template <class Fields>
+  void fields(Fields& f) {
+    using config::Range;
+    f("mean", mean);
+    f("stddev", stddev, Range::nonNegative());
+    f("bias_mean", bias_mean);
+    f("bias_stddev", bias_stddev, Range::nonNegative());
+    f("dynamic_bias_stddev", dynamic_bias_stddev, Range::nonNegative());
+    f("dynamic_bias_correlation_time", dynamic_bias_correlation_time, Range::nonNegative());
+    f("random_walk", random_walk, Range::nonNegative());
+    f("scale_factor", scale_factor, Range::closed(-0.5, 0.5));
+    f("precision", precision, Range::nonNegative());
+  }
 };
 
 class ScalarNoise {

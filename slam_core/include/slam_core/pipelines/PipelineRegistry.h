@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "config/ConfigFields.h"
+#include "config/NamedRegistry.h"
 #include "slam_core/pipelines/SlamPipeline.h"
 
 namespace slamsim::core {
@@ -31,20 +32,12 @@ struct PipelineEntry {
       create;
 };
 
-// Every pipeline by name. The list is in PipelineRegistry.cpp: one line per pipeline.
-class PipelineRegistry {
+// Every pipeline by name, in registration order. The list is in PipelineRegistry.cpp: one
+// line per pipeline.
+class PipelineRegistry : public config::NamedRegistry<PipelineEntry> {
  public:
+  PipelineRegistry() : NamedRegistry("pipeline") {}
   static const PipelineRegistry& instance();
-
-  // The entry for `name`; ConfigError listing the known names when there is none.
-  const PipelineEntry& find(const std::string& name) const;
-  bool has(const std::string& name) const;
-  std::vector<std::string> names() const;
-
-  void add(PipelineEntry entry);
-
- private:
-  std::vector<PipelineEntry> entries_;
 };
 
 // The settings type behind an entry whose Settings struct lists its keys in fields().

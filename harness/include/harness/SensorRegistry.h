@@ -1,0 +1,74 @@
+#pragma once
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/ConfigFields.h"
+#include "config/NamedRegistry.h"
+#include "harness/ScenarioConfig.h"
+
+namespace slamsim::harness {
+
+// What a sensor's keys are checked against beyond their own ranges.
+struct SensorReadContext {
+  double physics_rate = 0.0;  // Hz; no sensor samples faster
+  std::string world;          // the scenario's world
+  std::string world_dir;      // its directory (survey.yaml)
+};
+
+// One registered sensor: its key under `sensors:`, its reader and its echo. The typed config
+// lives in SensorsConfig; these two functions are the only code that knows which member.
+struct SensorEntry {
+  std::string name;
+  // Reads and validates the sensor's key of `section` (the `sensors:` section; a disabled
+  // sensor is validated too, so a typo never hides behind enabled: false) and stores its config
+  // in `out` when it is enabled.
+  std::function<void(const config::ConfigNode& section, const SensorReadContext& context,
+                     SensorsConfig& out)>
+      read;
+  // The sensor's keys and values for run.json; nothing when it is not enabled. Reading the echo
+  // back gives the same config.
+  std::function<std::optional<nlohmann::ordered_json>(const SensorsConfig& enabled)> echo;
+};
+
+// Every sensor by name, in the order run.json lists them. The list is in SensorRegistry.cpp.
+class SensorRegistry : public config::NamedRegistry<SensorEntry> {
+ public:
+  SensorRegistry() : NamedRegistry("sensor") {}
+  static const SensorRegistry& instance();
+};
+
+// Reads one sensor's keys: Config's fields(), then its validate() (checks across keys and the
+// physics rate), then rejects keys nobody asked for. `enabled` must have been asked already.
+template <class Config>
+Config readSensorConfig(const config::ConfigNode& node, double physics_rate) {
+  Config value;
+  config::readFields(node, value);
+  value.validate(node, physics_rate);
+  node.done();
+  return value;
+}
+
+// The entry of a sensor whose Config lists its keys in fields() and is stored in `slot`.
+template <class Config>
+SensorEntry makeSensorEntry(std::string name, std::optional<Config> SensorsConfig::*slot) {
+  SensorEntry entry;
+  entry.name = name;
+  entry.read = [name, slot](const config::ConfigNode& section, const SensorReadContext& context,
+                            SensorsConfig& out) {
+    const config::ConfigNode node = section.child(name);
+    const bool enabled = node.getBool("enabled", true);
+    const Config value = readSensorConfig<Config>(node, context.physics_rate);
+    if (enabled) out.*slot = value;
+  };
+  entry.echo = [slot](const SensorsConfig& enabled) -> std::optional<nlohmann::ordered_json> {
+    if (!(enabled.*slot)) return std::nullopt;
+    return config::echoFields(*(enabled.*slot));
+  };
+  return entry;
+}
+
+}  // namespace slamsim::harness
