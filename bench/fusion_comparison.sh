@@ -30,7 +30,8 @@ run_one() {  # scene variant seed
   local pipeline=${variant%_no_accel}
   [ "$variant" = ekf_lei_no_accel ] && extra+=(--set "$no_accel")
   "$bin" run "$scenario" --out "$work/$scene-$variant-$seed" --seed "$seed" \
-    --set slam.pipeline="$pipeline" "${extra[@]}" >/dev/null || [ $? -eq 1 ]  # 1: an expectation
+    --set slam.pipeline="$pipeline" "${extra[@]}" >/dev/null 2>"$work/$scene-$variant-$seed.log" ||
+    { [ $? -eq 1 ] || { cat "$work/$scene-$variant-$seed.log" >&2; exit 1; }; }  # 1: an expectation
 }
 export -f run_one
 export bin root work imu no_accel

@@ -9,7 +9,7 @@ add_library(slam_core
   src/graph/PoseGraph2d.cpp
   src/geometry/TrajectoryInterpolation.cpp
   src/io/AtomicFile.cpp
-  src/io/CarmenLog.cpp
+  src/io/CarmenLogWriter.cpp
   src/io/CarmenLogReader.cpp
   src/io/G2oFile.cpp
   src/io/MapImage.cpp

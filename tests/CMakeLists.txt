@@ -21,6 +21,7 @@ slamsim_test(slam_core_tests
   SOURCES
     slam_core/BranchAndBoundMatcherTest.cpp
     slam_core/CarmenLogReaderTest.cpp
+    slam_core/CarmenLogWriterTest.cpp
     slam_core/G2oFileTest.cpp
     slam_core/GraphSlamPipelineTest.cpp
     slam_core/LoopClosureLabelsTest.cpp

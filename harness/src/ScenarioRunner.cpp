@@ -193,7 +193,13 @@ class ScenarioRun {
         odometry_(robot_.kinematics(), config.start) {
     result_.route_length = follower_.length();
     if (!options.record_dir.empty()) {
-      recorder_ = std::make_unique<SensorRecorder>(options.record_dir);
+      std::optional<core::Pose2> mount;
+      double scan_duration = 0.0;
+      if (config.sensors.lidar2d) {
+        mount = lidarOffset(scene_, config.sensors.lidar2d->mount);
+        scan_duration = 1.0 / config.sensors.lidar2d->rate;
+      }
+      recorder_ = std::make_unique<SensorRecorder>(options.record_dir, mount, scan_duration);
     }
   }
 
@@ -314,25 +320,21 @@ class ScenarioRun {
     lidar_mount_ = lidarOffset(scene_, c.mount);
     const double physics_rate = 1.0 / config_.physics.dt;
     clock_.addObserver("lidar2d", lidar_->updateRate(physics_rate), [this](double t) {
-      // Poses for the CARMEN line and the ground truth of the scan are those of the step that
-      // measured its first beam.
+      // The scan's ground truth is that of the step that measured its first beam.
       if (lidar_->scanStartsBy(t)) {
-        scan_start_ = {odometry_.pose(), scene_.basePose2(), odometry_.velocity()};
+        truth_at_scan_start_ = scene_.basePose2();
       }
       const std::optional<core::LidarScan> scan = lidar_->update(t);
       if (!scan) return;
       ++result_.sensor_counts["lidar2d_scans"];
       if (pipeline_) {
         const double end = scan->time + (scan->beam_time.empty() ? 0.0 : scan->beam_time.back());
-        truth_.add(scan->time, scan_start_.truth);
+        truth_.add(scan->time, truth_at_scan_start_);
         truth_.add(end, scene_.basePose2());
-        truth_.addScanStart(scan_start_.truth);
+        truth_.addScanStart(truth_at_scan_start_);
         online_.push_back(pipeline_->addScan(*scan, lidar_mount_));
       }
-      if (recorder_) {
-        recorder_->laser(*scan, scan_start_.odom.compose(lidar_mount_), scan_start_.odom,
-                         scan_start_.velocity, scan_start_.truth);
-      }
+      if (recorder_) recorder_->laser(*scan, lidar_mount_, truth_at_scan_start_);
     });
   }
 
@@ -390,10 +392,7 @@ class ScenarioRun {
   std::unique_ptr<sensors::ImuSensor> imu_;
   std::unique_ptr<sensors::Lidar2dSensor> lidar_;
   core::Pose2 lidar_mount_;
-  struct ScanStart {
-    core::Pose2 odom, truth;
-    core::Twist2 velocity;
-  } scan_start_;
+  core::Pose2 truth_at_scan_start_;
   std::unique_ptr<sensors::Lidar3dSensor> lidar3d_;
   std::unique_ptr<sensors::RgbdCamera> rgbd_;
   std::unique_ptr<sensors::TotalStationSensor> total_station_;

@@ -3,19 +3,23 @@
 #include <filesystem>
 
 #include "slam_core/io/AtomicFile.h"
-#include "slam_core/io/CarmenLog.h"
 #include "slam_core/io/PcdFile.h"
 #include "slam_core/io/PngImage.h"
 
 namespace slamsim::harness {
 
-SensorRecorder::SensorRecorder(const std::string& sensors_dir) : dir_(sensors_dir) {
+SensorRecorder::SensorRecorder(const std::string& sensors_dir,
+                               const std::optional<core::Pose2>& lidar_mount, double scan_duration)
+    : dir_(sensors_dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
   if (ec) throw core::IoError("cannot create " + dir_ + ": " + ec.message());
   open(clf_, "log.clf",
-       "# CARMEN log written by slamsim: ODOM (wheel odometry), ROBOTLASER1 (2D lidar; 0 = no "
-       "return), TRUEPOS (ground truth)\n");
+       "# CARMEN log written by slamsim: ODOM (wheel odometry), ROBOTLASER1 (2D lidar; max "
+       "range = no return), TRUEPOS (ground truth), in time order\n");
+  carmen_ = std::make_unique<core::CarmenLogWriter>(
+      [this](const std::string& line) { failed_ |= std::fputs(line.c_str(), clf_.get()) < 0; },
+      scan_duration, lidar_mount);
 }
 
 SensorRecorder::~SensorRecorder() = default;
@@ -32,17 +36,18 @@ std::FILE* SensorRecorder::open(std::unique_ptr<std::FILE, int (*)(std::FILE*)>&
 }
 
 void SensorRecorder::odometry(double time, const core::Pose2& odom, const core::Twist2& v) {
-  failed_ |= std::fputs(core::formatCarmenOdom(time, odom, v).c_str(), clf_.get()) < 0;
+  carmen_->odometry(time, odom, v);
 }
 
-void SensorRecorder::laser(const core::LidarScan& scan, const core::Pose2& laser_odom,
-                           const core::Pose2& robot_odom, const core::Twist2& velocity,
+void SensorRecorder::laser(const core::LidarScan& scan, const core::Pose2& laser_in_base,
                            const core::Pose2& truth) {
-  std::FILE* f = clf_.get();
-  failed_ |=
-      std::fputs(core::formatCarmenRobotLaser(scan, laser_odom, robot_odom, velocity).c_str(), f) <
-      0;
-  failed_ |= std::fputs(core::formatCarmenTruePos(scan.time, truth, robot_odom).c_str(), f) < 0;
+  carmen_->laser(scan, laser_in_base, truth);
+  // CARMEN has no per-beam times; de-skewing consumers read them here. Beam i was measured at
+  // t + first + i * (last - first) / (beams - 1).
+  std::FILE* f = open(beam_times_, "laser_beam_times.csv", "t,beams,first_offset_s,last_offset_s\n");
+  const double first = scan.beam_time.empty() ? 0.0 : scan.beam_time.front();
+  const double last = scan.beam_time.empty() ? 0.0 : scan.beam_time.back();
+  failed_ |= std::fprintf(f, "%.6f,%zu,%.9f,%.9f\n", scan.time, scan.ranges.size(), first, last) < 0;
 }
 
 void SensorRecorder::imu(const core::ImuSample& s) {
@@ -95,7 +100,8 @@ void SensorRecorder::rgbd(const core::RgbdFrame& frame) {
 }
 
 void SensorRecorder::close() {
-  for (auto* file : {&clf_, &imu_, &encoders_, &total_station_, &lidar3d_index_, &rgbd_index_}) {
+  if (carmen_) carmen_->flush();
+  for (auto* file : {&clf_, &beam_times_, &imu_, &encoders_, &total_station_, &lidar3d_index_, &rgbd_index_}) {
     if (*file) failed_ |= std::fclose(file->release()) != 0;
   }
   if (failed_) throw core::IoError("cannot write the sensor recording in " + dir_);

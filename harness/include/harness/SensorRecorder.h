@@ -2,9 +2,11 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "slam_core/geometry/Pose2.h"
+#include "slam_core/io/CarmenLogWriter.h"
 #include "slam_core/messages/ImuSample.h"
 #include "slam_core/messages/LidarScan.h"
 #include "slam_core/messages/PointCloud.h"
@@ -15,18 +17,24 @@
 namespace slamsim::harness {
 
 // Writes the sensor streams of one run into DIR/sensors/ as they arrive (docs/RECORDING.md):
-// log.clf (CARMEN ODOM / ROBOTLASER1 / TRUEPOS), imu.csv, encoders.csv, total_station.csv,
+// log.clf (CARMEN PARAM / ODOM / ROBOTLASER1 / TRUEPOS in time order), laser_beam_times.csv, imu.csv, encoders.csv, total_station.csv,
 // lidar3d/NNNNNN.pcd with lidar3d.csv, depth/ and rgb/ NNNNNN.png with rgbd.csv.
 class SensorRecorder {
  public:
-  explicit SensorRecorder(const std::string& sensors_dir);
+  // `lidar_mount` and `scan_duration` (1 / scan rate) when a 2D lidar is recorded: the CARMEN
+  // log's PARAM lines and how long its ODOM lines may have to wait for a scan stamped before
+  // them.
+  SensorRecorder(const std::string& sensors_dir, const std::optional<core::Pose2>& lidar_mount,
+                 double scan_duration);
   ~SensorRecorder();
   SensorRecorder(const SensorRecorder&) = delete;
   SensorRecorder& operator=(const SensorRecorder&) = delete;
 
   void odometry(double time, const core::Pose2& odom, const core::Twist2& velocity);
-  void laser(const core::LidarScan& scan, const core::Pose2& laser_odom,
-             const core::Pose2& robot_odom, const core::Twist2& velocity, const core::Pose2& truth);
+  // A completed scan, the laser's mount and the true base pose at the scan's stamp; also its
+  // beam times into laser_beam_times.csv.
+  void laser(const core::LidarScan& scan, const core::Pose2& laser_in_base,
+             const core::Pose2& truth);
   void imu(const core::ImuSample& sample);
   void encoders(const core::WheelEncoderSample& sample);
   void totalStation(const core::TotalStationObservation& o);
@@ -42,6 +50,8 @@ class SensorRecorder {
 
   std::string dir_;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> clf_{nullptr, &std::fclose};
+  std::unique_ptr<core::CarmenLogWriter> carmen_;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> beam_times_{nullptr, &std::fclose};
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> imu_{nullptr, &std::fclose};
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> encoders_{nullptr, &std::fclose};
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> total_station_{nullptr, &std::fclose};
