@@ -271,5 +271,14 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
 #endif
+  // A safety net, never an abort: whatever input got past the readers' checks still ends in
+  // one message and no output (the staging folder is removed as the exception unwinds).
+  catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "error: out of memory (an input too large for this machine?)\n");
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  }
   return kExitBadInput;
 }

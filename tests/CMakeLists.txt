@@ -77,6 +77,9 @@ if(SLAMSIM_WITH_SIM)
            COMMAND ${CMAKE_COMMAND} -E env SLAMSIM=$<TARGET_FILE:slamsim>
                    bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_scenarios_test.sh
                    ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)
+  add_test(NAME cli.bad_logs
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_logs_test.sh $<TARGET_FILE:slamsim>
+                   ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME cli.basics
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/basics_test.sh $<TARGET_FILE:slamsim>)
   add_test(NAME cli.determinism

@@ -37,8 +37,18 @@ std::vector<Relation> readRelations(const std::string& path) {
           r.motion.yaw)) {
       throw IoError(path + ":" + std::to_string(line) + ": expected `t1 t2 x y z roll pitch yaw`");
     }
+    std::string extra;
+    if (fields >> extra) {
+      throw IoError(path + ":" + std::to_string(line) + ": more than 8 fields (`" + extra + "`)");
+    }
+    if (!std::isfinite(r.t1) || !std::isfinite(r.t2) || !std::isfinite(r.motion.x) ||
+        !std::isfinite(r.motion.y) || !std::isfinite(r.motion.yaw)) {
+      throw IoError(path + ":" + std::to_string(line) + ": values must be finite");
+    }
     relations.push_back(r);
   }
+  if (relations.empty())
+    throw IoError(path + ": no relations (`t1 t2 x y z roll pitch yaw` lines)");
   return relations;
 }
 

@@ -64,7 +64,41 @@ class LineParser {
     }
     return v;
   }
+  // A count field: an integer in [lo, hi] that the line is long enough to hold (a count is
+  // never trusted to size memory before that).
+  size_t count(size_t i, double lo, double hi, const char* what) const {
+    const double v = number(i);
+    if (v != std::floor(v) || v < lo || v > hi) {
+      throw IoError(where_ + ": " + what + " must be an integer in [" + std::to_string(long(lo)) +
+                    ", " + std::to_string(long(hi)) + "], got '" +
+                    std::string(t_[i].first, t_[i].second) + "'");
+    }
+    const size_t n = static_cast<size_t>(v);
+    if (i + 1 + n > t_.size()) {
+      throw IoError(where_ + ": line shorter than its " + std::to_string(n) + " " + what);
+    }
+    return n;
+  }
+  // A coordinate or range: finite and within `limit` in magnitude (beyond it a value is a
+  // corrupt field, and would make maps grow without bound).
+  double bounded(size_t i, double limit, const char* what) const {
+    const double v = number(i);
+    if (std::abs(v) > limit) {
+      throw IoError(where_ + ": " + what + " " + std::string(t_[i].first, t_[i].second) +
+                    " is out of range (|value| <= " + std::to_string(long(limit)) + ")");
+    }
+    return v;
+  }
+  Pose2 pose(size_t i) const {
+    return {bounded(i, kMaxCoordinate, "coordinate"), bounded(i + 1, kMaxCoordinate, "coordinate"),
+            bounded(i + 2, kMaxAngle, "angle")};
+  }
   size_t size() const { return t_.size(); }
+
+  static constexpr double kMaxCoordinate = 1e7;  // m
+  static constexpr double kMaxAngle = 1e3;       // rad (angles are wrapped later)
+  static constexpr double kMaxRange = 1e5;       // m
+  static constexpr double kMaxBeams = 1e5;
 
  private:
   const std::vector<std::pair<const char*, size_t>>& t_;
@@ -76,6 +110,24 @@ void setFlaserAngles(LidarScan& scan, size_t n) {
   scan.angle_min = -M_PI / 2.0;
   scan.angle_increment =
       inclusive ? M_PI / static_cast<double>(n - 1) : M_PI / static_cast<double>(n);
+}
+
+// A log whose laser stamps never move forward (all equal, or running backwards from the first)
+// cannot be integrated by any filter.
+void checkTimeAdvances(const CarmenLog& log, const std::string& source_name) {
+  double first = 0.0, last = 0.0;
+  bool any = false;
+  for (const CarmenMessage& m : log.messages) {
+    if (m.kind != CarmenMessage::Kind::kLaser) continue;
+    if (!any) first = m.monotonic_time;
+    last = m.monotonic_time;
+    any = true;
+  }
+  if (log.lasers >= 2 && !(last > first)) {
+    throw IoError(source_name + ": time never advances across its " + std::to_string(log.lasers) +
+                  " laser messages (stamps all equal or running "
+                  "backwards)");
+  }
 }
 
 }  // namespace
@@ -102,44 +154,51 @@ CarmenLog parseCarmenLog(const std::string& text, const std::string& source_name
     if (kind == "ODOM") {
       if (f.size() < 10) throw IoError(where + ": ODOM needs 9 fields");
       m.kind = CarmenMessage::Kind::kOdometry;
-      m.odometry = {f.number(1), f.number(2), f.number(3)};
+      m.odometry = f.pose(1);
       m.velocity = {f.number(4), 0.0, f.number(5)};
       i = 7;
       ++log.odometry;
     } else if (kind == "FLASER" || kind == "RLASER") {
       if (kind == "RLASER") continue;  // rear lasers are not used
-      const size_t n = static_cast<size_t>(f.number(1));
+      const size_t n = f.count(1, 1, LineParser::kMaxBeams, "readings");
       if (f.size() < 2 + n + 6 + 1)
         throw IoError(where + ": FLASER shorter than its " + std::to_string(n) + " readings");
       m.kind = CarmenMessage::Kind::kLaser;
       m.scan.ranges.resize(n);
-      for (size_t k = 0; k < n; ++k) m.scan.ranges[k] = f.number(2 + k);
+      for (size_t k = 0; k < n; ++k) {
+        m.scan.ranges[k] = f.bounded(2 + k, LineParser::kMaxRange, "range");
+      }
       setFlaserAngles(m.scan, n);
       i = 2 + n;
-      m.laser = {f.number(i), f.number(i + 1), f.number(i + 2)};
-      m.odometry = {f.number(i + 3), f.number(i + 4), f.number(i + 5)};
+      m.laser = f.pose(i);
+      m.odometry = f.pose(i + 3);
       i += 6;
       ++log.lasers;
     } else if (kind == "ROBOTLASER1") {
       m.kind = CarmenMessage::Kind::kLaser;
-      m.scan.angle_min = f.number(2);
-      m.scan.angle_increment = f.number(4);
-      m.scan.range_max = f.number(5);
-      const size_t n = static_cast<size_t>(f.number(8));
+      m.scan.angle_min = f.bounded(2, 2 * M_PI, "start angle");
+      m.scan.angle_increment = f.bounded(4, 2 * M_PI, "angular resolution");
+      if (m.scan.angle_increment <= 0.0) {
+        throw IoError(where + ": angular resolution must be > 0");
+      }
+      m.scan.range_max = f.bounded(5, LineParser::kMaxRange, "max range");
+      const size_t n = f.count(8, 1, LineParser::kMaxBeams, "readings");
       m.scan.ranges.resize(n);
-      for (size_t k = 0; k < n; ++k) m.scan.ranges[k] = f.number(9 + k);
+      for (size_t k = 0; k < n; ++k) {
+        m.scan.ranges[k] = f.bounded(9 + k, LineParser::kMaxRange, "range");
+      }
       i = 9 + n;
-      const size_t remissions = static_cast<size_t>(f.number(i));
+      const size_t remissions = f.count(i, 0, LineParser::kMaxBeams, "remissions");
       i += 1 + remissions;
-      m.laser = {f.number(i), f.number(i + 1), f.number(i + 2)};
-      m.odometry = {f.number(i + 3), f.number(i + 4), f.number(i + 5)};
+      m.laser = f.pose(i);
+      m.odometry = f.pose(i + 3);
       m.velocity = {f.number(i + 6), 0.0, f.number(i + 7)};
       i += 11;
       ++log.lasers;
     } else if (kind == "TRUEPOS") {
       m.kind = CarmenMessage::Kind::kTruePos;
-      m.truth = {f.number(1), f.number(2), f.number(3)};
-      m.odometry = {f.number(4), f.number(5), f.number(6)};
+      m.truth = f.pose(1);
+      m.odometry = f.pose(4);
       i = 7;
     } else {
       continue;  // PARAM, SYNC, NMEA, ...
@@ -177,6 +236,7 @@ CarmenLog parseCarmenLog(const std::string& text, const std::string& source_name
     m.scan.time = m.time;
     m.scan.beam_time.assign(m.scan.ranges.size(), 0.0);
   }
+  checkTimeAdvances(log, source_name);
   return log;
 }
 

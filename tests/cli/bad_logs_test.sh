@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# Malformed CARMEN logs, relations files and command lines: each must give exit 2, exactly one
+# line on stderr containing the expected text, and no output directory (nothing half-written,
+# no abort). Logs and relations carry their expected text in a first "# expect: " line.
+set -u
+bin=$1
+tests=$2  # the tests/ folder
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+count=0
+check() {  # name, expected text, command...
+  local name=$1 expected=$2
+  shift 2
+  count=$((count + 1))
+  "$@" >"$work/stdout" 2>"$work/stderr"
+  local code=$?
+  if [ "$code" -ne 2 ]; then
+    echo "FAIL $name: exit $code, expected 2"; cat "$work/stderr"; failures=$((failures + 1))
+  elif [ "$(wc -l <"$work/stderr")" -ne 1 ]; then
+    echo "FAIL $name: not one line on stderr:"; cat "$work/stderr"; failures=$((failures + 1))
+  elif ! grep -qF -- "$expected" "$work/stderr"; then
+    echo "FAIL $name: message lacks '$expected':"; cat "$work/stderr"; failures=$((failures + 1))
+  elif ls "$work" | grep -q -e '^out' ; then
+    echo "FAIL $name: output was written"; failures=$((failures + 1)); rm -rf "$work"/out*
+  else
+    echo "ok   $name: $(cat "$work/stderr")"
+  fi
+}
+tiny=$tests/data/logs/tiny.clf
+for f in "$tests"/cli/bad_logs/*.clf; do
+  check "log $(basename "$f")" "$(sed -n 's/^# expect: //p' "$f" | head -n 1)" \
+    "$bin" dataset "$f" --out "$work/out"
+done
+for f in "$tests"/cli/bad_relations/*.relations; do
+  check "relations $(basename "$f")" "$(sed -n 's/^# expect: //p' "$f" | head -n 1)" \
+    "$bin" dataset "$tiny" --relations "$f" --out "$work/out"
+done
+check "truncated bzip2" "corrupt or truncated bzip2" \
+  "$bin" dataset "$tests/cli/bad_logs/truncated.clf.bz2" --out "$work/out"
+check "missing log" "cannot read" "$bin" dataset "$work/none.clf" --out "$work/out"
+check "log is a directory" "cannot read" "$bin" dataset "$tests/cli" --out "$work/out"
+check "missing relations" "cannot read" "$bin" dataset "$tiny" --relations "$work/none" --out "$work/out"
+check "unknown pipeline" "unknown pipeline 'magic'" "$bin" dataset "$tiny" --pipeline magic --out "$work/out"
+check "empty pipeline name" "unknown pipeline ''" "$bin" dataset "$tiny" --pipeline "" --out "$work/out"
+check "pipeline needing an IMU" "needs an IMU" "$bin" dataset "$tiny" --pipeline ekf_lei --out "$work/out"
+check "--set without =" "novalue" "$bin" dataset "$tiny" --set novalue --out "$work/out"
+check "--set unknown key" "--set typo=1: typo: unknown key" "$bin" dataset "$tiny" --set typo=1 --out "$work/out"
+check "--set nan" "must be a finite number" "$bin" dataset "$tiny" --pipeline graph --set loop_closure.threshold=.nan --out "$work/out"
+check "--set negative radius" "loop_closure.search_radius" \
+  "$bin" dataset "$tiny" --pipeline graph --set loop_closure.search_radius=-1 --out "$work/out"
+check "--set huge count" "loop_closure.max_candidates" \
+  "$bin" dataset "$tiny" --pipeline graph --set loop_closure.max_candidates=1e30 --out "$work/out"
+check "dataset without --out" "--out" "$bin" dataset "$tiny"
+check "run: missing scenario" "cannot read" "$bin" run "$work/none.yaml" --out "$work/out"
+check "run: scenario is a directory" "cannot read" "$bin" run "$tests/cli" --out "$work/out"
+check "run: negative seed" "--seed" "$bin" run living_room_loop --seed -3 --out "$work/out"
+check "run: seed not a number" "--seed" "$bin" run living_room_loop --seed x --out "$work/out"
+check "run: unknown option" "--bogus" "$bin" run living_room_loop --bogus --out "$work/out"
+check "unknown subcommand" "error" "$bin" fly
+echo "$((count - failures)) passed, $failures failed"
+[ "$failures" -eq 0 ]
