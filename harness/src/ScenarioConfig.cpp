@@ -112,9 +112,13 @@ const std::vector<std::string>& knownPipelineNames() {
 
 ScenarioConfig loadScenario(const std::string& path, const std::vector<std::string>& overrides,
                             const sim::ResourceLocator& resources) {
-  const ConfigNode root = ConfigNode::loadFile(path, overrides);
+  return loadScenario(ConfigNode::loadFile(path, overrides), path, resources);
+}
+
+ScenarioConfig loadScenario(const ConfigNode& root, const std::string& source,
+                            const sim::ResourceLocator& resources) {
   ScenarioConfig config;
-  config.source = path;
+  config.source = source;
   config.name = root.requireString("name");
   config.description = root.getString("description", "");
   config.world = root.requireString("world");

@@ -44,10 +44,12 @@ void SensorRecorder::laser(const core::LidarScan& scan, const core::Pose2& laser
   carmen_->laser(scan, laser_in_base, truth);
   // CARMEN has no per-beam times; de-skewing consumers read them here. Beam i was measured at
   // t + first + i * (last - first) / (beams - 1).
-  std::FILE* f = open(beam_times_, "laser_beam_times.csv", "t,beams,first_offset_s,last_offset_s\n");
+  std::FILE* f =
+      open(beam_times_, "laser_beam_times.csv", "t,beams,first_offset_s,last_offset_s\n");
   const double first = scan.beam_time.empty() ? 0.0 : scan.beam_time.front();
   const double last = scan.beam_time.empty() ? 0.0 : scan.beam_time.back();
-  failed_ |= std::fprintf(f, "%.6f,%zu,%.9f,%.9f\n", scan.time, scan.ranges.size(), first, last) < 0;
+  failed_ |=
+      std::fprintf(f, "%.6f,%zu,%.9f,%.9f\n", scan.time, scan.ranges.size(), first, last) < 0;
 }
 
 void SensorRecorder::imu(const core::ImuSample& s) {
@@ -101,7 +103,8 @@ void SensorRecorder::rgbd(const core::RgbdFrame& frame) {
 
 void SensorRecorder::close() {
   if (carmen_) carmen_->flush();
-  for (auto* file : {&clf_, &beam_times_, &imu_, &encoders_, &total_station_, &lidar3d_index_, &rgbd_index_}) {
+  for (auto* file :
+       {&clf_, &beam_times_, &imu_, &encoders_, &total_station_, &lidar3d_index_, &rgbd_index_}) {
     if (*file) failed_ |= std::fclose(file->release()) != 0;
   }
   if (failed_) throw core::IoError("cannot write the sensor recording in " + dir_);

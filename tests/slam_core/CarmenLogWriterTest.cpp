@@ -1,11 +1,10 @@
-#include "slam_core/io/CarmenLogWriter.h"
-
 #include <gtest/gtest.h>
 
 #include <sstream>
 #include <vector>
 
 #include "slam_core/io/CarmenLogReader.h"
+#include "slam_core/io/CarmenLogWriter.h"
 
 namespace slamsim::core {
 namespace {
@@ -107,8 +106,7 @@ TEST(CarmenLogWriterTest, NoReturnIsMaxRangeAndFovIsCarmens) {
 // ODOM lines wait only as long as a scan can last; without a lidar they are written at once.
 TEST(CarmenLogWriterTest, OdometryWaitsOnlyForAScanDuration) {
   Recorded out;
-  CarmenLogWriter writer([&](const std::string& l) { out.lines.push_back(l); }, 0.0,
-                         std::nullopt);
+  CarmenLogWriter writer([&](const std::string& l) { out.lines.push_back(l); }, 0.0, std::nullopt);
   writer.odometry(0.0, {}, {});
   writer.odometry(0.02, {}, {});
   EXPECT_EQ(out.lines.size(), 2u);

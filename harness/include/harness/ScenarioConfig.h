@@ -20,6 +20,10 @@
 #include "slam_core/geometry/Pose2.h"
 #include "slam_core/pipelines/PipelineRegistry.h"
 
+namespace slamsim::config {
+class ConfigNode;
+}
+
 namespace slamsim::harness {
 
 // The enabled sensors of `sensors:`. Each member belongs to one SensorRegistry entry, which
@@ -77,6 +81,9 @@ const std::vector<std::string>& knownPipelineNames();
 
 // Loads and validates a scenario file. Throws config::ConfigError naming file, line and key.
 ScenarioConfig loadScenario(const std::string& path, const std::vector<std::string>& overrides,
+                            const sim::ResourceLocator& resources);
+// The same from a parsed tree (`source` names it in run.json), e.g. from text in memory.
+ScenarioConfig loadScenario(const config::ConfigNode& root, const std::string& source,
                             const sim::ResourceLocator& resources);
 
 }  // namespace slamsim::harness

@@ -17,8 +17,9 @@
 namespace slamsim::harness {
 
 // Writes the sensor streams of one run into DIR/sensors/ as they arrive (docs/RECORDING.md):
-// log.clf (CARMEN PARAM / ODOM / ROBOTLASER1 / TRUEPOS in time order), laser_beam_times.csv, imu.csv, encoders.csv, total_station.csv,
-// lidar3d/NNNNNN.pcd with lidar3d.csv, depth/ and rgb/ NNNNNN.png with rgbd.csv.
+// log.clf (CARMEN PARAM / ODOM / ROBOTLASER1 / TRUEPOS in time order), laser_beam_times.csv,
+// imu.csv, encoders.csv, total_station.csv, lidar3d/NNNNNN.pcd with lidar3d.csv, depth/ and rgb/
+// NNNNNN.png with rgbd.csv.
 class SensorRecorder {
  public:
   // `lidar_mount` and `scan_duration` (1 / scan rate) when a 2D lidar is recorded: the CARMEN

@@ -23,7 +23,11 @@ void meanAndStd(const std::vector<double>& v, double* mean, double* stddev) {
 }  // namespace
 
 std::vector<Relation> readRelations(const std::string& path) {
-  std::istringstream in(readFile(path));
+  return parseRelations(readFile(path), path);
+}
+
+std::vector<Relation> parseRelations(const std::string& content, const std::string& path) {
+  std::istringstream in(content);
   std::vector<Relation> relations;
   std::string text;
   int line = 0;

@@ -103,8 +103,7 @@ CarmenLogWriter::Odometry CarmenLogWriter::odometryAt(double time) const {
   return {time, Pose2{}, Twist2{}};
 }
 
-void CarmenLogWriter::laser(const LidarScan& scan, const Pose2& laser_in_base,
-                            const Pose2& truth) {
+void CarmenLogWriter::laser(const LidarScan& scan, const Pose2& laser_in_base, const Pose2& truth) {
   const Odometry odom = odometryAt(scan.time);
   writeHeldUpTo(scan.time);
   sink_(formatCarmenRobotLaser(scan, odom.pose.compose(laser_in_base), odom.pose, odom.velocity));

@@ -19,6 +19,8 @@ struct Relation {
 
 // Reads a relations file; throws IoError naming file and line.
 std::vector<Relation> readRelations(const std::string& path);
+// The same from text in memory, `path` naming it in errors.
+std::vector<Relation> parseRelations(const std::string& content, const std::string& path);
 
 struct RelationsResult {
   size_t used = 0;     // relations whose two stamps are both in the trajectory

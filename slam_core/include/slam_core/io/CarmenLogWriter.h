@@ -45,7 +45,7 @@ class CarmenLogWriter {
 
   std::function<void(const std::string&)> sink_;
   double max_scan_duration_;
-  std::deque<Odometry> held_;            // ODOM readings not yet written, in time order
+  std::deque<Odometry> held_;             // ODOM readings not yet written, in time order
   std::optional<Odometry> last_written_;  // for interpolating at a stamp before the held ones
 };
 

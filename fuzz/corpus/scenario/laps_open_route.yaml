@@ -1,0 +1,6 @@
+# expect: route.laps: more than one lap needs closed: true
+name: bad
+world: living_room
+duration: 5
+start: {x: 1.0, y: 1.2}
+route: {waypoints: [[2.0, 1.2]], closed: false, laps: 2}

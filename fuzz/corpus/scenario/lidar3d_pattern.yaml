@@ -1,0 +1,8 @@
+# expect: sensors.lidar3d.pattern: unknown value 'spiral'
+name: bad
+world: living_room
+duration: 5
+start: {x: 1.0, y: 1.2}
+route: {waypoints: [[2.0, 1.2]], closed: false}
+sensors:
+  lidar3d: {pattern: spiral}

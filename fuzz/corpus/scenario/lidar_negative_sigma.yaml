@@ -1,0 +1,8 @@
+# expect: sensors.lidar2d.noise.range_sigma: must be >= 0
+name: bad
+world: living_room
+duration: 5
+start: {x: 1.0, y: 1.2}
+route: {waypoints: [[2.0, 1.2]], closed: false}
+sensors:
+  lidar2d: {noise: {range_sigma: -0.1}}

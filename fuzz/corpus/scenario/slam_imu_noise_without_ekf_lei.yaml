@@ -1,0 +1,11 @@
+# expect: slam.imu_noise: unknown key
+name: bad
+world: living_room
+duration: 5
+start: {x: 1.0, y: 1.2}
+route: {waypoints: [[2.0, 1.2]], closed: false}
+sensors:
+  lidar2d: {}
+  encoders: {}
+  imu: {}
+slam: {pipeline: ekf_le, imu_noise: {accel_noise_density: 0.1}}

@@ -1,0 +1,7 @@
+# expect: unknown_key: unknown key
+name: bad
+world: living_room
+duration: 5
+start: {x: 1.0, y: 1.2}
+route: {waypoints: [[2.0, 1.2]], closed: false}
+unknown_key: 3

@@ -1,0 +1,7 @@
+# expect: expect.route_end_error_max: must be > 0
+name: bad
+world: living_room
+duration: 5
+start: {x: 1.0, y: 1.2}
+route: {waypoints: [[2.0, 1.2]], closed: false}
+expect: {route_end_error_max: 0}
