@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git clang-format python3 curl bzip2
+  clang libclang-rt-14-dev   # libFuzzer and the sanitizer runtimes (fuzz/, tests/cli/fuzz_short_test.sh)
   libmujoco-dev          # physics (2.2.2 in bookworm)
   libqhull-dev           # its CMake target names /usr/include/libqhull_r
   libeigen3-dev          # linear algebra, SE(2)/SE(3)

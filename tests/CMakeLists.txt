@@ -101,6 +101,9 @@ if(SLAMSIM_WITH_SIM)
 endif()
 
 if(SLAMSIM_WITH_SIM)
+  add_test(NAME fuzz.short
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fuzz_short_test.sh ${CMAKE_SOURCE_DIR}
+                   ${CMAKE_BINARY_DIR}/fuzz 15)
   add_test(NAME build.without_sim
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/without_sim_test.sh ${CMAKE_SOURCE_DIR}
                    ${CMAKE_BINARY_DIR}/without_sim)
