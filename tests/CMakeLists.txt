@@ -80,6 +80,9 @@ if(SLAMSIM_WITH_SIM)
   add_test(NAME cli.bad_logs
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_logs_test.sh $<TARGET_FILE:slamsim>
                    ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME cli.outputs_survive
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/outputs_survive_test.sh
+                   $<TARGET_FILE:slamsim> ${CMAKE_SOURCE_DIR})
   add_test(NAME cli.basics
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/basics_test.sh $<TARGET_FILE:slamsim>)
   add_test(NAME cli.determinism

@@ -1,7 +1,9 @@
 #include "harness/OutputStaging.h"
 
+#include <signal.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <filesystem>
 
 #include "config/ConfigNode.h"
@@ -9,6 +11,27 @@
 
 namespace slamsim::harness {
 namespace fs = std::filesystem;
+namespace {
+
+// Staging folders of runs that were killed (SIGKILL, power loss) before they could clean up:
+// `DIR.partial-<pid>` whose process no longer exists. They never became outputs; the next run
+// into the same DIR removes them.
+void removeAbandonedStaging(const std::string& out_dir) {
+  const fs::path out(out_dir);
+  const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  const std::string prefix = out.filename().string() + ".partial-";
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(parent, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string digits = name.substr(prefix.size());
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(digits));
+    if (::kill(pid, 0) != 0 && errno == ESRCH) fs::remove_all(entry.path(), ec);
+  }
+}
+
+}  // namespace
 
 OutputStaging::OutputStaging(std::string out_dir, bool replace_existing)
     : out_dir_(std::move(out_dir)), replace_existing_(replace_existing) {
@@ -17,6 +40,7 @@ OutputStaging::OutputStaging(std::string out_dir, bool replace_existing)
     throw config::ConfigError("--out " + out_dir_ +
                               ": already exists; pass --force to replace it, or choose another");
   }
+  removeAbandonedStaging(out_dir_);
   staging_ = out_dir_ + ".partial-" + std::to_string(::getpid());
   std::error_code ec;
   fs::remove_all(staging_, ec);

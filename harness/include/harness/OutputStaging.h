@@ -5,7 +5,8 @@
 namespace slamsim::harness {
 
 // A run's outputs are written into a staging folder beside the output folder and moved into
-// place only when the run succeeded, so a failed or interrupted run leaves no partial output.
+// place only when the run succeeded, so a failed or interrupted run leaves no partial output
+// (a killed run's staging folder is removed by the next run into the same folder).
 // An existing output folder is refused (config::ConfigError, before any work) unless
 // `replace_existing` (the CLI's --force), which replaces it whole on commit.
 class OutputStaging {
