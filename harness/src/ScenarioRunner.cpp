@@ -7,12 +7,8 @@
 #include <map>
 
 #include "harness/SensorRecorder.h"
-#include "sensors_sim/ImuSensor.h"
-#include "sensors_sim/Lidar2dSensor.h"
-#include "sensors_sim/Lidar3dSensor.h"
-#include "sensors_sim/RgbdCamera.h"
-#include "sensors_sim/TotalStationSensor.h"
-#include "sensors_sim/WheelEncoderSensor.h"
+#include "harness/SensorRegistry.h"
+#include "harness/SensorWiring.h"
 #include "sim/LockstepScheduler.h"
 #include "sim/MecanumDrive.h"
 #include "sim/Scene.h"
@@ -132,15 +128,6 @@ nlohmann::ordered_json RunResult::metricsJson() const {
 
 namespace {
 
-// The lidar site's pose in the base frame (planar part), for the laser pose of ROBOTLASER1.
-core::Pose2 lidarOffset(const sim::Scene& scene, const std::string& mount) {
-  const core::Pose2 base = scene.basePose2();
-  const int site = scene.mountSite(mount);
-  const mjtNum* p = scene.data()->site_xpos + 3 * site;
-  const mjtNum* R = scene.data()->site_xmat + 9 * site;
-  return base.between({p[0], p[1], std::atan2(R[3], R[0])});
-}
-
 // The true base pose at the instants SLAM estimates refer to: the first and the last beam of
 // each scan. Estimates are scored at exactly these instants, interpolated between them only
 // for a pipeline that stamps its poses elsewhere.
@@ -180,7 +167,7 @@ std::vector<core::StampedPose3> toStamped(const std::vector<core::PoseEstimate>&
 
 // One scenario run: the simulation, its sensors and the SLAM pipeline wired to one lockstep
 // clock. runScenario() calls the steps in order; each step is one concern.
-class ScenarioRun {
+class ScenarioRun : public SensorWiring {
  public:
   ScenarioRun(const ScenarioConfig& config, const RunOptions& options)
       : config_(config),
@@ -193,13 +180,7 @@ class ScenarioRun {
         odometry_(robot_.kinematics(), config.start) {
     result_.route_length = follower_.length();
     if (!options.record_dir.empty()) {
-      std::optional<core::Pose2> mount;
-      double scan_duration = 0.0;
-      if (config.sensors.lidar2d) {
-        mount = lidarOffset(scene_, config.sensors.lidar2d->mount);
-        scan_duration = 1.0 / config.sensors.lidar2d->rate;
-      }
-      recorder_ = std::make_unique<SensorRecorder>(options.record_dir, mount, scan_duration);
+      recorder_ = std::make_unique<SensorRecorder>(options.record_dir);
     }
   }
 
@@ -225,16 +206,18 @@ class ScenarioRun {
   }
 
   // Observers, in this registration order (it decides the order within one step): ground
-  // truth, encoders (and wheel odometry), IMU, 2D lidar, 3D lidar, RGB-D, total station.
+  // truth, then every enabled sensor by its lockstep rank (encoders and wheel odometry, IMU,
+  // 2D lidar, 3D lidar, RGB-D, total station), each attached by its registry entry.
   void addObservers() {
     clock_.addObserver("ground_truth", config_.ground_truth_rate,
                        [this](double t) { result_.ground_truth.push_back(scene_.basePose(t)); });
-    addEncoders();
-    addImu();
-    addLidar2d();
-    addLidar3d();
-    addRgbd();
-    addTotalStation();
+    std::vector<const SensorEntry*> sensors;
+    for (const SensorEntry& e : SensorRegistry::instance().entries()) sensors.push_back(&e);
+    std::stable_sort(sensors.begin(), sensors.end(),
+                     [](const SensorEntry* a, const SensorEntry* b) {
+                       return a->lockstep_rank < b->lockstep_rank;
+                     });
+    for (const SensorEntry* e : sensors) e->attach(config_.sensors, *this);
   }
 
   void simulate() {
@@ -249,9 +232,7 @@ class ScenarioRun {
         options_.progress(clock_.time(), config_.duration, wall);
       }
     }
-    if (total_station_) {
-      result_.sensor_counts["total_station_prism_lost"] = total_station_->lost();
-    }
+    for (const auto& fn : at_end_) fn();
     if (recorder_) recorder_->close();
   }
 
@@ -285,95 +266,41 @@ class ScenarioRun {
     return std::move(result_);
   }
 
+  // SensorWiring: what the sensors' registry entries see of this run.
+  sim::Scene& scene() override { return scene_; }
+  std::uint64_t seed() const override { return config_.seed; }
+  double physicsRate() const override { return 1.0 / config_.physics.dt; }
+  void observe(const std::string& name, double rate, std::function<void(double)> fn) override {
+    clock_.addObserver(name, rate, std::move(fn));
+  }
+  void count(const std::string& stream) override { ++result_.sensor_counts[stream]; }
+  void setCount(const std::string& stream, std::int64_t value) override {
+    result_.sensor_counts[stream] = value;
+  }
+  void atEnd(std::function<void()> fn) override { at_end_.push_back(std::move(fn)); }
+  SensorRecorder* recorder() override { return recorder_.get(); }
+
+  void wheelEncoders(double time, const core::WheelEncoderSample& sample) override {
+    odometry_.update(sample);
+    if (pipeline_) pipeline_->addOdometry({sample.time, odometry_.pose(), odometry_.velocity()});
+    if (recorder_) recorder_->odometry(time, odometry_.pose(), odometry_.velocity());
+  }
+  void imu(const core::ImuSample& sample) override {
+    if (pipeline_) pipeline_->addImu(sample);
+  }
+  // The scan's ground truth is that of the step that measured its first beam.
+  void scanStarts() override { truth_at_scan_start_ = scene_.basePose2(); }
+  void scanCompleted(const core::LidarScan& scan, const core::Pose2& laser_in_base) override {
+    if (!pipeline_) return;
+    const double end = scan.time + (scan.beam_time.empty() ? 0.0 : scan.beam_time.back());
+    truth_.add(scan.time, truth_at_scan_start_);
+    truth_.add(end, scene_.basePose2());
+    truth_.addScanStart(truth_at_scan_start_);
+    online_.push_back(pipeline_->addScan(scan, laser_in_base));
+  }
+  core::Pose2 truthAtScanStart() const override { return truth_at_scan_start_; }
+
  private:
-  void addEncoders() {
-    if (!config_.sensors.encoders) return;
-    const sensors::WheelEncoderConfig& c = *config_.sensors.encoders;
-    encoders_ = std::make_unique<sensors::WheelEncoderSensor>(c, scene_, config_.seed);
-    clock_.addObserver("encoders", c.rate, [this](double t) {
-      const core::WheelEncoderSample sample = encoders_->sample(t);
-      odometry_.update(sample);
-      if (pipeline_) pipeline_->addOdometry({sample.time, odometry_.pose(), odometry_.velocity()});
-      ++result_.sensor_counts["encoder_samples"];
-      if (recorder_) {
-        recorder_->encoders(sample);
-        recorder_->odometry(t, odometry_.pose(), odometry_.velocity());
-      }
-    });
-  }
-
-  void addImu() {
-    if (!config_.sensors.imu) return;
-    imu_ = std::make_unique<sensors::ImuSensor>(*config_.sensors.imu, scene_, config_.seed);
-    clock_.addObserver("imu", config_.sensors.imu->rate, [this](double t) {
-      const core::ImuSample sample = imu_->sample(t);
-      if (pipeline_) pipeline_->addImu(sample);
-      ++result_.sensor_counts["imu_samples"];
-      if (recorder_) recorder_->imu(sample);
-    });
-  }
-
-  void addLidar2d() {
-    if (!config_.sensors.lidar2d) return;
-    const sensors::Lidar2dConfig& c = *config_.sensors.lidar2d;
-    lidar_ = std::make_unique<sensors::Lidar2dSensor>(c, scene_, config_.seed);
-    lidar_mount_ = lidarOffset(scene_, c.mount);
-    const double physics_rate = 1.0 / config_.physics.dt;
-    clock_.addObserver("lidar2d", lidar_->updateRate(physics_rate), [this](double t) {
-      // The scan's ground truth is that of the step that measured its first beam.
-      if (lidar_->scanStartsBy(t)) {
-        truth_at_scan_start_ = scene_.basePose2();
-      }
-      const std::optional<core::LidarScan> scan = lidar_->update(t);
-      if (!scan) return;
-      ++result_.sensor_counts["lidar2d_scans"];
-      if (pipeline_) {
-        const double end = scan->time + (scan->beam_time.empty() ? 0.0 : scan->beam_time.back());
-        truth_.add(scan->time, truth_at_scan_start_);
-        truth_.add(end, scene_.basePose2());
-        truth_.addScanStart(truth_at_scan_start_);
-        online_.push_back(pipeline_->addScan(*scan, lidar_mount_));
-      }
-      if (recorder_) recorder_->laser(*scan, lidar_mount_, truth_at_scan_start_);
-    });
-  }
-
-  void addLidar3d() {
-    if (!config_.sensors.lidar3d) return;
-    lidar3d_ =
-        std::make_unique<sensors::Lidar3dSensor>(*config_.sensors.lidar3d, scene_, config_.seed);
-    clock_.addObserver("lidar3d", 1.0 / config_.physics.dt, [this](double t) {
-      const std::optional<core::PointCloud> cloud = lidar3d_->update(t);
-      if (!cloud) return;
-      ++result_.sensor_counts["lidar3d_scans"];
-      if (recorder_) recorder_->lidar3d(*cloud);
-    });
-  }
-
-  void addRgbd() {
-    if (!config_.sensors.rgbd) return;
-    rgbd_ = std::make_unique<sensors::RgbdCamera>(*config_.sensors.rgbd, scene_, config_.seed);
-    clock_.addObserver("rgbd", config_.sensors.rgbd->rate, [this](double t) {
-      const core::RgbdFrame frame = rgbd_->capture(t);
-      ++result_.sensor_counts["rgbd_frames"];
-      if (recorder_) recorder_->rgbd(frame);
-    });
-  }
-
-  void addTotalStation() {
-    if (!config_.sensors.total_station) return;
-    total_station_ = std::make_unique<sensors::TotalStationSensor>(
-        *config_.sensors.total_station, sensors::Survey::load(config_.sensors.survey_yaml), scene_,
-        config_.seed);
-    clock_.addObserver("total_station", 1.0 / config_.physics.dt, [this](double t) {
-      for (const core::TotalStationObservation& o : total_station_->update(t)) {
-        ++result_.sensor_counts[o.target == "prism" ? "total_station_prism"
-                                                    : "total_station_control_points"];
-        if (recorder_) recorder_->totalStation(o);
-      }
-    });
-  }
-
   const ScenarioConfig& config_;
   const RunOptions& options_;
   sim::RobotDescription robot_;
@@ -388,14 +315,8 @@ class ScenarioRun {
   ScanTruth truth_;
   RunResult result_;
 
-  std::unique_ptr<sensors::WheelEncoderSensor> encoders_;
-  std::unique_ptr<sensors::ImuSensor> imu_;
-  std::unique_ptr<sensors::Lidar2dSensor> lidar_;
-  core::Pose2 lidar_mount_;
   core::Pose2 truth_at_scan_start_;
-  std::unique_ptr<sensors::Lidar3dSensor> lidar3d_;
-  std::unique_ptr<sensors::RgbdCamera> rgbd_;
-  std::unique_ptr<sensors::TotalStationSensor> total_station_;
+  std::vector<std::function<void()>> at_end_;
 };
 
 }  // namespace

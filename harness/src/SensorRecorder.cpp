@@ -8,18 +8,28 @@
 
 namespace slamsim::harness {
 
-SensorRecorder::SensorRecorder(const std::string& sensors_dir,
-                               const std::optional<core::Pose2>& lidar_mount, double scan_duration)
-    : dir_(sensors_dir) {
+SensorRecorder::SensorRecorder(const std::string& sensors_dir) : dir_(sensors_dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
   if (ec) throw core::IoError("cannot create " + dir_ + ": " + ec.message());
   open(clf_, "log.clf",
        "# CARMEN log written by slamsim: ODOM (wheel odometry), ROBOTLASER1 (2D lidar; max "
        "range = no return), TRUEPOS (ground truth), in time order\n");
+}
+
+void SensorRecorder::startLaser(const core::Pose2& mount, double scan_duration) {
   carmen_ = std::make_unique<core::CarmenLogWriter>(
       [this](const std::string& line) { failed_ |= std::fputs(line.c_str(), clf_.get()) < 0; },
-      scan_duration, lidar_mount);
+      scan_duration, mount);
+}
+
+core::CarmenLogWriter& SensorRecorder::carmen() {
+  if (!carmen_) {  // no 2D lidar: odometry only, written at once
+    carmen_ = std::make_unique<core::CarmenLogWriter>(
+        [this](const std::string& line) { failed_ |= std::fputs(line.c_str(), clf_.get()) < 0; },
+        0.0, std::nullopt);
+  }
+  return *carmen_;
 }
 
 SensorRecorder::~SensorRecorder() = default;
@@ -36,12 +46,12 @@ std::FILE* SensorRecorder::open(std::unique_ptr<std::FILE, int (*)(std::FILE*)>&
 }
 
 void SensorRecorder::odometry(double time, const core::Pose2& odom, const core::Twist2& v) {
-  carmen_->odometry(time, odom, v);
+  carmen().odometry(time, odom, v);
 }
 
 void SensorRecorder::laser(const core::LidarScan& scan, const core::Pose2& laser_in_base,
                            const core::Pose2& truth) {
-  carmen_->laser(scan, laser_in_base, truth);
+  carmen().laser(scan, laser_in_base, truth);
   // CARMEN has no per-beam times; de-skewing consumers read them here. Beam i was measured at
   // t + first + i * (last - first) / (beams - 1).
   std::FILE* f =

@@ -22,15 +22,14 @@ namespace slamsim::harness {
 // NNNNNN.png with rgbd.csv.
 class SensorRecorder {
  public:
-  // `lidar_mount` and `scan_duration` (1 / scan rate) when a 2D lidar is recorded: the CARMEN
-  // log's PARAM lines and how long its ODOM lines may have to wait for a scan stamped before
-  // them.
-  SensorRecorder(const std::string& sensors_dir, const std::optional<core::Pose2>& lidar_mount,
-                 double scan_duration);
+  explicit SensorRecorder(const std::string& sensors_dir);
   ~SensorRecorder();
   SensorRecorder(const SensorRecorder&) = delete;
   SensorRecorder& operator=(const SensorRecorder&) = delete;
 
+  // Before any message, when a 2D lidar is recorded: its mount (the CARMEN log's PARAM lines)
+  // and its scan duration (how long ODOM lines may wait for a scan stamped before them).
+  void startLaser(const core::Pose2& mount, double scan_duration);
   void odometry(double time, const core::Pose2& odom, const core::Twist2& velocity);
   // A completed scan, the laser's mount and the true base pose at the scan's stamp; also its
   // beam times into laser_beam_times.csv.
@@ -46,6 +45,7 @@ class SensorRecorder {
   const std::string& directory() const { return dir_; }
 
  private:
+  core::CarmenLogWriter& carmen();
   std::FILE* open(std::unique_ptr<std::FILE, int (*)(std::FILE*)>& file, const char* name,
                   const char* header);
 

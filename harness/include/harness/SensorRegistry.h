@@ -9,6 +9,7 @@
 #include "config/ConfigFields.h"
 #include "config/NamedRegistry.h"
 #include "harness/ScenarioConfig.h"
+#include "harness/SensorWiring.h"
 
 namespace slamsim::harness {
 
@@ -32,6 +33,12 @@ struct SensorEntry {
   // The sensor's keys and values for run.json; nothing when it is not enabled. Reading the echo
   // back gives the same config.
   std::function<std::optional<nlohmann::ordered_json>(const SensorsConfig& enabled)> echo;
+  // Observers of lower rank run first within a physics step (encoders before the lidar, so a
+  // scan sees the odometry of its own step).
+  int lockstep_rank = 0;
+  // Builds the sensor when it is enabled and registers its observer, which records each
+  // measurement and hands it to the run; does nothing when it is not enabled.
+  std::function<void(const SensorsConfig& enabled, SensorWiring& run)> attach;
 };
 
 // Every sensor by name, in the order run.json lists them. The list is in SensorRegistry.cpp.
@@ -52,11 +59,18 @@ Config readSensorConfig(const config::ConfigNode& node, double physics_rate) {
   return value;
 }
 
-// The entry of a sensor whose Config lists its keys in fields() and is stored in `slot`.
+// The entry of a sensor whose Config lists its keys in fields() and is stored in `slot`;
+// `attach(config, run)` builds it and registers its observer.
 template <class Config>
-SensorEntry makeSensorEntry(std::string name, std::optional<Config> SensorsConfig::*slot) {
+SensorEntry makeSensorEntry(std::string name, std::optional<Config> SensorsConfig::*slot,
+                            int lockstep_rank,
+                            std::function<void(const Config&, SensorWiring&)> attach) {
   SensorEntry entry;
   entry.name = name;
+  entry.lockstep_rank = lockstep_rank;
+  entry.attach = [slot, attach](const SensorsConfig& enabled, SensorWiring& run) {
+    if (enabled.*slot) attach(*(enabled.*slot), run);
+  };
   entry.read = [name, slot](const config::ConfigNode& section, const SensorReadContext& context,
                             SensorsConfig& out) {
     const config::ConfigNode node = section.child(name);

@@ -3,6 +3,11 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Core>
+#include <cmath>
+#include <string>
+
+#include "sim/Scene.h"
+#include "slam_core/geometry/Pose2.h"
 
 namespace slamsim::sensors {
 
@@ -20,5 +25,13 @@ struct SiteFrame {
     return f;
   }
 };
+
+// A mount site's planar pose in the robot base's frame (a laser's mount for SLAM and CARMEN).
+inline core::Pose2 mountInBase(const sim::Scene& scene, const std::string& mount) {
+  const core::Pose2 base = scene.basePose2();
+  const SiteFrame f = SiteFrame::of(scene.data(), scene.mountSite(mount));
+  return base.between(
+      {f.position.x(), f.position.y(), std::atan2(f.rotation(1, 0), f.rotation(0, 0))});
+}
 
 }  // namespace slamsim::sensors
