@@ -22,4 +22,9 @@ Pose2 Pose2::inverse() const {
   return {-c * x - s * y, s * x - c * y, normalizeAngle(-yaw)};
 }
 
+Pose2 sensorMotion(const Twist2& v, double tau, const Pose2& sensor_in_base) {
+  const Pose2 base_motion{v.vx * tau, v.vy * tau, v.wz * tau};
+  return sensor_in_base.inverse().compose(base_motion).compose(sensor_in_base);
+}
+
 }  // namespace slamsim::core

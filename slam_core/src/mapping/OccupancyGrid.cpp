@@ -37,48 +37,44 @@ void OccupancyGrid::ensure(int col, int row) {
 }
 
 void OccupancyGrid::insert(const LidarScan& scan, const Pose2& sensor) {
-  insertRays(sensor, scan.ranges.size(), [&](size_t i) {
-    return std::pair<double, double>(scan.angle_min + static_cast<double>(i) * scan.angle_increment,
-                                     scan.ranges[i]);
-  });
+  for (size_t i = 0; i < scan.ranges.size(); ++i) {
+    insertRay(sensor, scan.angle_min + static_cast<double>(i) * scan.angle_increment,
+              scan.ranges[i]);
+  }
 }
 
-void OccupancyGrid::insertRays(const Pose2& sensor, size_t count,
-                               const std::function<std::pair<double, double>(size_t)>& ray) {
+void OccupancyGrid::insertRay(const Pose2& sensor, double angle, double range) {
   const float clamp = static_cast<float>(settings_.clamp);
   const int c0 = cellOf(sensor.x), r0 = cellOf(sensor.y);
   ensure(c0, r0);
-  for (size_t i = 0; i < count; ++i) {
-    const auto [angle, range] = ray(i);
-    const bool hit = std::isfinite(range);
-    const double length = hit ? range : settings_.max_clear_range;
-    if (length <= 0.0) continue;
-    const double a = sensor.yaw + angle;
-    const int c1 = cellOf(sensor.x + length * std::cos(a)),
-              r1 = cellOf(sensor.y + length * std::sin(a));
-    ensure(c1, r1);
-    // Bresenham from the sensor cell to the end cell, end excluded.
-    int c = c0, r = r0;
-    const int dc = std::abs(c1 - c0), dr = -std::abs(r1 - r0);
-    const int sc = c0 < c1 ? 1 : -1, sr = r0 < r1 ? 1 : -1;
-    int err = dc + dr;
-    while (c != c1 || r != r1) {
-      float& v = cell(c, r);
-      v = std::max(-clamp, v + static_cast<float>(settings_.log_odds_miss));
-      const int e2 = 2 * err;
-      if (e2 >= dr) {
-        err += dr;
-        c += sc;
-      }
-      if (e2 <= dc) {
-        err += dc;
-        r += sr;
-      }
+  const bool hit = std::isfinite(range);
+  const double length = hit ? range : settings_.max_clear_range;
+  if (length <= 0.0) return;
+  const double a = sensor.yaw + angle;
+  const int c1 = cellOf(sensor.x + length * std::cos(a)),
+            r1 = cellOf(sensor.y + length * std::sin(a));
+  ensure(c1, r1);
+  // Bresenham from the sensor cell to the end cell, end excluded.
+  int c = c0, r = r0;
+  const int dc = std::abs(c1 - c0), dr = -std::abs(r1 - r0);
+  const int sc = c0 < c1 ? 1 : -1, sr = r0 < r1 ? 1 : -1;
+  int err = dc + dr;
+  while (c != c1 || r != r1) {
+    float& v = cell(c, r);
+    v = std::max(-clamp, v + static_cast<float>(settings_.log_odds_miss));
+    const int e2 = 2 * err;
+    if (e2 >= dr) {
+      err += dr;
+      c += sc;
     }
-    if (hit) {
-      float& v = cell(c1, r1);
-      v = std::min(clamp, v + static_cast<float>(settings_.log_odds_hit));
+    if (e2 <= dc) {
+      err += dc;
+      r += sr;
     }
+  }
+  if (hit) {
+    float& v = cell(c1, r1);
+    v = std::min(clamp, v + static_cast<float>(settings_.log_odds_hit));
   }
 }
 

@@ -21,10 +21,7 @@ void ScanArchive::add(const LidarScan& scan, const Pose2& laser_in_base,
     if (deskew && scan.beam_time[i] != 0.0) {
       // The sensor's motion from beam 0 to beam i, seen from the sensor: L^-1 B(tau) L.
       const double tau = scan.beam_time[i];
-      const Pose2 base_motion{base_velocity->vx * tau, base_velocity->vy * tau,
-                              base_velocity->wz * tau};
-      const Pose2 sensor_motion =
-          laser_in_base.inverse().compose(base_motion).compose(laser_in_base);
+      const Pose2 sensor_motion = sensorMotion(*base_velocity, tau, laser_in_base);
       if (std::isfinite(range)) {
         const Pose2 end =
             sensor_motion.compose({range * std::cos(angle), range * std::sin(angle), 0.0});
@@ -48,11 +45,12 @@ OccupancyRaster ScanArchive::render(const std::vector<Pose2>& base_poses,
   OccupancyGrid grid(settings);
   for (size_t i = 0; i < scans_.size(); ++i) {
     const Entry& e = scans_[i];
-    grid.insertRays(base_poses[i].compose(e.laser_in_base), e.ranges.size(), [&e](size_t b) {
+    const Pose2 sensor = base_poses[i].compose(e.laser_in_base);
+    for (size_t b = 0; b < e.ranges.size(); ++b) {
       double angle = e.angle_min + static_cast<double>(b) * e.angle_increment;
       if (!e.angle_offsets.empty()) angle += e.angle_offsets[b];
-      return std::pair<double, double>(angle, e.ranges[b]);
-    });
+      grid.insertRay(sensor, angle, e.ranges[b]);
+    }
   }
   return grid.toRaster();
 }

@@ -25,9 +25,7 @@ std::vector<Eigen::Vector2d> LidarOdometry::scanPoints(const LidarScan& scan,
       // Sensor motion from the reference time to beam i: the base's constant-velocity motion
       // seen from the laser, L^-1 * B(tau) * L.
       const double tau = scan.beam_time[i] - reference;
-      const Pose2 base_motion{velocity->vx * tau, velocity->vy * tau, velocity->wz * tau};
-      const Pose2 laser_motion =
-          laser_in_base.inverse().compose(base_motion).compose(laser_in_base);
+      const Pose2 laser_motion = sensorMotion(*velocity, tau, laser_in_base);
       const Pose2 moved = laser_motion.compose({p.x(), p.y(), 0.0});
       p = Eigen::Vector2d(moved.x, moved.y);
     }

@@ -28,4 +28,9 @@ struct Twist2 {
   double wz = 0.0;
 };
 
+// The motion of a sensor mounted at `sensor_in_base` over `tau` seconds of the base moving at a
+// constant body velocity, seen from the sensor's start pose: L^-1 * B(tau) * L. What de-skewing
+// a rotating scanner's beams needs.
+Pose2 sensorMotion(const Twist2& base_velocity, double tau, const Pose2& sensor_in_base);
+
 }  // namespace slamsim::core

@@ -1,8 +1,6 @@
 #pragma once
 
 #include <cstdint>
-#include <functional>
-#include <utility>
 #include <vector>
 
 #include "slam_core/geometry/Pose2.h"
@@ -31,9 +29,8 @@ class OccupancyGrid {
   explicit OccupancyGrid(const Settings& settings);
 
   void insert(const LidarScan& scan, const Pose2& sensor_pose);
-  // `count` rays from the sensor: ray(i) is (angle in the sensor frame, range; +inf: no return).
-  void insertRays(const Pose2& sensor_pose, size_t count,
-                  const std::function<std::pair<double, double>(size_t)>& ray);
+  // One ray from the sensor: its angle in the sensor frame and its range (+inf: no return).
+  void insertRay(const Pose2& sensor_pose, double angle, double range);
   // Occupied above probability 0.65, free below 0.35, unknown otherwise (map_server's
   // thresholds); the raster covers every cell touched.
   OccupancyRaster toRaster() const;
