@@ -11,6 +11,10 @@ target_link_libraries(slamsim_dataset PUBLIC slam_core slamsim_config nlohmann_j
 # recording. Needs the simulator.
 if(SLAMSIM_WITH_SIM)
   add_library(slamsim_harness
+    src/DeliveryQueue.cpp
+    src/FaultInjector.cpp
+    src/FaultPlan.cpp
+    src/FaultReport.cpp
     src/ScenarioConfig.cpp
     src/ScenarioRunner.cpp
     src/SensorRecorder.cpp

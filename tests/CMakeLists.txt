@@ -68,6 +68,10 @@ if(SLAMSIM_WITH_SIM)
     LIBS slamsim_sensors)
   slamsim_test(harness_tests
     SOURCES
+      harness/DeliveryQueueTest.cpp
+      harness/FaultInjectorTest.cpp
+      harness/FaultPlanTest.cpp
+      harness/FaultReportTest.cpp
       harness/ScenarioConfigTest.cpp
       harness/ScenarioRunTest.cpp
       harness/SensorRegistryTest.cpp
@@ -80,6 +84,9 @@ if(SLAMSIM_WITH_SIM)
   add_test(NAME cli.bad_logs
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_logs_test.sh $<TARGET_FILE:slamsim>
                    ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME cli.faults
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults_test.sh $<TARGET_FILE:slamsim>
+                   ${CMAKE_SOURCE_DIR}/scenarios/living_room_faults.yaml)
   add_test(NAME cli.outputs_survive
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/outputs_survive_test.sh
                    $<TARGET_FILE:slamsim> ${CMAKE_SOURCE_DIR})

@@ -149,6 +149,7 @@ ScenarioConfig loadScenario(const ConfigNode& root, const std::string& source,
       gt.getDouble("rate", config.ground_truth_rate, {0.0, 1.0 / config.physics.dt, true, false});
   gt.done();
   readSensors(root.child("sensors"), config, resources);
+  config.faults = readFaultPlan(root.child("faults"), config.duration, config.sensors);
   const ConfigNode slam = root.child("slam");
   config.slam_pipeline = slam.getString("pipeline", "none", knownPipelineNames());
   if (config.slam_pipeline != "none") {
@@ -212,6 +213,7 @@ nlohmann::ordered_json ScenarioConfig::toJson() const {
   if (route.has_fixed_yaw) j["route"]["fixed_yaw"] = route.fixed_yaw;
   j["ground_truth"] = {{"rate", ground_truth_rate}};
   j["sensors"] = sensors.toJson();
+  if (!faults.empty()) j["faults"] = faults.toJson();
   j["slam"] = {{"pipeline", slam_pipeline}};
   if (slam_settings) j["slam"].update(slam_settings->echo());
   nlohmann::ordered_json expect_json = nlohmann::ordered_json::object();

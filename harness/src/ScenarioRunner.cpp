@@ -6,6 +6,9 @@
 #include <filesystem>
 #include <map>
 
+#include "harness/DeliveryQueue.h"
+#include "harness/FaultInjector.h"
+#include "harness/FaultReport.h"
 #include "harness/SensorRecorder.h"
 #include "harness/SensorRegistry.h"
 #include "harness/SensorWiring.h"
@@ -116,6 +119,11 @@ nlohmann::ordered_json RunResult::metricsJson() const {
     }
     j["slam"]["pipeline"] = counters;
   }
+  if (!faults.empty()) {
+    nlohmann::ordered_json by_name = nlohmann::ordered_json::object();
+    for (const FaultOutcome& f : faults) by_name[f.fault.name] = f.toJson();
+    j["faults"] = by_name;
+  }
   j["expectations"] = list;
   j["passed"] = allExpectationsPassed();
   j["timing"] = {{"wall_time_s", wall_time},
@@ -177,7 +185,8 @@ class ScenarioRun : public SensorWiring {
         drive_(scene_),
         follower_(config.route, config.start),
         clock_(config.physics.dt),
-        odometry_(robot_.kinematics(), config.start) {
+        odometry_(robot_.kinematics(), config.start),
+        faults_(config.faults, config.seed) {
     result_.route_length = follower_.length();
     if (!options.record_dir.empty()) {
       recorder_ = std::make_unique<SensorRecorder>(options.record_dir);
@@ -205,10 +214,14 @@ class ScenarioRun : public SensorWiring {
     });
   }
 
-  // Observers, in this registration order (it decides the order within one step): ground
-  // truth, then every enabled sensor by its lockstep rank (encoders and wheel odometry, IMU,
-  // 2D lidar, 3D lidar, RGB-D, total station), each attached by its registry entry.
+  // Observers, in this registration order (it decides the order within one step): delayed
+  // messages that arrive in this step, ground truth, then every enabled sensor by its lockstep
+  // rank (encoders and wheel odometry, IMU, 2D lidar, 3D lidar, RGB-D, total station), each
+  // attached by its registry entry.
   void addObservers() {
+    if (config_.faults.hasTransportFaults()) {
+      clock_.addObserver("delivery", physicsRate(), [this](double t) { delivery_.release(t); });
+    }
     clock_.addObserver("ground_truth", config_.ground_truth_rate,
                        [this](double t) { result_.ground_truth.push_back(scene_.basePose(t)); });
     std::vector<const SensorEntry*> sensors;
@@ -243,8 +256,10 @@ class ScenarioRun : public SensorWiring {
     const std::vector<core::PoseEstimate> final_poses = pipeline_->trajectory();
     result_.estimate = toStamped(final_poses);
     result_.estimate_online = toStamped(online_);
-    result_.trajectory_errors = core::evaluateTrajectory(truth_.pair(final_poses));
-    result_.online_errors = core::evaluateTrajectory(truth_.pair(online_));
+    final_pairs_ = truth_.pair(final_poses);
+    online_pairs_ = truth_.pair(online_);
+    result_.trajectory_errors = core::evaluateTrajectory(final_pairs_);
+    result_.online_errors = core::evaluateTrajectory(online_pairs_);
     result_.slam_counters = pipeline_->counters();
     result_.slam_files = pipeline_->files();
     result_.loop_closures =
@@ -254,6 +269,14 @@ class ScenarioRun : public SensorWiring {
       result_.floor_plan = core::readMapServer(config_.floorplan_yaml);
       result_.map_agreement = core::compareMaps(*result_.map, *result_.floor_plan);
     }
+  }
+
+  // Each fault's count of affected messages and the error before, during and after it.
+  void assessFaults() {
+    const bool slam = pipeline_ != nullptr;
+    result_.faults =
+        harness::assessFaults(config_.faults, faults_.affected(), slam ? &final_pairs_ : nullptr,
+                              slam ? &online_pairs_ : nullptr);
   }
 
   RunResult scoreRoute() {
@@ -279,14 +302,18 @@ class ScenarioRun : public SensorWiring {
   }
   void atEnd(std::function<void()> fn) override { at_end_.push_back(std::move(fn)); }
   SensorRecorder* recorder() override { return recorder_.get(); }
+  FaultInjector& faults() override { return faults_; }
 
   void wheelEncoders(double time, const core::WheelEncoderSample& sample) override {
     odometry_.update(sample);
-    if (pipeline_) pipeline_->addOdometry({sample.time, odometry_.pose(), odometry_.velocity()});
     if (recorder_) recorder_->odometry(time, odometry_.pose(), odometry_.velocity());
+    if (!pipeline_) return;
+    const core::OdometryReading reading{sample.time, odometry_.pose(), odometry_.velocity()};
+    deliver(FaultStream::kEncoders, time, [this, reading] { pipeline_->addOdometry(reading); });
   }
   void imu(const core::ImuSample& sample) override {
-    if (pipeline_) pipeline_->addImu(sample);
+    if (!pipeline_) return;
+    deliver(FaultStream::kImu, sample.time, [this, sample] { pipeline_->addImu(sample); });
   }
   // The scan's ground truth is that of the step that measured its first beam.
   void scanStarts() override { truth_at_scan_start_ = scene_.basePose2(); }
@@ -295,8 +322,10 @@ class ScenarioRun : public SensorWiring {
     const double end = scan.time + (scan.beam_time.empty() ? 0.0 : scan.beam_time.back());
     truth_.add(scan.time, truth_at_scan_start_);
     truth_.add(end, scene_.basePose2());
-    truth_.addScanStart(truth_at_scan_start_);
-    online_.push_back(pipeline_->addScan(scan, laser_in_base));
+    deliver(FaultStream::kLidar2d, end, [this, scan, laser_in_base, truth = truth_at_scan_start_] {
+      truth_.addScanStart(truth);  // loop closures name scans by the index the pipeline saw
+      online_.push_back(pipeline_->addScan(scan, laser_in_base));
+    });
   }
   core::Pose2 truthAtScanStart() const override { return truth_at_scan_start_; }
 
@@ -312,8 +341,18 @@ class ScenarioRun : public SensorWiring {
   std::unique_ptr<SensorRecorder> recorder_;
   std::unique_ptr<core::SlamPipeline> pipeline_;
   std::vector<core::PoseEstimate> online_;
+  FaultInjector faults_;
+  DeliveryQueue delivery_;
   ScanTruth truth_;
+  std::vector<core::PosePair> final_pairs_;
+  std::vector<core::PosePair> online_pairs_;
   RunResult result_;
+
+  // Hands a message sent at `now` to the pipeline when the transport faults let it arrive.
+  void deliver(FaultStream stream, double now, std::function<void()> to_pipeline) {
+    const std::optional<double> arrival = faults_.arrival(stream, now);
+    if (arrival) delivery_.send(now, *arrival, std::move(to_pipeline));
+  }
 
   core::Pose2 truth_at_scan_start_;
   std::vector<std::function<void()>> at_end_;
@@ -329,6 +368,7 @@ RunResult runScenario(const ScenarioConfig& config, const RunOptions& options) {
   run.addObservers();
   run.simulate();
   run.finishSlam();
+  run.assessFaults();
   RunResult result = run.scoreRoute();
   evaluateExpectations(config, result);
   result.wall_time =

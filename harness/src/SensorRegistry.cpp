@@ -19,7 +19,8 @@ using config::ConfigNode;
 void attachEncoders(const sensors::WheelEncoderConfig& c, SensorWiring& run) {
   auto encoders = std::make_shared<sensors::WheelEncoderSensor>(c, run.scene(), run.seed());
   run.observe("encoders", c.rate, [encoders, &run](double t) {
-    const core::WheelEncoderSample sample = encoders->sample(t);
+    core::WheelEncoderSample sample = encoders->sample(t);
+    run.faults().encoders(sample);
     if (run.recorder()) run.recorder()->encoders(sample);
     run.wheelEncoders(t, sample);
     run.count("encoder_samples");
@@ -29,7 +30,8 @@ void attachEncoders(const sensors::WheelEncoderConfig& c, SensorWiring& run) {
 void attachImu(const sensors::ImuConfig& c, SensorWiring& run) {
   auto imu = std::make_shared<sensors::ImuSensor>(c, run.scene(), run.seed());
   run.observe("imu", c.rate, [imu, &run](double t) {
-    const core::ImuSample sample = imu->sample(t);
+    core::ImuSample sample = imu->sample(t);
+    run.faults().imu(sample);
     run.imu(sample);
     run.count("imu_samples");
     if (run.recorder()) run.recorder()->imu(sample);
@@ -42,8 +44,9 @@ void attachLidar2d(const sensors::Lidar2dConfig& c, SensorWiring& run) {
   if (run.recorder()) run.recorder()->startLaser(mount, 1.0 / c.rate);
   run.observe("lidar2d", lidar->updateRate(run.physicsRate()), [lidar, mount, &run](double t) {
     if (lidar->scanStartsBy(t)) run.scanStarts();
-    const std::optional<core::LidarScan> scan = lidar->update(t);
+    std::optional<core::LidarScan> scan = lidar->update(t);
     if (!scan) return;
+    run.faults().lidarScan(*scan);
     run.count("lidar2d_scans");
     run.scanCompleted(*scan, mount);
     if (run.recorder()) run.recorder()->laser(*scan, mount, run.truthAtScanStart());
@@ -53,8 +56,9 @@ void attachLidar2d(const sensors::Lidar2dConfig& c, SensorWiring& run) {
 void attachLidar3d(const sensors::Lidar3dConfig& c, SensorWiring& run) {
   auto lidar = std::make_shared<sensors::Lidar3dSensor>(c, run.scene(), run.seed());
   run.observe("lidar3d", run.physicsRate(), [lidar, &run](double t) {
-    const std::optional<core::PointCloud> cloud = lidar->update(t);
+    std::optional<core::PointCloud> cloud = lidar->update(t);
     if (!cloud) return;
+    run.faults().lidarCloud(*cloud);
     run.count("lidar3d_scans");
     if (run.recorder()) run.recorder()->lidar3d(*cloud);
   });
@@ -76,11 +80,13 @@ SensorEntry totalStationEntry() {
       [](const sensors::TotalStationConfig&, SensorWiring&) {});
   entry.attach = [](const SensorsConfig& enabled, SensorWiring& run) {
     if (!enabled.total_station) return;
-    auto station = std::make_shared<sensors::TotalStationSensor>(
-        *enabled.total_station, sensors::Survey::load(enabled.survey_yaml), run.scene(),
-        run.seed());
-    run.observe("total_station", run.physicsRate(), [station, &run](double t) {
-      for (const core::TotalStationObservation& o : station->update(t)) {
+    const auto survey =
+        std::make_shared<sensors::Survey>(sensors::Survey::load(enabled.survey_yaml));
+    auto station = std::make_shared<sensors::TotalStationSensor>(*enabled.total_station, *survey,
+                                                                 run.scene(), run.seed());
+    run.observe("total_station", run.physicsRate(), [station, survey, &run](double t) {
+      for (core::TotalStationObservation o : station->update(t)) {
+        if (!run.faults().totalStation(o, survey->station(o.station)->position)) continue;
         run.count(o.target == "prism" ? "total_station_prism" : "total_station_control_points");
         if (run.recorder()) run.recorder()->totalStation(o);
       }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/FaultPlan.h"
 #include "sensors_sim/ImuSensor.h"
 #include "sensors_sim/Lidar2dSensor.h"
 #include "sensors_sim/Lidar3dSensor.h"
@@ -71,6 +72,7 @@ struct ScenarioConfig {
   std::string slam_pipeline = "none";
   // The pipeline's own keys of `slam:`, read by its registry entry (null without a pipeline).
   std::shared_ptr<const core::PipelineSettings> slam_settings;
+  FaultPlan faults;  // empty without a `faults:` section
   ExpectConfig expect;
 
   nlohmann::ordered_json toJson() const;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/FaultReport.h"
 #include "harness/ScenarioConfig.h"
 #include "slam_core/eval/LoopClosureLabels.h"
 #include "slam_core/eval/TrajectoryMetrics.h"
@@ -45,7 +46,8 @@ struct RunResult {
   std::optional<core::LoopClosureLabels> loop_closures;  // labelled from ground truth
   std::optional<core::OccupancyRaster> map;
   std::optional<core::OccupancyRaster> floor_plan;  // the world's ground truth, when it has one
-  std::optional<core::MapAgreement> map_agreement;  // messages per stream, for metrics.json
+  std::optional<core::MapAgreement> map_agreement;
+  std::vector<FaultOutcome> faults;  // one per fault of the scenario, in its order
   double wall_time = 0.0;  // s, measured only for reporting; never feeds back into the run
 
   bool allExpectationsPassed() const;

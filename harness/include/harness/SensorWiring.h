@@ -4,6 +4,7 @@
 #include <functional>
 #include <string>
 
+#include "harness/FaultInjector.h"
 #include "harness/SensorRecorder.h"
 #include "sim/Scene.h"
 #include "slam_core/geometry/Pose2.h"
@@ -32,6 +33,8 @@ class SensorWiring {
   virtual void atEnd(std::function<void()> fn) = 0;
   // The sensor recording, or null when the run does not record.
   virtual SensorRecorder* recorder() = 0;
+  // The scenario's sensor faults, applied to each measurement before it is recorded or used.
+  virtual FaultInjector& faults() = 0;
 
   // The run's use of the measurements, beyond recording them.
   virtual void wheelEncoders(double time, const core::WheelEncoderSample& sample) = 0;
