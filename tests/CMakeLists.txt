@@ -40,11 +40,16 @@ slamsim_test(slam_core_tests
     slam_core/RelationsMetricTest.cpp
     slam_core/TrajectoryInterpolationTest.cpp
     slam_core/TumTrajectoryTest.cpp
-  LIBS slam_core)
+    slam_core/PngImageTest.cpp
+    slam_core/PcdFileTest.cpp
+    slam_core/MapImageTest.cpp
+    slam_core/LocalMap2dTest.cpp
+  LIBS slam_core ZLIB::ZLIB)
 
 slamsim_test(dataset_tests
   SOURCES
     harness/DatasetRunTest.cpp
+    harness/OutputStagingTest.cpp
   LIBS slamsim_dataset)
 
 if(SLAMSIM_WITH_SIM)
@@ -65,6 +70,7 @@ if(SLAMSIM_WITH_SIM)
       sensors/RgbdCameraTest.cpp
       sensors/TotalStationSensorTest.cpp
       sensors/WheelEncoderSensorTest.cpp
+      sensors/RayCasterTest.cpp
     LIBS slamsim_sensors)
   slamsim_test(harness_tests
     SOURCES
@@ -75,6 +81,7 @@ if(SLAMSIM_WITH_SIM)
       harness/ScenarioConfigTest.cpp
       harness/ScenarioRunTest.cpp
       harness/SensorRegistryTest.cpp
+      harness/SensorRecorderTest.cpp
     LIBS slamsim_harness)
   # End-to-end checks of the slamsim binary (exit codes, messages, outputs).
   add_test(NAME cli.bad_scenarios

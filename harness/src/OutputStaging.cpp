@@ -25,7 +25,11 @@ void removeAbandonedStaging(const std::string& out_dir) {
     const std::string name = entry.path().filename().string();
     if (name.compare(0, prefix.size(), prefix) != 0) continue;
     const std::string digits = name.substr(prefix.size());
-    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    // Longer than any pid_t: std::stol would throw or the cast would wrap to another process.
+    if (digits.empty() || digits.size() > 9 ||
+        digits.find_first_not_of("0123456789") != std::string::npos) {
+      continue;
+    }
     const pid_t pid = static_cast<pid_t>(std::stol(digits));
     if (::kill(pid, 0) != 0 && errno == ESRCH) fs::remove_all(entry.path(), ec);
   }
@@ -56,13 +60,24 @@ OutputStaging::~OutputStaging() {
 }
 
 void OutputStaging::commit() {
+  if (!replace_existing_ && fs::exists(out_dir_)) {
+    // Another run created it after the check at the start: without --force it is not ours.
+    throw core::IoError("cannot move outputs into " + out_dir_ +
+                        ": it appeared during the run; pass --force to replace it");
+  }
   try {
     if (fs::exists(out_dir_)) {
       // --force: the old run moves aside first, so DIR is never a mix of two runs.
       const std::string old = out_dir_ + ".replaced-" + std::to_string(::getpid());
       fs::remove_all(old);
       fs::rename(out_dir_, old);
-      fs::rename(staging_, out_dir_);
+      std::error_code ec;
+      fs::rename(staging_, out_dir_, ec);
+      if (ec) {
+        // A failed commit keeps the previous output where it was.
+        fs::rename(old, out_dir_);
+        throw fs::filesystem_error("cannot rename", staging_, out_dir_, ec);
+      }
       fs::remove_all(old);
     } else {
       fs::rename(staging_, out_dir_);

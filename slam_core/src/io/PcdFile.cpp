@@ -36,9 +36,16 @@ PointCloud decodePcd(const std::string& bytes) {
   if (data == std::string::npos || points_at == std::string::npos) {
     throw IoError("PCD: not a binary slamsim PCD");
   }
-  const size_t n = std::stoul(bytes.substr(points_at + 8));
   const size_t start = data + 12;
-  if (bytes.size() < start + n * 18) throw IoError("PCD: truncated point data");
+  // Digits only: stoul would take "-1" as the largest count, and throws its own exceptions.
+  const size_t count_at = points_at + 8;
+  const std::string count = bytes.substr(count_at, bytes.find('\n', count_at) - count_at);
+  if (count.empty() || count.size() > 18 || count.find_first_not_of("0123456789") != count.npos) {
+    throw IoError("PCD: bad POINTS count");
+  }
+  const size_t n = std::stoull(count);
+  // Compared by division: n * 18 wraps around for a corrupt count.
+  if (n > (bytes.size() - start) / 18) throw IoError("PCD: truncated point data");
   PointCloud cloud;
   cloud.points.resize(n);
   const char* p = bytes.data() + start;

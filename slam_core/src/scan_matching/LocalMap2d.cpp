@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <nanoflann.hpp>
+#include <utility>
 
 namespace slamsim::core {
 
@@ -49,8 +50,21 @@ std::vector<Eigen::Vector2d> voxelDownsample(const std::vector<Eigen::Vector2d>&
 LocalMap2d::LocalMap2d(size_t max_key_scans, double voxel)
     : max_key_scans_(max_key_scans), voxel_(voxel) {}
 LocalMap2d::~LocalMap2d() = default;
-LocalMap2d::LocalMap2d(LocalMap2d&&) noexcept = default;
-LocalMap2d& LocalMap2d::operator=(LocalMap2d&&) noexcept = default;
+LocalMap2d::LocalMap2d(LocalMap2d&& other) noexcept { *this = std::move(other); }
+
+LocalMap2d& LocalMap2d::operator=(LocalMap2d&& other) noexcept {
+  max_key_scans_ = other.max_key_scans_;
+  voxel_ = other.voxel_;
+  key_scans_ = std::move(other.key_scans_);
+  points_ = std::move(other.points_);
+  normals_ = std::move(other.normals_);
+  has_normal_ = std::move(other.has_normal_);
+  index_ = std::move(other.index_);
+  // The k-d tree reads the points through a pointer to the owning map's vector, which is now
+  // this one's; left alone it would read the moved-from (or destroyed) map.
+  if (index_) index_->adaptor.points = &points_;
+  return *this;
+}
 
 void LocalMap2d::addKeyScan(std::vector<Eigen::Vector2d> points) {
   key_scans_.push_back(std::move(points));
