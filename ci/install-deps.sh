@@ -11,11 +11,11 @@ packages=(
   libeigen3-dev          # linear algebra, SE(2)/SE(3)
   libyaml-cpp-dev        # scenario files
   libcli11-dev           # command line
-  libspdlog-dev libfmt-dev
   nlohmann-json3-dev     # run.json / metrics.json
   libgtest-dev libgmock-dev googletest
   libbenchmark-dev
   libpng-dev             # map.png / overlay.png
+  libopencv-core-dev libopencv-imgproc-dev   # overlay.png's legend (text and swatches)
   libbz2-dev             # CARMEN .clf.bz2 logs
   libnanoflann-dev       # k-d trees for scan matching
   libceres-dev           # pose-graph optimisation (Ceres 2.1)

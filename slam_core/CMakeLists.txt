@@ -35,4 +35,5 @@ add_library(slam_core
   src/scan_matching/PointToLineIcp.cpp
 )
 target_include_directories(slam_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(slam_core PUBLIC Eigen3::Eigen slamsim_config PRIVATE PNG::PNG BZip2::BZip2 nanoflann::nanoflann Ceres::ceres)
+target_link_libraries(slam_core PUBLIC Eigen3::Eigen slamsim_config PRIVATE PNG::PNG BZip2::BZip2 nanoflann::nanoflann Ceres::ceres
+                      OpenCV::imgproc)

@@ -27,8 +27,10 @@ int grayAt(const DecodedPng& png, int col, int row) {
   return png.samples[static_cast<size_t>(image_row) * png.width + col];
 }
 
-Rgb rgbAt(const DecodedPng& png, int col, int row) {
-  const int image_row = png.height - 1 - row;
+// Colour of floor-plan cell (col, row) in a decoded overlay.png whose map is `map_rows` high
+// (the legend strip lies below it).
+Rgb rgbAt(const DecodedPng& png, int map_rows, int col, int row) {
+  const int image_row = map_rows - 1 - row;
   const size_t at = (static_cast<size_t>(image_row) * png.width + col) * 3;
   return {png.samples[at], png.samples[at + 1], png.samples[at + 2]};
 }
@@ -66,14 +68,43 @@ class OverlayTest : public ::testing::Test {
   OccupancyRaster estimate_{7, 5, 0.1, 0.0, 0.0, Cell::kUnknown};
   void SetUp() override { truth_.set(1, 2, Cell::kOccupied); }
   DecodedPng render() const { return decodePng(encodeOverlayPng(estimate_, truth_)); }
+  Rgb rgbAt(const DecodedPng& png, int col, int row) const {
+    return core::rgbAt(png, truth_.height(), col, row);
+  }
 };
 
-TEST_F(OverlayTest, ImageHasTheFloorPlansSizeInRgb8) {
+TEST_F(OverlayTest, MapSitsTopLeftAboveALegendInRgb8) {
   const DecodedPng png = render();
-  EXPECT_EQ(png.width, 7);
-  EXPECT_EQ(png.height, 5);
+  EXPECT_GE(png.width, 7);
+  EXPECT_GT(png.height, 5 + 5 * 10);  // five legend lines below the map
   EXPECT_EQ(png.channels, 3);
   EXPECT_EQ(png.bit_depth, 8);
+}
+
+// Every colour of the map appears in the legend strip as a swatch (with its text beside it).
+TEST_F(OverlayTest, LegendShowsEveryColour) {
+  const DecodedPng png = render();
+  const int legend_top = truth_.height();
+  for (const Rgb& colour : {kHitWall, kMissedWall, kTrueWall, kEstimatedFree, kUnknown}) {
+    int swatch_pixels = 0;
+    for (int r = legend_top; r < png.height; ++r) {
+      for (int c = 0; c < png.width; ++c) {
+        const size_t at = (static_cast<size_t>(r) * png.width + c) * 3;
+        if (Rgb{png.samples[at], png.samples[at + 1], png.samples[at + 2]} == colour) {
+          ++swatch_pixels;
+        }
+      }
+    }
+    EXPECT_GE(swatch_pixels, 64) << colour[0] << "," << colour[1] << "," << colour[2];
+  }
+  // Text: dark pixels to the right of the swatches.
+  int dark = 0;
+  for (int r = legend_top; r < png.height; ++r) {
+    for (int c = 20; c < png.width; ++c) {
+      if (png.samples[(static_cast<size_t>(r) * png.width + c) * 3] < 100) ++dark;
+    }
+  }
+  EXPECT_GT(dark, 200);
 }
 
 TEST_F(OverlayTest, EachKindOfCellGetsItsColour) {
@@ -100,7 +131,7 @@ TEST_F(OverlayTest, FirstImageRowIsTheHighestY) {
   truth_.set(0, 4, Cell::kOccupied);  // top-left corner of the image
   const DecodedPng png = render();
   EXPECT_EQ(Rgb({png.samples[0], png.samples[1], png.samples[2]}), kTrueWall);
-  const size_t bottom_left = static_cast<size_t>(png.height - 1) * png.width * 3;
+  const size_t bottom_left = static_cast<size_t>(truth_.height() - 1) * png.width * 3;
   EXPECT_EQ(
       Rgb({png.samples[bottom_left], png.samples[bottom_left + 1], png.samples[bottom_left + 2]}),
       kUnknown);
@@ -114,19 +145,18 @@ TEST(MapImageOverlayTest, EstimateOnAnotherFrameIsSampledAtTheFloorPlanCellCentr
   OccupancyRaster estimate(3, 1, 0.2, -0.2, 0.0, Cell::kFree);
   estimate.set(1, 0, Cell::kOccupied);
   const DecodedPng png = decodePng(encodeOverlayPng(estimate, truth));
-  ASSERT_EQ(png.width, 4);
   for (int row = 0; row < 2; ++row) {
     SCOPED_TRACE("row " + std::to_string(row));
-    EXPECT_EQ(rgbAt(png, 0, row), kMissedWall);
-    EXPECT_EQ(rgbAt(png, 1, row), kMissedWall);
-    EXPECT_EQ(rgbAt(png, 2, row), kEstimatedFree);
-    EXPECT_EQ(rgbAt(png, 3, row), kEstimatedFree);
+    EXPECT_EQ(rgbAt(png, 2, 0, row), kMissedWall);
+    EXPECT_EQ(rgbAt(png, 2, 1, row), kMissedWall);
+    EXPECT_EQ(rgbAt(png, 2, 2, row), kEstimatedFree);
+    EXPECT_EQ(rgbAt(png, 2, 3, row), kEstimatedFree);
   }
   OccupancyRaster wider_truth(6, 1, 0.1, 0.0, 0.0, Cell::kFree);
   const DecodedPng wide = decodePng(encodeOverlayPng(estimate, wider_truth));
-  EXPECT_EQ(rgbAt(wide, 3, 0), kEstimatedFree);
-  EXPECT_EQ(rgbAt(wide, 4, 0), kUnknown);  // x = 0.45: outside the estimate
-  EXPECT_EQ(rgbAt(wide, 5, 0), kUnknown);
+  EXPECT_EQ(rgbAt(wide, 1, 3, 0), kEstimatedFree);
+  EXPECT_EQ(rgbAt(wide, 1, 4, 0), kUnknown);  // x = 0.45: outside the estimate
+  EXPECT_EQ(rgbAt(wide, 1, 5, 0), kUnknown);
 }
 
 }  // namespace

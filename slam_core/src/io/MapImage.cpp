@@ -1,11 +1,68 @@
 #include "slam_core/io/MapImage.h"
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <vector>
 
 #include "slam_core/io/PngImage.h"
 
 namespace slamsim::core {
+namespace {
+
+using Rgb = std::array<std::uint8_t, 3>;
+
+// The overlay's colours, in the order its legend lists them.
+constexpr Rgb kMatchedWall{220, 30, 30};
+constexpr Rgb kSpuriousWall{30, 60, 230};
+constexpr Rgb kMissedWall{120, 120, 120};
+constexpr Rgb kMappedFree{235, 245, 235};
+constexpr Rgb kUnknown{250, 250, 250};
+
+struct LegendEntry {
+  Rgb colour;
+  const char* text;
+};
+constexpr LegendEntry kLegend[] = {
+    {kMatchedWall, "map wall on a floor-plan wall (1 cell)"},
+    {kSpuriousWall, "map wall where the plan has none"},
+    {kMissedWall, "floor-plan wall the map lacks"},
+    {kMappedFree, "free in the map"},
+    {kUnknown, "unknown to the map"},
+};
+
+constexpr int kLegendRow = 16;     // px per legend line
+constexpr int kLegendWidth = 280;  // px the longest line needs
+constexpr int kSwatch = 10;        // px
+
+// The map image (top rows) with a legend strip below it, on a canvas wide enough for the
+// legend's text; the map keeps its pixel coordinates (column c, image row r).
+std::vector<std::uint8_t> withLegend(const std::vector<std::uint8_t>& map_rgb, int w, int h,
+                                     int& canvas_w, int& canvas_h) {
+  canvas_w = std::max(w, kLegendWidth);
+  const int legend_h = kLegendRow * static_cast<int>(std::size(kLegend)) + 6;
+  canvas_h = h + legend_h;
+  cv::Mat canvas(canvas_h, canvas_w, CV_8UC3, cv::Scalar(255, 255, 255));
+  const cv::Mat map(h, w, CV_8UC3, const_cast<std::uint8_t*>(map_rgb.data()));
+  map.copyTo(canvas(cv::Rect(0, 0, w, h)));
+  cv::line(canvas, {0, h}, {canvas_w - 1, h}, cv::Scalar(0, 0, 0));
+  int y = h + 4;
+  for (const LegendEntry& e : kLegend) {
+    const cv::Scalar colour(e.colour[0], e.colour[1], e.colour[2]);  // the canvas is RGB
+    cv::rectangle(canvas, cv::Rect(4, y + 2, kSwatch, kSwatch), colour, cv::FILLED);
+    cv::rectangle(canvas, cv::Rect(4, y + 2, kSwatch, kSwatch), cv::Scalar(0, 0, 0));
+    cv::putText(canvas, e.text, {4 + kSwatch + 6, y + kSwatch + 1}, cv::FONT_HERSHEY_SIMPLEX, 0.35,
+                cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    y += kLegendRow;
+  }
+  return std::vector<std::uint8_t>(canvas.data, canvas.data + canvas.total() * 3);
+}
+
+void paint(std::uint8_t* px, const Rgb& colour) { std::copy(colour.begin(), colour.end(), px); }
+
+}  // namespace
 
 std::string encodeMapPng(const OccupancyRaster& raster) {
   std::vector<std::uint8_t> gray(static_cast<size_t>(raster.width()) * raster.height());
@@ -40,22 +97,19 @@ std::string encodeOverlayPng(const OccupancyRaster& estimate, const OccupancyRas
       std::uint8_t* px = &rgb[(static_cast<size_t>(h - 1 - r) * w + c) * 3];
       const OccupancyRaster::Cell e = estimate.atPoint(x, y);
       if (e == OccupancyRaster::Cell::kOccupied) {
-        const bool good = nearTruthWall(c, r);
-        px[0] = good ? 220 : 30;
-        px[1] = good ? 30 : 60;
-        px[2] = good ? 30 : 230;
+        paint(px, nearTruthWall(c, r) ? kMatchedWall : kSpuriousWall);
       } else if (truth.at(c, r) == OccupancyRaster::Cell::kOccupied) {
-        px[0] = px[1] = px[2] = 120;
+        paint(px, kMissedWall);
       } else if (e == OccupancyRaster::Cell::kFree) {
-        px[0] = 235;
-        px[1] = 245;
-        px[2] = 235;
+        paint(px, kMappedFree);
       } else {
-        px[0] = px[1] = px[2] = 250;
+        paint(px, kUnknown);
       }
     }
   }
-  return encodePngRgb8(w, h, rgb);
+  int canvas_w = 0, canvas_h = 0;
+  const std::vector<std::uint8_t> canvas = withLegend(rgb, w, h, canvas_w, canvas_h);
+  return encodePngRgb8(canvas_w, canvas_h, canvas);
 }
 
 }  // namespace slamsim::core

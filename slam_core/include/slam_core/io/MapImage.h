@@ -11,7 +11,9 @@ namespace slamsim::core {
 std::string encodeMapPng(const OccupancyRaster& raster);
 // overlay.png: the estimated map over the ground-truth floor plan on the floor plan's cells:
 // ground-truth walls grey, estimated occupied cells red where they hit a wall (within one
-// cell) and blue where they do not, estimated free space light.
+// cell) and blue where they do not, estimated free space light; a legend strip below the map
+// names each colour (the canvas is at least as wide as the legend; the map keeps the top-left
+// pixels).
 std::string encodeOverlayPng(const OccupancyRaster& estimate, const OccupancyRaster& truth);
 
 }  // namespace slamsim::core
