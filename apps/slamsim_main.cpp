@@ -136,7 +136,12 @@ int floorplanCommand(const std::string& world, std::string out_stem,
   }
   if (out_stem.empty()) out_stem = resources.worldDir(world) + "/floorplan";
   const sim::MujocoModel model = sim::MujocoModel::fromFile(xml);
-  const core::OccupancyRaster raster = sim::FloorPlanRasterizer(settings).rasterize(model);
+  core::OccupancyRaster raster;
+  try {
+    raster = sim::FloorPlanRasterizer(settings).rasterize(model);
+  } catch (const sim::SimError& e) {
+    throw sim::SimError(xml + ": " + e.what());  // the rasteriser knows geoms, not files
+  }
   core::writeMapServer(out_stem, raster);
   std::printf("%s: %dx%d cells of %.3f m at z = %.2f m -> %s.pgm, %s.yaml\n", world.c_str(),
               raster.width(), raster.height(), raster.resolution(), settings.height,
@@ -181,6 +186,17 @@ std::string pipelineList() {
     out += (out.empty() ? "" : ", ") + n;
   }
   return out;
+}
+
+// Errors are one line on stderr: a message from a library (MuJoCo, yaml-cpp) may hold newlines.
+void printError(const char* what) {
+  std::string text = what;
+  for (size_t pos = 0; (pos = text.find_first_of("\r\n", pos)) != std::string::npos;) {
+    const size_t end = text.find_first_not_of(" \t\r\n", pos);
+    text.replace(pos, (end == std::string::npos ? text.size() : end) - pos,
+                 end == std::string::npos ? "" : "; ");
+  }
+  std::fprintf(stderr, "error: %s\n", text.c_str());
 }
 
 }  // namespace
@@ -259,15 +275,15 @@ int main(int argc, char** argv) {
     if (*floorplan) return floorplanCommand(world, out_stem, settings);
 #endif
   } catch (const slamsim::config::ConfigError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    printError(e.what());
     return kExitBadInput;
   } catch (const slamsim::core::IoError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    printError(e.what());
     return kExitBadInput;
   }
 #ifdef SLAMSIM_WITH_SIM
   catch (const slamsim::sim::SimError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    printError(e.what());
     return kExitBadInput;
   }
 #endif
@@ -277,7 +293,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: out of memory (an input too large for this machine?)\n");
     return kExitBadInput;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    printError(e.what());
     return kExitBadInput;
   }
   return kExitBadInput;

@@ -9,6 +9,7 @@ add_library(slamsim_sim
   src/RobotDescription.cpp
   src/RouteFollower.cpp
   src/Scene.cpp
+  src/StartPoseCheck.cpp
 )
 target_include_directories(slamsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(slamsim_sim PUBLIC slam_core mujoco::mujoco)

@@ -60,6 +60,7 @@ if(SLAMSIM_WITH_SIM)
       sim/MecanumKinematicsTest.cpp
       sim/RouteFollowerTest.cpp
       sim/SceneTest.cpp
+      sim/StartPoseCheckTest.cpp
     LIBS slamsim_sim)
   slamsim_test(sensors_tests
     SOURCES
@@ -88,6 +89,10 @@ if(SLAMSIM_WITH_SIM)
            COMMAND ${CMAKE_COMMAND} -E env SLAMSIM=$<TARGET_FILE:slamsim>
                    bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_scenarios_test.sh
                    ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)
+  add_test(NAME cli.bad_resources
+           COMMAND ${CMAKE_COMMAND} -E env SLAMSIM=$<TARGET_FILE:slamsim>
+                   bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_resources_test.sh
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_resources ${CMAKE_SOURCE_DIR})
   add_test(NAME cli.bad_logs
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_logs_test.sh $<TARGET_FILE:slamsim>
                    ${CMAKE_CURRENT_SOURCE_DIR})

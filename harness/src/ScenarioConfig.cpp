@@ -2,6 +2,7 @@
 
 #include "config/ConfigNode.h"
 #include "harness/SensorRegistry.h"
+#include "sim/StartPoseCheck.h"
 
 namespace slamsim::harness {
 namespace {
@@ -142,6 +143,11 @@ ScenarioConfig loadScenario(const ConfigNode& root, const std::string& source,
   config.start.y = start.requireDouble("y");
   config.start.yaw = start.getDouble("yaw", 0.0, Range::closed(-M_PI, M_PI));
   start.done();
+  // Checked here, not when the run starts: a robot on an obstacle only shows once it is stuck.
+  const std::string start_problem =
+      sim::startPoseProblem(config.world_xml, resources.worldDir(config.world) + "/floorplan.yaml",
+                            sim::RobotDescription::load(config.robot_yaml), config.start);
+  if (!start_problem.empty()) start.fail("x", start_problem);
 
   readRoute(root.requireChild("route"), config);
   const ConfigNode gt = root.child("ground_truth");

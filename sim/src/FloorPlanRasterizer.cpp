@@ -3,11 +3,14 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <vector>
 
 namespace slamsim::sim {
 namespace {
+
+constexpr double kMaxCells = 4.0e8;  // 400 MB of cells
 
 struct SliceGeom {
   int type;
@@ -79,6 +82,11 @@ core::OccupancyRaster FloorPlanRasterizer::rasterize(const MujocoModel& world) c
         Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(d->geom_xmat + 9 * i);
     g.size = Eigen::Vector3d(m->geom_size[3 * i], m->geom_size[3 * i + 1], m->geom_size[3 * i + 2]);
     const Eigen::Vector3d extent = g.rotation.cwiseAbs() * localHalfExtents(g);
+    if (!g.center.allFinite() || !extent.allFinite()) {
+      const char* name = mj_id2name(m, mjOBJ_GEOM, i);
+      throw SimError(std::string("floor plan: geom ") + (name ? name : std::to_string(i)) +
+                     " has a position or size that is not a finite number");
+    }
     if (std::abs(g.center.z() - settings_.height) > extent.z()) continue;
     g.min_x = g.center.x() - extent.x();
     g.max_x = g.center.x() + extent.x();
@@ -97,9 +105,19 @@ core::OccupancyRaster FloorPlanRasterizer::rasterize(const MujocoModel& world) c
   // after small edits keeps cells aligned.
   const double origin_x = std::floor((min_x - settings_.margin) / res + 1e-9) * res;
   const double origin_y = std::floor((min_y - settings_.margin) / res + 1e-9) * res;
-  const int width = static_cast<int>(std::ceil((max_x + settings_.margin - origin_x) / res - 1e-9));
-  const int height =
-      static_cast<int>(std::ceil((max_y + settings_.margin - origin_y) / res - 1e-9));
+  const double columns = std::ceil((max_x + settings_.margin - origin_x) / res - 1e-9);
+  const double rows = std::ceil((max_y + settings_.margin - origin_y) / res - 1e-9);
+  // A geom of absurd size (or a resolution far too fine) would ask for more cells than memory
+  // holds; say so instead of failing the allocation or overflowing the cell count.
+  if (!(columns * rows <= kMaxCells)) {
+    char text[160];
+    std::snprintf(text, sizeof(text),
+                  "floor plan: the geometry spans %g x %g m, more than %g cells of %g m",
+                  max_x - min_x, max_y - min_y, kMaxCells, res);
+    throw SimError(text);
+  }
+  const int width = static_cast<int>(columns);
+  const int height = static_cast<int>(rows);
   core::OccupancyRaster raster(width, height, res, origin_x, origin_y,
                                core::OccupancyRaster::Cell::kFree);
   for (const SliceGeom& g : geoms) {

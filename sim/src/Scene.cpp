@@ -1,13 +1,15 @@
 #include "sim/Scene.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace slamsim::sim {
 namespace {
 
-int requireId(const mjModel* m, mjtObj type, const std::string& name, const char* what) {
+int requireId(const mjModel* m, mjtObj type, const std::string& name, const char* what,
+              const RobotDescription& robot) {
   const int id = mj_name2id(m, type, name.c_str());
-  if (id < 0) throw SimError(std::string("robot model has no ") + what + " named '" + name + "'");
+  if (id < 0) throw SimError(robot.mjcf_path + ": no " + what + " named '" + name + "'");
   return id;
 }
 
@@ -30,7 +32,12 @@ Scene::Scene(MujocoModel mujoco, RobotDescription robot)
 
 Scene Scene::create(const std::string& world_xml, const RobotDescription& robot,
                     const core::Pose2& start, const PhysicsSettings& physics) {
-  Scene scene(MujocoModel::fromXmlString(composeSceneXml(world_xml, robot.mjcf_path)), robot);
+  // Each part compiles alone first: MuJoCo reports errors inside an <include> without the
+  // file's name or line, so a broken world would otherwise read as a broken scene.
+  MujocoModel::fromFile(world_xml);
+  Scene scene(MujocoModel::fromXmlString(composeSceneXml(world_xml, robot.mjcf_path),
+                                         world_xml + " with " + robot.mjcf_path),
+              robot);
   mjModel* m = scene.model();
   m->opt.timestep = physics.dt;
   m->opt.integrator = physics.implicit ? mjINT_IMPLICIT : mjINT_EULER;
@@ -41,18 +48,19 @@ Scene Scene::create(const std::string& world_xml, const RobotDescription& robot,
                   : physics.solver == "cg" ? mjSOL_CG
                                            : mjSOL_NEWTON;
 
-  scene.base_body_ = requireId(m, mjOBJ_BODY, robot.base_body, "body");
+  scene.base_body_ = requireId(m, mjOBJ_BODY, robot.base_body, "body", robot);
   const int free_joint = m->body_jntadr[scene.base_body_];
   if (free_joint < 0 || m->jnt_type[free_joint] != mjJNT_FREE) {
-    throw SimError("robot base body '" + robot.base_body + "' needs a free joint");
+    throw SimError(robot.mjcf_path + ": base body '" + robot.base_body + "' needs a free joint");
   }
   for (int i = 0; i < 4; ++i) {
-    const int joint = requireId(m, mjOBJ_JOINT, robot.wheel_joints[i], "joint");
+    const int joint = requireId(m, mjOBJ_JOINT, robot.wheel_joints[i], "joint", robot);
     scene.wheel_qpos_[i] = m->jnt_qposadr[joint];
     scene.wheel_dof_[i] = m->jnt_dofadr[joint];
-    scene.wheel_actuator_[i] = requireId(m, mjOBJ_ACTUATOR, robot.wheel_actuators[i], "actuator");
+    scene.wheel_actuator_[i] =
+        requireId(m, mjOBJ_ACTUATOR, robot.wheel_actuators[i], "actuator", robot);
   }
-  for (const auto& mount : robot.mounts) requireId(m, mjOBJ_SITE, mount.second, "site");
+  for (const auto& mount : robot.mounts) requireId(m, mjOBJ_SITE, mount.second, "site", robot);
 
   // The free joint's reference pose becomes the start pose, so every reset starts there.
   mjtNum* q = m->qpos0 + m->jnt_qposadr[free_joint];
@@ -71,8 +79,25 @@ Scene Scene::create(const std::string& world_xml, const RobotDescription& robot,
     for (int w = 0; w < 4; ++w) d->ctrl[scene.wheel_actuator_[w]] = 0.0;
     scene.step();
   }
+  if (settle_steps > 0 && !scene.standsOnSomething()) {
+    char where[64];
+    std::snprintf(where, sizeof(where), "(%.2f, %.2f)", start.x, start.y);
+    throw SimError(world_xml + ": nothing holds the robot up at the start pose " + where +
+                   ": the world needs a floor there");
+  }
   d->time = 0.0;
   return scene;
+}
+
+bool Scene::standsOnSomething() const {
+  const mjModel* m = model();
+  const mjData* d = data();
+  for (int i = 0; i < d->ncon; ++i) {
+    const bool robot1 = m->body_rootid[m->geom_bodyid[d->contact[i].geom1]] == base_body_;
+    const bool robot2 = m->body_rootid[m->geom_bodyid[d->contact[i].geom2]] == base_body_;
+    if (robot1 != robot2) return true;
+  }
+  return false;
 }
 
 void Scene::step() {

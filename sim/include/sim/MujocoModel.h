@@ -18,7 +18,10 @@ class SimError : public std::runtime_error {
 class MujocoModel {
  public:
   // Compiles MJCF text held in memory. `<include file>` inside it must use absolute paths.
-  static MujocoModel fromXmlString(const std::string& xml);
+  // `source` names the text in error messages.
+  static MujocoModel fromXmlString(const std::string& xml, const std::string& source = "MJCF text");
+  // Errors are one line, "PATH:LINE: MJCF: problem"; models holding a NaN or an infinity are
+  // rejected too (MuJoCo would load them).
   static MujocoModel fromFile(const std::string& path);
 
   mjModel* model() const { return model_.get(); }

@@ -8,6 +8,15 @@
 
 namespace slamsim::sim {
 
+// The rectangle, in the base frame (x forward, y left), that holds every colliding geom of the
+// robot: what must be clear of obstacles where the robot starts.
+struct RobotFootprint {
+  double min_x = 0.0;
+  double max_x = 0.0;
+  double min_y = 0.0;
+  double max_y = 0.0;
+};
+
 // What robot.yaml says about a robot: where its MJCF is, its kinematics and its mounts.
 struct RobotDescription {
   std::string name;
@@ -21,10 +30,13 @@ struct RobotDescription {
   std::array<std::string, 4> wheel_joints;     // slamsim wheel order (fl, fr, rl, rr)
   std::array<std::string, 4> wheel_actuators;  // same order
   std::map<std::string, std::string> mounts;   // mount name -> site name
+  RobotFootprint footprint;                    // measured from the MJCF
 
   core::MecanumKinematics kinematics() const { return {wheel_radius, lx, ly}; }
 
-  // Reads and validates robots/<name>/robot.yaml; throws config::ConfigError.
+  // Reads and validates robots/<name>/robot.yaml, and checks it against its MJCF: the file
+  // compiles, and the base body, wheel joints, actuators and mount sites it names exist. Throws
+  // config::ConfigError naming robot.yaml's line, or SimError naming the MJCF's.
   static RobotDescription load(const std::string& yaml_path);
 };
 

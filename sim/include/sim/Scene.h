@@ -27,6 +27,9 @@ constexpr int kRobotGeomGroup = 3;
 // start pose. Owns the model; knows the robot's joints, actuators and mount sites by index.
 class Scene {
  public:
+  // Throws SimError naming the file: a world that does not compile or holds a NaN, a robot
+  // that does not fit the world (clashing names), or, once settled, a robot that nothing holds
+  // up (no floor under the start pose).
   static Scene create(const std::string& world_xml, const RobotDescription& robot,
                       const core::Pose2& start, const PhysicsSettings& physics);
 
@@ -50,6 +53,8 @@ class Scene {
 
  private:
   Scene(MujocoModel mujoco, RobotDescription robot);
+  // Whether a robot geom touches a world geom (after settling: something carries it).
+  bool standsOnSomething() const;
 
   MujocoModel mujoco_;
   RobotDescription robot_;

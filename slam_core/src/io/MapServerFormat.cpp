@@ -1,10 +1,11 @@
 #include "slam_core/io/MapServerFormat.h"
 
-#include <yaml-cpp/yaml.h>
-
+#include <cctype>
 #include <cstdio>
-#include <sstream>
+#include <filesystem>
+#include <vector>
 
+#include "config/ConfigNode.h"
 #include "slam_core/io/AtomicFile.h"
 
 namespace slamsim::core {
@@ -76,54 +77,69 @@ void writeMapServer(const std::string& stem, const OccupancyRaster& raster) {
 }
 
 OccupancyRaster readMapServer(const std::string& yaml_path) {
-  YAML::Node yaml;
-  try {
-    yaml = YAML::Load(readFile(yaml_path));
-  } catch (const YAML::Exception& e) {
-    throw IoError(yaml_path + ": " + e.what());
+  using config::ConfigNode;
+  using config::Range;
+  const ConfigNode yaml = ConfigNode::loadFile(yaml_path, {});
+  const std::string image = yaml.requireString("image");
+  if (image.empty()) yaml.fail("image", "must name the PGM file");
+  const double resolution = yaml.requireDouble("resolution", Range::positive());
+  if (!yaml.has("origin")) yaml.fail("origin", "missing required key");
+  const std::vector<double> origin = yaml.getNumbers("origin", {}, 3);
+  // OccupancyRaster has no rotation; a rotated map would be read as if it were not.
+  if (origin[2] != 0.0) yaml.fail("origin", "a rotated map (yaw != 0) is not supported");
+  const bool negate = yaml.getInt("negate", 0, Range::closed(0, 1)) != 0;
+  const double occupied_thresh = yaml.getDouble("occupied_thresh", 0.65, Range::closed(0.0, 1.0));
+  const double free_thresh = yaml.getDouble("free_thresh", 0.196, Range::closed(0.0, 1.0));
+  if (free_thresh >= occupied_thresh) {
+    yaml.fail("free_thresh", "must be below occupied_thresh");
   }
-  std::string image;
-  double resolution = 0.0;
-  double origin_x = 0.0;
-  double origin_y = 0.0;
-  bool negate = false;
-  try {
-    image = yaml["image"].as<std::string>();
-    resolution = yaml["resolution"].as<double>();
-    origin_x = yaml["origin"][0].as<double>();
-    origin_y = yaml["origin"][1].as<double>();
-    if (yaml["negate"]) negate = yaml["negate"].as<int>() != 0;
-  } catch (const YAML::Exception& e) {
-    throw IoError(yaml_path + ": needs image, resolution and origin [x, y, yaw]");
-  }
+  yaml.getString("mode", "trinary", {"trinary"});
+  yaml.done();
+
   const std::string image_path = image[0] == '/' ? image : directoryOf(yaml_path) + "/" + image;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(image_path, ec)) {
+    yaml.fail("image", "no file '" + image_path + "'");
+  }
   const std::string data = readFile(image_path);
   size_t pos = 0;
   const std::string magic = nextHeaderToken(data, pos);
   const std::string width_text = nextHeaderToken(data, pos);
   const std::string height_text = nextHeaderToken(data, pos);
   const std::string max_text = nextHeaderToken(data, pos);
-  if (magic != "P5" || width_text.empty() || height_text.empty() || max_text != "255") {
+  if (magic != "P5" || max_text != "255") {
     throw IoError(image_path + ": not an 8-bit binary PGM (P5, maxval 255)");
   }
-  const int width = std::stoi(width_text);
-  const int height = std::stoi(height_text);
+  // Sizes as digits only, and small enough that width * height cannot overflow.
+  constexpr size_t kMaxSide = 1000000;
+  auto side = [&](const std::string& text) {
+    if (text.empty() || text.size() > 7 ||
+        text.find_first_not_of("0123456789") != std::string::npos || std::stoul(text) == 0 ||
+        std::stoul(text) > kMaxSide) {
+      throw IoError(image_path + ": PGM header: width and height must be whole numbers in [1, " +
+                    std::to_string(kMaxSide) + "], got '" + width_text + " " + height_text + "'");
+    }
+    return static_cast<int>(std::stoul(text));
+  };
+  const int width = side(width_text);
+  const int height = side(height_text);
   ++pos;  // the single whitespace byte after maxval
-  if (width <= 0 || height <= 0 ||
-      data.size() - pos < static_cast<size_t>(width) * static_cast<size_t>(height)) {
+  const size_t pixels = static_cast<size_t>(width) * static_cast<size_t>(height);
+  if (pos > data.size() || data.size() - pos < pixels) {
     throw IoError(image_path + ": pixel data shorter than " + width_text + "x" + height_text);
   }
-  OccupancyRaster raster(width, height, resolution, origin_x, origin_y);
+  OccupancyRaster raster(width, height, resolution, origin[0], origin[1]);
   for (int image_row = 0; image_row < height; ++image_row) {
     for (int col = 0; col < width; ++col) {
-      int pixel = static_cast<unsigned char>(data[pos + image_row * width + col]);
+      int pixel =
+          static_cast<unsigned char>(data[pos + static_cast<size_t>(image_row) * width + col]);
       if (negate) pixel = 255 - pixel;
       // map_server's trinary interpretation: occupancy probability p = (255 - pixel) / 255.
       const double p = (255.0 - pixel) / 255.0;
       OccupancyRaster::Cell cell = OccupancyRaster::Cell::kUnknown;
-      if (p > 0.65)
+      if (p > occupied_thresh)
         cell = OccupancyRaster::Cell::kOccupied;
-      else if (p < 0.196)
+      else if (p < free_thresh)
         cell = OccupancyRaster::Cell::kFree;
       raster.set(col, height - 1 - image_row, cell);
     }

@@ -1,0 +1,3 @@
+image: floorplan.pgm
+resolution: 0.05
+origin: [.nan, -0.3, 0.0]

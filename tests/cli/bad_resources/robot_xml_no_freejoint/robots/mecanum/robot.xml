@@ -1,0 +1,7 @@
+<mujoco model="mecanum">
+  <worldbody>
+    <body name="base" pos="0 0 0.04">
+      <geom name="chassis" type="box" size="0.15 0.115 0.035"/>
+    </body>
+  </worldbody>
+</mujoco>

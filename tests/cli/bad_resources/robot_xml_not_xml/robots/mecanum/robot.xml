@@ -1,0 +1,1 @@
+robot.xml is where the MJCF goes
