@@ -114,6 +114,10 @@ if(SLAMSIM_WITH_SIM)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/dataset_test.sh $<TARGET_FILE:slamsim>
                    ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli.dataset_freiburg PROPERTIES SKIP_RETURN_CODE 77)
+  # End-to-end repeats that take 18 minutes under the sanitizers; sanitize.suite leaves them out
+  # (their code runs there in the other tests).
+  set_tests_properties(cli.dataset_freiburg cli.outputs_survive cli.determinism
+                       PROPERTIES LABELS slow)
   add_test(NAME cli.floorplans_up_to_date
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/floorplan_test.sh $<TARGET_FILE:slamsim>
                    ${CMAKE_SOURCE_DIR})
@@ -122,17 +126,28 @@ if(SLAMSIM_WITH_SIM)
                    --out ${CMAKE_BINARY_DIR}/test_out/living_room_loop)
 endif()
 
-if(SLAMSIM_WITH_SIM)
+# Checks that build trees of their own; not repeated inside those trees.
+if(SLAMSIM_WITH_SIM AND NOT SLAMSIM_FUZZ AND NOT SLAMSIM_SANITIZE)
+  # One clang tree instrumented with ASan + UBSan serves the fuzzers and the sanitized suite.
+  add_test(NAME sanitize.build
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sanitized_build.sh ${CMAKE_SOURCE_DIR}
+                   ${CMAKE_BINARY_DIR}/sanitized)
+  set_tests_properties(sanitize.build PROPERTIES FIXTURES_SETUP sanitized_tree)
   add_test(NAME fuzz.short
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fuzz_short_test.sh ${CMAKE_SOURCE_DIR}
-                   ${CMAKE_BINARY_DIR}/fuzz 15)
+                   ${CMAKE_BINARY_DIR}/sanitized 15)
+  add_test(NAME sanitize.suite
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sanitized_suite_test.sh
+                   ${CMAKE_BINARY_DIR}/sanitized)
+  set_tests_properties(fuzz.short sanitize.suite PROPERTIES FIXTURES_REQUIRED sanitized_tree)
+  set_tests_properties(sanitize.build sanitize.suite PROPERTIES TIMEOUT 3000)
   add_test(NAME build.without_sim
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/without_sim_test.sh ${CMAKE_SOURCE_DIR}
                    ${CMAKE_BINARY_DIR}/without_sim)
 endif()
 
 find_program(CLANG_FORMAT clang-format)
-if(CLANG_FORMAT)
+if(CLANG_FORMAT AND NOT SLAMSIM_FUZZ)
   add_test(NAME style.clang_format
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/clang_format_test.sh ${CLANG_FORMAT}
                    ${CMAKE_SOURCE_DIR})

@@ -103,6 +103,8 @@ EglContext::~EglContext() {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (context_ != nullptr) eglDestroyContext(display_, context_);
     eglTerminate(display_);
+    // The thread's EGL state (current API, error) lives until released or until exit.
+    eglReleaseThread();
   }
 }
 

@@ -1,20 +1,13 @@
 #!/usr/bin/env bash
-# A short libFuzzer run of every fuzz target (fuzz/), as CI's smoke check of the readers: builds
-# them with clang (address + undefined-behaviour sanitizers) in a tree of their own, then runs
-# each for SECONDS seconds from the seed corpus in fuzz/corpus/ (copied, so the repository is
-# never written). A crash, a leak, a sanitizer report or an uncaught exception fails the test.
+# A short libFuzzer run of every fuzz target (fuzz/), as CI's smoke check of the readers: runs
+# each target of the sanitized tree (tests/cli/sanitized_build.sh: clang, address + undefined-
+# behaviour sanitizers) for SECONDS seconds from the seed corpus in fuzz/corpus/ (copied, so the
+# repository is never written). A crash, a leak, a sanitizer report or an uncaught exception
+# fails the test.
 set -eu
 source_dir=$1
 build_dir=$2
 seconds=${3:-15}
-if ! command -v clang++ >/dev/null; then
-  echo "clang++ is not installed (bash ci/install-deps.sh installs it)"; exit 1
-fi
-cmake -S "$source_dir" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ \
-  -DSLAMSIM_FUZZ=ON -DSLAMSIM_BUILD_TESTS=OFF -DSLAMSIM_BUILD_BENCH=OFF \
-  >"$build_dir.configure.log" 2>&1 || { cat "$build_dir.configure.log"; exit 1; }
-cmake --build "$build_dir" -j2 --target carmen_log_fuzzer relations_fuzzer scenario_fuzzer \
-  >"$build_dir.build.log" 2>&1 || { tail -30 "$build_dir.build.log"; exit 1; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for target in carmen_log relations scenario; do

@@ -2,6 +2,7 @@
 
 #include <png.h>
 
+#include <cstdio>
 #include <cstring>
 
 #include "slam_core/io/AtomicFile.h"
@@ -15,6 +16,18 @@ void appendBytes(png_structp png, png_bytep data, png_size_t length) {
 }
 
 void noFlush(png_structp) {}
+
+// libpng reports errors by longjmp; these keep its message for the IoError instead of printing
+// it, so a failure is one message from the caller.
+struct PngMessage {
+  char text[200] = "unknown error";
+};
+void keepError(png_structp png, png_const_charp message) {
+  auto* kept = static_cast<PngMessage*>(png_get_error_ptr(png));
+  std::snprintf(kept->text, sizeof(kept->text), "%s", message);
+  png_longjmp(png, 1);
+}
+void ignoreWarning(png_structp, png_const_charp) {}
 
 std::string encode(int width, int height, int color_type, int bit_depth,
                    const std::uint8_t* rows_data, size_t row_bytes) {
@@ -76,14 +89,22 @@ DecodedPng decodePng(const std::string& bytes) {
   if (bytes.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8)) {
     throw IoError("PNG: not a PNG file");
   }
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (png == nullptr || info == nullptr) throw IoError("PNG: cannot allocate the decoder");
+  // Everything with a destructor exists before setjmp: the longjmp of an error returns there
+  // and would skip the destructors of objects constructed after it.
+  PngMessage message;
   DecodedPng out;
+  std::vector<std::uint8_t> row;
   ReadCursor cursor{&bytes, 0};
+  png_structp png =
+      png_create_read_struct(PNG_LIBPNG_VER_STRING, &message, keepError, ignoreWarning);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (png == nullptr || info == nullptr) {
+    png_destroy_read_struct(&png, nullptr, nullptr);
+    throw IoError("PNG: cannot allocate the decoder");
+  }
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
-    throw IoError("PNG: decoding failed");
+    throw IoError(std::string("PNG: ") + message.text);
   }
   png_set_read_fn(png, &cursor, readBytes);
   png_read_info(png, info);
@@ -92,7 +113,7 @@ DecodedPng decodePng(const std::string& bytes) {
   out.bit_depth = png_get_bit_depth(png, info);
   out.channels = png_get_channels(png, info);
   const size_t row_bytes = png_get_rowbytes(png, info);
-  std::vector<std::uint8_t> row(row_bytes);
+  row.resize(row_bytes);
   out.samples.reserve(static_cast<size_t>(out.width) * out.height * out.channels);
   for (int r = 0; r < out.height; ++r) {
     png_read_row(png, row.data(), nullptr);
