@@ -46,7 +46,8 @@ struct GraphSlamPipeline::Submap {
   std::vector<Eigen::Vector2d> points;               // anchor frame
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // anchor frame
   bool finished = false;
-  std::unique_ptr<BranchAndBoundMatcher> matcher;  // built when finished
+  std::unique_ptr<BranchAndBoundMatcher> matcher;  // see matcherOf()
+  std::uint64_t matcher_used = 0;
   std::unique_ptr<LocalMap2d> icp_map;
 };
 
@@ -150,10 +151,6 @@ void GraphSlamPipeline::addToSubmap(int keyframe) {
   s.centre.setZero();
   for (const Eigen::Vector2d& p : s.points) s.centre += p;
   if (!s.points.empty()) s.centre /= static_cast<double>(s.points.size());
-  BranchAndBoundSettings bnb;
-  bnb.resolution = settings_.submap_voxel;
-  bnb.sigma = settings_.submap_voxel;
-  s.matcher = std::make_unique<BranchAndBoundMatcher>(s.points, bnb);
   s.icp_map = std::make_unique<LocalMap2d>(1, settings_.submap_voxel);
   s.icp_map->addKeyScan(s.points);
   s.finished = true;
@@ -169,7 +166,7 @@ void GraphSlamPipeline::searchLoopClosures(int keyframe) {
   const double angular =
       std::min(lc.max_angular_window, lc.angular_window + lc.window_growth * since_closure);
   const Pose2 here = globalPose(keyframe);
-  std::vector<std::pair<double, const Submap*>> candidates;
+  std::vector<std::pair<double, Submap*>> candidates;
   for (const auto& s : submaps_) {
     if (!s->finished || keyframe - s->last < lc.min_keyframe_gap) continue;
     const Pose2 anchor = globalPose(s->anchor);
@@ -190,7 +187,31 @@ void GraphSlamPipeline::searchLoopClosures(int keyframe) {
   search_seconds_ += secondsSince(start);
 }
 
-bool GraphSlamPipeline::tryClosure(int keyframe, const Submap& submap, double linear_window,
+const BranchAndBoundMatcher& GraphSlamPipeline::matcherOf(Submap& submap) {
+  // A living-room lap revisits a handful of places; 32 sets of grids cover several laps' worth
+  // of candidates (a 10 x 8 m submap's grids take about 0.4 MB).
+  constexpr int kKeptMatchers = 32;
+  submap.matcher_used = ++matcher_uses_;
+  if (submap.matcher) return *submap.matcher;
+  BranchAndBoundSettings bnb;
+  bnb.resolution = settings_.submap_voxel;
+  bnb.sigma = settings_.submap_voxel;
+  submap.matcher = std::make_unique<BranchAndBoundMatcher>(submap.points, bnb);
+  ++matcher_builds_;
+  if (++matchers_built_ > kKeptMatchers) {
+    Submap* oldest = nullptr;
+    for (const auto& s : submaps_) {
+      if (s->matcher && (oldest == nullptr || s->matcher_used < oldest->matcher_used)) {
+        oldest = s.get();
+      }
+    }
+    oldest->matcher.reset();
+    --matchers_built_;
+  }
+  return *submap.matcher;
+}
+
+bool GraphSlamPipeline::tryClosure(int keyframe, Submap& submap, double linear_window,
                                    double angular_window) {
   const LoopClosureSettings& lc = settings_.loop_closure;
   const Keyframe& k = keyframes_[keyframe];
@@ -205,8 +226,8 @@ bool GraphSlamPipeline::tryClosure(int keyframe, const Submap& submap, double li
       globalPose(submap.anchor).between(globalPose(keyframe)).compose(k.laser_in_base);
   Pose2 found;
   double score = 0.0;
-  if (!submap.matcher->match(points, guess, linear_window, angular_window, lc.threshold, &found,
-                             &score)) {
+  if (!matcherOf(submap).match(points, guess, linear_window, angular_window, lc.threshold, &found,
+                               &score)) {
     return false;
   }
   ++candidates_found_;
@@ -288,6 +309,7 @@ std::vector<PipelineCounter> GraphSlamPipeline::counters() const {
   }
   return {{"keyframes", static_cast<double>(keyframes_.size())},
           {"submaps", static_cast<double>(submaps_.size())},
+          {"submap_matcher_builds", static_cast<double>(matcher_builds_)},
           {"loop_searches", static_cast<double>(searches_)},
           {"closures_found", static_cast<double>(candidates_found_)},
           {"closures_rejected_by_refinement", static_cast<double>(refinements_rejected_)},

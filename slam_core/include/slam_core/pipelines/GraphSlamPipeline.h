@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -133,7 +134,11 @@ class GraphSlamPipeline : public SlamPipeline {
                    const std::optional<Twist2>& velocity);
   void addToSubmap(int keyframe);
   void searchLoopClosures(int keyframe);
-  bool tryClosure(int keyframe, const Submap& submap, double linear_window, double angular_window);
+  bool tryClosure(int keyframe, Submap& submap, double linear_window, double angular_window);
+  // The submap's branch-and-bound grids, built on demand; only the most recently used few are
+  // kept, so memory stays flat however long the run (the grids are a pure function of the
+  // submap's points: rebuilding one gives the same matches).
+  const BranchAndBoundMatcher& matcherOf(Submap& submap);
   void optimize();
   Pose2 globalPose(int keyframe) const { return graph_.vertex(keyframe); }
   Eigen::Matrix3d odometryInformation(const Pose2& step) const;
@@ -146,6 +151,9 @@ class GraphSlamPipeline : public SlamPipeline {
   PoseGraph2d graph_;
   std::vector<Keyframe> keyframes_;
   std::vector<std::unique_ptr<Submap>> submaps_;
+  std::uint64_t matcher_uses_ = 0;        // clock of matcherOf(), for least-recently-used eviction
+  int matchers_built_ = 0;                // submaps whose grids exist now
+  int matcher_builds_ = 0;                // grids built over the run (counter)
   std::vector<int> keyframe_of_scan_;     // the keyframe each scan hangs on
   std::vector<Pose2> front_end_of_scan_;  // the front end's pose of each scan
   std::vector<double> scan_times_;
