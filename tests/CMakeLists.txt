@@ -59,6 +59,7 @@ if(SLAMSIM_WITH_SIM)
       sim/LockstepSchedulerTest.cpp
       sim/MecanumKinematicsTest.cpp
       sim/RouteFollowerTest.cpp
+      sim/RobotDescriptionTest.cpp
       sim/SceneTest.cpp
       sim/StartPoseCheckTest.cpp
     LIBS slamsim_sim)

@@ -2,7 +2,11 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <fstream>
 #include <limits>
+#include <map>
+#include <mutex>
+#include <sstream>
 
 #include "config/ConfigNode.h"
 #include "sim/MujocoModel.h"
@@ -97,9 +101,22 @@ void checkAgainstModel(const ConfigNode& root, const std::vector<ConfigNode>& wh
   robot.footprint = measureFootprint(model, base);
 }
 
-}  // namespace
+// The file's bytes, or empty when it cannot be read (the loader then reports it).
+std::string contentsOf(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return in ? text.str() : std::string();
+}
 
-RobotDescription RobotDescription::load(const std::string& yaml_path) {
+// A robot loaded before, with the contents of the two files it came from.
+struct LoadedRobot {
+  std::string yaml;
+  std::string mjcf;
+  RobotDescription robot;
+};
+
+RobotDescription loadAndCheck(const std::string& yaml_path) {
   const ConfigNode root = ConfigNode::loadFile(yaml_path, {});
   RobotDescription robot;
   robot.name = root.requireString("name");
@@ -137,6 +154,30 @@ RobotDescription RobotDescription::load(const std::string& yaml_path) {
   mounts.done();
   root.done();
   checkAgainstModel(root, wheels, mounts, robot);
+  return robot;
+}
+
+}  // namespace
+
+// Checking against the MJCF compiles it into a model and data, which costs far more than the
+// rest of a scenario's validation (about 65 ms under AddressSanitizer, mostly zero-filling
+// MuJoCo's arena). A process that loads the same robot again (the scenario loader before
+// each run, a sweep, the fuzzer) reuses the result while both files hold the same bytes.
+RobotDescription RobotDescription::load(const std::string& yaml_path) {
+  static std::mutex mutex;
+  static std::map<std::string, LoadedRobot> loaded;
+  const std::string yaml = contentsOf(yaml_path);
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    const auto it = loaded.find(yaml_path);
+    if (it != loaded.end() && !yaml.empty() && it->second.yaml == yaml &&
+        it->second.mjcf == contentsOf(it->second.robot.mjcf_path)) {
+      return it->second.robot;
+    }
+  }
+  RobotDescription robot = loadAndCheck(yaml_path);
+  const std::lock_guard<std::mutex> lock(mutex);
+  loaded[yaml_path] = {yaml, contentsOf(robot.mjcf_path), robot};
   return robot;
 }
 
