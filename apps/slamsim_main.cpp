@@ -13,6 +13,8 @@
 #include "slam_core/io/MapServerFormat.h"
 #include "slam_core/pipelines/PipelineRegistry.h"
 #ifdef SLAMSIM_WITH_SIM
+#include "SweepCommand.h"
+#include "harness/ProgressMeter.h"
 #include "harness/ScenarioConfig.h"
 #include "harness/ScenarioRunner.h"
 #include "sim/FloorPlanRasterizer.h"
@@ -44,31 +46,20 @@ int runCommand(const RunArgs& args) {
   const harness::ScenarioConfig config =
       harness::loadScenario(resources.scenarioPath(args.scenario), overrides, resources);
 
-  const bool tty = ::isatty(STDERR_FILENO) != 0;
-  harness::ProgressCallback progress;
-  if (tty) {
-    progress = [](double t, double total, double wall) {
-      std::fprintf(stderr, "\r  %6.1f / %.1f s simulated   %5.1fx real time", t, total,
-                   wall > 0.0 ? t / wall : 0.0);
-      std::fflush(stderr);
-    };
-  } else {
-    // Redirected (CI logs, sweeps): one plain line per tenth of the run, so a long run shows
-    // it is alive without filling the log with carriage returns.
-    progress = [next = 0.1](double t, double total, double wall) mutable {
-      if (total <= 0.0 || t < next * total - 1e-9) return;
-      std::fprintf(stderr, "progress: %.1f / %.1f s simulated (%.0f %%), %.1fx real time\n", t,
-                   total, 100.0 * t / total, wall > 0.0 ? t / wall : 0.0);
-      std::fflush(stderr);
-      while (next * total <= t + 1e-9) next += 0.1;
-    };
-  }
+  // A bar on a terminal; on CI logs and in sweep workers one plain line per tenth of the run.
+  harness::ProgressMeter meter(stderr, ::isatty(STDERR_FILENO) != 0, 0.1);
+  const harness::ProgressCallback progress = [&meter](double t, double total, double wall) {
+    char detail[64];
+    std::snprintf(detail, sizeof detail, "s simulated, %.1fx real time",
+                  wall > 0.0 ? t / wall : 0.0);
+    meter.update(t, total, detail);
+  };
   harness::OutputStaging staging(args.out, args.force);
   harness::RunOptions options;
   options.progress = progress;
   if (args.record_sensors) options.record_dir = staging.path() + "/sensors";
   const harness::RunResult result = harness::runScenario(config, options);
-  if (tty) std::fprintf(stderr, "\n");
+  meter.finish();
   harness::writeRunOutputs(staging.path(), config, result);
   staging.commit();
 
@@ -88,7 +79,7 @@ int runCommand(const RunArgs& args) {
     if (result.floor_plan) slam_files += ",overlay.png";
     for (const core::PipelineFile& f : result.slam_files) slam_files += "," + f.name;
   }
-  std::printf("outputs: %s/{gt.tum,run.json,metrics.json%s%s}\n", args.out.c_str(),
+  std::printf("outputs: %s/{gt.tum,run.json,metrics.json,report.html%s%s}\n", args.out.c_str(),
               slam_files.c_str(), args.record_sensors ? ",sensors/" : "");
   if (result.trajectory_errors) {
     std::printf("slam %s: ATE RMSE %.4f m (aligned %.4f), RPE %.4f m/m",
@@ -241,6 +232,30 @@ int main(int argc, char** argv) {
 #ifdef SLAMSIM_WITH_SIM
   app.add_subcommand("list", "list scenarios, worlds and robots");
 
+  slamsim::app::SweepArgs sweep_args;
+  CLI::App* sweep = app.add_subcommand(
+      "sweep",
+      "run a study (parameters x seeds) on worker processes, resumably, and write results.csv, "
+      "summary.csv, plots and report.html");
+  sweep->add_option("study", sweep_args.target,
+                    "study file or shipped study name; with --vary, a scenario");
+  sweep->add_option("--out", sweep_args.out, "sweep folder (resumes what is already there)");
+  sweep->add_option("--jobs,-j", sweep_args.jobs, "worker processes (default: number of cores)")
+      ->check(CLI::Range(1, 1024));
+  sweep->add_option("--vary", sweep_args.vary,
+                    "with a scenario: key=v1,v2,... or key=start:stop:step (repeatable)");
+  sweep->add_option("--seeds", sweep_args.seeds, "with --vary: seeds 1..N (default 3)")
+      ->check(CLI::Range(1, 100000));
+  sweep->add_option("--shard", sweep_args.shard, "run only shard K of N (K/N, from 0)");
+  sweep->add_flag("--emit-slurm", sweep_args.emit_slurm,
+                  "write DIR/sweep.json and DIR/slurm/sweep.sbatch (a job array of shards)");
+  sweep
+      ->add_option("--shards", sweep_args.shards,
+                   "with --emit-slurm: array tasks (default: one per run, at most 1000)")
+      ->check(CLI::Range(1, 1000));
+  sweep->add_option("--collect", sweep_args.collect,
+                    "merge the finished runs in DIR into results, plots and report");
+
   std::string world;
   std::string out_stem;
   slamsim::sim::FloorPlanSettings settings;
@@ -272,6 +287,7 @@ int main(int argc, char** argv) {
 #ifdef SLAMSIM_WITH_SIM
     if (*run) return runCommand(run_args);
     if (app.got_subcommand("list")) return listCommand();
+    if (*sweep) return slamsim::app::sweepCommand(sweep_args);
     if (*floorplan) return floorplanCommand(world, out_stem, settings);
 #endif
   } catch (const slamsim::config::ConfigError& e) {

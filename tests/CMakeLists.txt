@@ -52,6 +52,11 @@ slamsim_test(dataset_tests
     harness/OutputStagingTest.cpp
   LIBS slamsim_dataset)
 
+slamsim_test(harness_report_tests
+  SOURCES
+    harness/LinePlotTest.cpp
+  LIBS slamsim_report)
+
 if(SLAMSIM_WITH_SIM)
   slamsim_test(sim_tests
     SOURCES

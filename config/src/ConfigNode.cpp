@@ -99,7 +99,18 @@ ConfigNode parse(const std::string& text, const std::string& file,
   return make(root, source);
 }
 
+std::string yamlText(const YAML::Node& node) {
+  if (node.IsScalar()) return node.Scalar();
+  YAML::Emitter out;
+  out << YAML::Flow << node;
+  return out.c_str();
+}
+
 }  // namespace
+
+void ConfigValue::fail(const std::string& problem) const {
+  throw ConfigError(where + ": " + path + ": " + problem);
+}
 
 bool Range::contains(double v) const {
   if (lo_open ? !(v > lo) : !(v >= lo)) return false;
@@ -214,6 +225,26 @@ std::vector<ConfigNode> ConfigNode::requireSectionList(const std::string& key) c
     const std::string item = key + "[" + std::to_string(i) + "]";
     if (!v[i].IsMap()) fail(item, "expected a section (a mapping of keys)");
     items.push_back(ConfigNode(v[i], keyPath(item), source_));
+  }
+  return items;
+}
+
+ConfigValue ConfigNode::requireValue(const std::string& key) const {
+  const YAML::Node v = value(key);
+  if (!v.IsDefined() || v.IsNull()) fail(key, "missing required key");
+  return {yamlText(v), v.IsScalar(), v.IsSequence(), location(key), keyPath(key)};
+}
+
+std::vector<ConfigValue> ConfigNode::requireValueList(const std::string& key) const {
+  const YAML::Node v = value(key);
+  if (!v.IsDefined() || v.IsNull()) fail(key, "missing required key");
+  if (!v.IsSequence() || v.size() == 0) fail(key, "expected a non-empty list of values");
+  std::vector<ConfigValue> items;
+  for (size_t i = 0; i < v.size(); ++i) {
+    const std::string where =
+        v[i].Mark().is_null() ? location(key) : markText(source_->file, v[i].Mark());
+    items.push_back({yamlText(v[i]), v[i].IsScalar(), v[i].IsSequence(), where,
+                     keyPath(key) + "[" + std::to_string(i) + "]"});
   }
   return items;
 }

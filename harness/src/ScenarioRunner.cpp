@@ -9,6 +9,7 @@
 #include "harness/DeliveryQueue.h"
 #include "harness/FaultInjector.h"
 #include "harness/FaultReport.h"
+#include "harness/RunReport.h"
 #include "harness/SensorRecorder.h"
 #include "harness/SensorRegistry.h"
 #include "harness/SensorWiring.h"
@@ -376,23 +377,29 @@ RunResult runScenario(const ScenarioConfig& config, const RunOptions& options) {
   return result;
 }
 
+nlohmann::ordered_json versionsJson() {
+  return {{"slamsim", SLAMSIM_VERSION},
+          {"git", SLAMSIM_GIT_REVISION},
+          {"mujoco", mj_version()},
+          {"compiler", __VERSION__}};
+}
+
 nlohmann::ordered_json runJson(const ScenarioConfig& config) {
   nlohmann::ordered_json j;
   j["scenario"] = config.source;
   j["seed"] = config.seed;
   j["config"] = config.toJson();
-  j["versions"] = {{"slamsim", SLAMSIM_VERSION},
-                   {"git", SLAMSIM_GIT_REVISION},
-                   {"mujoco", mj_version()},
-                   {"compiler", __VERSION__}};
+  j["versions"] = versionsJson();
   return j;
 }
 
 void writeRunOutputs(const std::string& dir, const ScenarioConfig& config,
                      const RunResult& result) {
   core::writeTum(dir + "/gt.tum", result.ground_truth);
-  core::writeFileAtomically(dir + "/run.json", runJson(config).dump(2) + "\n");
-  core::writeFileAtomically(dir + "/metrics.json", result.metricsJson().dump(2) + "\n");
+  const nlohmann::ordered_json run = runJson(config);
+  core::writeFileAtomically(dir + "/run.json", run.dump(2) + "\n");
+  const nlohmann::ordered_json metrics = result.metricsJson();
+  core::writeFileAtomically(dir + "/metrics.json", metrics.dump(2) + "\n");
   if (!result.estimate.empty()) {
     core::writeTum(dir + "/estimate.tum", result.estimate);
     core::writeTum(dir + "/estimate_online.tum", result.estimate_online);
@@ -400,14 +407,20 @@ void writeRunOutputs(const std::string& dir, const ScenarioConfig& config,
   for (const core::PipelineFile& f : result.slam_files) {
     core::writeFileAtomically(dir + "/" + f.name, f.content);
   }
+  std::string overlay;
   if (result.map) {
     core::writeMapServer(dir + "/map", *result.map);
     core::writeFileAtomically(dir + "/map.png", core::encodeMapPng(*result.map));
     if (result.floor_plan) {
-      core::writeFileAtomically(dir + "/overlay.png",
-                                core::encodeOverlayPng(*result.map, *result.floor_plan));
+      overlay = core::encodeOverlayPng(*result.map, *result.floor_plan);
+      core::writeFileAtomically(dir + "/overlay.png", overlay);
     }
   }
+  RunReportInput report{
+      config.name, result.ground_truth, result.estimate, result.estimate_online, overlay, metrics,
+      run};
+  report.metrics.erase("timing");  // the page stays the same bytes for the same run
+  core::writeFileAtomically(dir + "/report.html", runReportHtml(report));
 }
 
 }  // namespace slamsim::harness

@@ -25,6 +25,30 @@ TEST(ConfigNodeTest, ReadsValuesAndDefaults) {
   EXPECT_NO_THROW(root.done());
 }
 
+TEST(ConfigNodeTest, ValuesComeBackAsYamlTextWithTheirPlace) {
+  const ConfigNode root = ConfigNode::loadString(
+      "v: [0.010, graph, {rate: 200, noise: {a: 1}}, [1, 2]]\ns: {x: 1}\n", "t.yaml");
+  const std::vector<ConfigValue> items = root.requireValueList("v");
+  ASSERT_EQ(items.size(), 4u);
+  EXPECT_EQ(items[0].text, "0.010");  // as written, not re-formatted
+  EXPECT_TRUE(items[0].scalar);
+  EXPECT_EQ(items[1].text, "graph");
+  EXPECT_EQ(items[2].text, "{rate: 200, noise: {a: 1}}");
+  EXPECT_FALSE(items[2].scalar);
+  EXPECT_EQ(items[3].text, "[1, 2]");
+  EXPECT_EQ(items[1].where, "t.yaml:1:12");
+  EXPECT_EQ(items[1].path, "v[1]");
+  EXPECT_EQ(errorOf([&] { items[1].fail("bad"); }), "t.yaml:1:12: v[1]: bad");
+  const ConfigValue section = root.requireValue("s");
+  EXPECT_EQ(section.text, "{x: 1}");
+  EXPECT_EQ(section.where, "t.yaml:2:1");
+  EXPECT_NE(errorOf([&] { root.requireValue("missing"); }).find("missing required key"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { root.requireValueList("s"); }).find("expected a non-empty list"),
+            std::string::npos);
+  EXPECT_NO_THROW(root.done());
+}
+
 TEST(ConfigNodeTest, UnknownKeyNamesFileLineAndPath) {
   const ConfigNode root = ConfigNode::loadString("a: 1\nsec:\n  n: 3\n  typo: 4\n", "t.yaml");
   const ConfigNode sec = root.child("sec");

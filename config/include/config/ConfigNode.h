@@ -41,6 +41,18 @@ struct ConfigSource {
   std::map<std::string, std::string> overrides;  // dotted key path -> "--set path=value"
 };
 
+// A value handed on as YAML text rather than read here (a study's `--set` values): a scalar as
+// written, a section or list in flow style, with the place it stands in the file.
+struct ConfigValue {
+  std::string text;
+  bool scalar = false;
+  bool list = false;
+  std::string where;  // "file:line:column"
+  std::string path;   // dotted key path, list items as key[i]
+
+  [[noreturn]] void fail(const std::string& problem) const;
+};
+
 // A YAML mapping that is read key by key with validation. Every getter records the key as
 // known; done() then rejects any key nobody asked for. All errors are ConfigError with the
 // file, line, column and dotted key path of the offending entry.
@@ -75,6 +87,11 @@ class ConfigNode {
   // A fixed-length list of finite numbers.
   std::vector<double> getNumbers(const std::string& key, const std::vector<double>& fallback,
                                  size_t count, Range range = Range::any()) const;
+
+  // A present value of any kind, as YAML text.
+  ConfigValue requireValue(const std::string& key) const;
+  // A non-empty list whose items are values of any kind.
+  std::vector<ConfigValue> requireValueList(const std::string& key) const;
 
   // Rejects keys that no getter asked for.
   void done() const;

@@ -71,6 +71,9 @@ RunResult runScenario(const ScenarioConfig& config, const RunOptions& options = 
 // and the pipeline's own files (graph.g2o).
 void writeRunOutputs(const std::string& dir, const ScenarioConfig& config, const RunResult& result);
 
+// The versions of this binary and its libraries, as run.json gives them.
+nlohmann::ordered_json versionsJson();
+
 // run.json content: effective configuration, seed and versions.
 nlohmann::ordered_json runJson(const ScenarioConfig& config);
 

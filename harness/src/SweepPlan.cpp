@@ -1,0 +1,183 @@
+#include "harness/SweepPlan.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "config/ConfigNode.h"
+#include "harness/ScenarioConfig.h"
+
+namespace slamsim::harness {
+namespace {
+
+using config::ConfigError;
+
+// The value index of each dimension at every point, the last dimension varying fastest.
+std::vector<std::vector<size_t>> dimensionProduct(const std::vector<StudyDimension>& dimensions) {
+  std::vector<std::vector<size_t>> points(1);
+  for (const StudyDimension& d : dimensions) {
+    std::vector<std::vector<size_t>> next;
+    for (const std::vector<size_t>& p : points) {
+      for (size_t i = 0; i < d.size(); ++i) {
+        next.push_back(p);
+        next.back().push_back(i);
+      }
+    }
+    points = std::move(next);
+  }
+  return points;
+}
+
+std::string describePoint(const SweepPlan& plan, size_t point) {
+  std::string text;
+  for (size_t i = 0; i < plan.parameters.size(); ++i) {
+    text += (i ? ", " : "") + plan.parameters[i].key + "=" + plan.points[point][i];
+  }
+  return text;
+}
+
+}  // namespace
+
+std::string hashText(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+SweepPlan planSweep(const StudySpec& study, const sim::ResourceLocator& resources) {
+  SweepPlan plan;
+  plan.name = study.name;
+  plan.description = study.description;
+  plan.source = study.source;
+  plan.study_text = study.text;
+  plan.scenario = study.scenario;
+  plan.seeds = study.seeds;
+  plan.metrics = study.metrics;
+  plan.metrics_listed = study.metrics_listed;
+  for (size_t d = 0; d < study.dimensions.size(); ++d) {
+    for (const StudyParameter& p : study.dimensions[d].parameters) {
+      plan.parameters.push_back({p.key, p.unit, p.numeric(), d});
+    }
+  }
+  for (const std::vector<size_t>& indices : dimensionProduct(study.dimensions)) {
+    std::vector<std::string> texts;
+    std::vector<double> numbers;
+    std::vector<std::string> overrides = study.fixed_overrides;
+    for (size_t d = 0; d < indices.size(); ++d) {
+      for (const StudyParameter& p : study.dimensions[d].parameters) {
+        const ParameterValue& v = p.values[indices[d]];
+        texts.push_back(v.text);
+        numbers.push_back(v.number ? *v.number : std::numeric_limits<double>::quiet_NaN());
+        overrides.push_back(p.key + "=" + v.text);
+      }
+    }
+    const size_t point = plan.points.size();
+    plan.points.push_back(texts);
+    plan.point_numbers.push_back(numbers);
+    for (const std::uint64_t seed : study.seeds) {
+      std::vector<std::string> with_seed = overrides;
+      with_seed.push_back("seed=" + std::to_string(seed));  // as `slamsim run --seed` adds it
+      ScenarioConfig config;
+      try {
+        config = loadScenario(study.scenario, with_seed, resources);
+      } catch (const ConfigError& e) {
+        throw ConfigError(study.source + ": the scenario rejects the combination " +
+                          describePoint(plan, point) + ": " + e.what());
+      }
+      plan.runs.push_back({hashText(config.toJson().dump()), point, seed, overrides});
+    }
+  }
+  return plan;
+}
+
+std::vector<const PlannedRun*> shardRuns(const SweepPlan& plan, int index, int count) {
+  std::vector<const PlannedRun*> runs;
+  for (size_t i = static_cast<size_t>(index); i < plan.runs.size();
+       i += static_cast<size_t>(count)) {
+    runs.push_back(&plan.runs[i]);
+  }
+  return runs;
+}
+
+nlohmann::ordered_json SweepPlan::toJson() const {
+  nlohmann::ordered_json j;
+  j["format"] = "slamsim-sweep-1";
+  j["name"] = name;
+  j["description"] = description;
+  j["source"] = source;
+  j["scenario"] = scenario;
+  j["study_text"] = study_text;
+  nlohmann::ordered_json params = nlohmann::ordered_json::array();
+  for (const SweepParameter& p : parameters) {
+    params.push_back(
+        {{"key", p.key}, {"unit", p.unit}, {"numeric", p.numeric}, {"dimension", p.dimension}});
+  }
+  j["parameters"] = params;
+  j["points"] = points;
+  j["seeds"] = seeds;
+  j["metrics"] = metrics;
+  j["metrics_listed"] = metrics_listed;
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const PlannedRun& r : runs) {
+    list.push_back({{"id", r.id}, {"point", r.point}, {"seed", r.seed}, {"set", r.overrides}});
+  }
+  j["runs"] = list;
+  return j;
+}
+
+SweepPlan SweepPlan::fromJson(const nlohmann::ordered_json& j, const std::string& source) {
+  SweepPlan plan;
+  try {
+    if (j.at("format").get<std::string>() != "slamsim-sweep-1") {
+      throw ConfigError(source + ": not a sweep manifest of this version of slamsim");
+    }
+    plan.name = j.at("name").get<std::string>();
+    plan.description = j.at("description").get<std::string>();
+    plan.source = j.at("source").get<std::string>();
+    plan.scenario = j.at("scenario").get<std::string>();
+    plan.study_text = j.at("study_text").get<std::string>();
+    for (const auto& p : j.at("parameters")) {
+      plan.parameters.push_back({p.at("key").get<std::string>(), p.at("unit").get<std::string>(),
+                                 p.at("numeric").get<bool>(), p.at("dimension").get<size_t>()});
+    }
+    plan.points = j.at("points").get<std::vector<std::vector<std::string>>>();
+    for (const std::vector<std::string>& texts : plan.points) {
+      if (texts.size() != plan.parameters.size()) {
+        throw ConfigError(source + ": a point does not list every parameter");
+      }
+      std::vector<double> numbers;
+      for (size_t i = 0; i < texts.size(); ++i) {
+        numbers.push_back(plan.parameters[i].numeric ? std::stod(texts[i])
+                                                     : std::numeric_limits<double>::quiet_NaN());
+      }
+      plan.point_numbers.push_back(numbers);
+    }
+    plan.seeds = j.at("seeds").get<std::vector<std::uint64_t>>();
+    plan.metrics = j.at("metrics").get<std::vector<std::string>>();
+    plan.metrics_listed = j.at("metrics_listed").get<bool>();
+    for (const auto& r : j.at("runs")) {
+      PlannedRun run{r.at("id").get<std::string>(), r.at("point").get<size_t>(),
+                     r.at("seed").get<std::uint64_t>(),
+                     r.at("set").get<std::vector<std::string>>()};
+      if (run.point >= plan.points.size() || run.id.size() != 16 ||
+          run.id.find_first_not_of("0123456789abcdef") != std::string::npos) {
+        throw ConfigError(source + ": run '" + run.id + "' is malformed");
+      }
+      plan.runs.push_back(run);
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw ConfigError(source + ": not a valid sweep manifest: " + e.what());
+  } catch (const std::invalid_argument&) {
+    throw ConfigError(source + ": not a valid sweep manifest: a numeric value is not a number");
+  } catch (const std::out_of_range&) {
+    throw ConfigError(source + ": not a valid sweep manifest: a numeric value is out of range");
+  }
+  return plan;
+}
+
+}  // namespace slamsim::harness

@@ -1,0 +1,156 @@
+#include "harness/SweepResults.h"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+
+#include "harness/RunMetrics.h"
+
+namespace slamsim::harness {
+namespace {
+
+nlohmann::ordered_json readJson(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return nullptr;
+  try {
+    return nlohmann::ordered_json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    return nullptr;
+  }
+}
+
+RunRecord readRecord(const PlannedRun& run, const SweepLayout& layout) {
+  RunRecord record;
+  record.run = &run;
+  if (layout.finished(run.id)) {
+    const nlohmann::ordered_json metrics = readJson(layout.runDir(run.id) + "/metrics.json");
+    if (metrics.is_object()) {
+      record.state = RunState::kFinished;
+      record.metrics = flattenMetrics(metrics);
+      record.wall_time_s = metrics.value("/timing/wall_time_s"_json_pointer, 0.0);
+      return record;
+    }
+    record.state = RunState::kFailed;
+    record.message = layout.runDir(run.id) + "/metrics.json is not valid JSON";
+    return record;
+  }
+  const nlohmann::ordered_json failure = readJson(layout.failure(run.id));
+  if (failure.is_object()) {
+    record.state = RunState::kFailed;
+    record.exit_code = failure.value("exit_code", 0);
+    record.message = failure.value("message", "");
+  }
+  return record;
+}
+
+const char* stateName(RunState s) {
+  switch (s) {
+    case RunState::kFinished:
+      return "finished";
+    case RunState::kFailed:
+      return "failed";
+    case RunState::kMissing:
+      return "not run";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string formatNumber(double v) {
+  if (std::isnan(v)) return "";
+  // Counts stay counts: 75000, not 75000.0.
+  if (v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
+  return nlohmann::json(v).dump();
+}
+
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+size_t SweepResults::count(RunState state) const {
+  size_t n = 0;
+  for (const RunRecord& r : records) n += r.state == state;
+  return n;
+}
+
+const PointSummary* SweepResults::summary(size_t point, const std::string& metric) const {
+  for (const PointSummary& s : summaries) {
+    if (s.point == point && s.metric == metric) return &s;
+  }
+  return nullptr;
+}
+
+SweepResults collectResults(const SweepPlan& plan, const SweepLayout& layout) {
+  SweepResults results;
+  results.plan = &plan;
+  std::set<std::string> seen;
+  for (const PlannedRun& run : plan.runs) {
+    results.records.push_back(readRecord(run, layout));
+    for (const auto& [name, value] : results.records.back().metrics) {
+      if (seen.insert(name).second) results.metric_columns.push_back(name);
+    }
+  }
+  for (const std::string& m : plan.metrics) {
+    if (seen.count(m)) results.summarized.push_back(m);
+  }
+  for (size_t point = 0; point < plan.points.size(); ++point) {
+    for (const std::string& metric : results.summarized) {
+      std::vector<double> values;
+      for (const RunRecord& r : results.records) {
+        if (r.run->point != point || r.state != RunState::kFinished) continue;
+        for (const auto& [name, value] : r.metrics) {
+          if (name == metric) values.push_back(value);
+        }
+      }
+      results.summaries.push_back({point, metric, summarize(values)});
+    }
+  }
+  return results;
+}
+
+std::string resultsCsv(const SweepResults& results) {
+  const SweepPlan& plan = *results.plan;
+  std::string out = "run_id,point";
+  for (const SweepParameter& p : plan.parameters) out += "," + csvField(p.key);
+  out += ",seed,status,exit_code";
+  for (const std::string& m : results.metric_columns) out += "," + csvField(m);
+  out += ",wall_time_s\n";
+  for (const RunRecord& r : results.records) {
+    out += r.run->id + "," + std::to_string(r.run->point);
+    for (const std::string& v : plan.points[r.run->point]) out += "," + csvField(v);
+    out += "," + std::to_string(r.run->seed) + "," + stateName(r.state) + ",";
+    if (r.state == RunState::kFailed) out += std::to_string(r.exit_code);
+    for (const std::string& m : results.metric_columns) {
+      out += ",";
+      for (const auto& [name, value] : r.metrics) {
+        if (name == m) out += formatNumber(value);
+      }
+    }
+    out += "," + (r.state == RunState::kFinished ? formatNumber(r.wall_time_s) : "") + "\n";
+  }
+  return out;
+}
+
+std::string summaryCsv(const SweepResults& results) {
+  const SweepPlan& plan = *results.plan;
+  std::string out = "point";
+  for (const SweepParameter& p : plan.parameters) out += "," + csvField(p.key);
+  out += ",metric,n,mean,std,median,min,max,ci95_low,ci95_high\n";
+  for (const PointSummary& s : results.summaries) {
+    out += std::to_string(s.point);
+    for (const std::string& v : plan.points[s.point]) out += "," + csvField(v);
+    const SampleSummary& st = s.stats;
+    out += "," + csvField(s.metric) + "," + std::to_string(st.n);
+    for (double v : {st.mean, st.std, st.median, st.min, st.max, st.ci95_low, st.ci95_high}) {
+      out += "," + formatNumber(v);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace slamsim::harness
