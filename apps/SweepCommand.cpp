@@ -72,8 +72,9 @@ bool sameRuns(const SweepPlan& a, const SweepPlan& b) {
 
 SweepPlan planFromArgs(const SweepArgs& args, const sim::ResourceLocator& resources) {
   if (!args.vary.empty()) {
-    return harness::planSweep(harness::quickStudy(args.target, args.vary, args.seeds, resources),
-                              resources);
+    return harness::planSweep(
+        harness::quickStudy(args.target, args.vary, args.seeds, resources, args.overrides),
+        resources);
   }
   const std::string path = harness::resolveStudyPath(args.target, resources);
   if (fs::is_regular_file(path) && !harness::isStudyFile(path)) {
@@ -81,14 +82,23 @@ SweepPlan planFromArgs(const SweepArgs& args, const sim::ResourceLocator& resour
                       ": not a study file (it has no vary: section); to sweep a scenario, "
                       "give --vary key=v1,v2");
   }
-  return harness::planSweep(harness::loadStudy(path, resources), resources);
+  return harness::planSweep(harness::loadStudy(path, resources, args.overrides), resources);
 }
 
 // What the array tasks run: the same study or scenario and options, with absolute paths.
 std::vector<std::string> shardArgs(const SweepArgs& args, const SweepPlan& plan,
                                    const sim::ResourceLocator& resources) {
-  if (args.vary.empty()) return {absolute(harness::resolveStudyPath(args.target, resources))};
-  std::vector<std::string> out = {absolute(plan.scenario)};
+  std::vector<std::string> out;
+  if (args.vary.empty()) {
+    out.push_back(absolute(harness::resolveStudyPath(args.target, resources)));
+  } else {
+    out.push_back(absolute(plan.scenario));
+  }
+  for (const std::string& o : args.overrides) {
+    out.push_back("--set");
+    out.push_back(o);
+  }
+  if (args.vary.empty()) return out;
   for (const std::string& v : args.vary) {
     out.push_back("--vary");
     out.push_back(v);

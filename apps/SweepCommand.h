@@ -12,6 +12,7 @@ struct SweepArgs {
   std::string out;
   std::string collect;  // --collect DIR
   std::vector<std::string> vary;
+  std::vector<std::string> overrides;  // --set, on every run
   int seeds = 3;
   int jobs = 0;       // 0: the number of cores
   std::string shard;  // "K/N"

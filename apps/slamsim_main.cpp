@@ -244,6 +244,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1024));
   sweep->add_option("--vary", sweep_args.vary,
                     "with a scenario: key=v1,v2,... or key=start:stop:step (repeatable)");
+  sweep->add_option("--set", sweep_args.overrides,
+                    "override a key of every run: key.path=value (repeatable)");
   sweep->add_option("--seeds", sweep_args.seeds, "with --vary: seeds 1..N (default 3)")
       ->check(CLI::Range(1, 100000));
   sweep->add_option("--shard", sweep_args.shard, "run only shard K of N (K/N, from 0)");

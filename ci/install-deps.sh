@@ -21,6 +21,8 @@ packages=(
   libceres-dev           # pose-graph optimisation (Ceres 2.1)
   libegl-dev libgl-dev libopengl-dev   # headless OpenGL through EGL for the RGB-D camera
   libegl-mesa0 libgl1-mesa-dri libglx-mesa0   # Mesa's surfaceless EGL and llvmpipe
+  chromium               # tests load report.html in a real browser (headless)
+  slurm-wlm munge        # tests run a sweep as a job array on a single-node Slurm
 )
 
 missing=()

@@ -124,6 +124,24 @@ if(SLAMSIM_WITH_SIM)
   # (their code runs there in the other tests).
   set_tests_properties(cli.dataset_freiburg cli.outputs_survive cli.determinism
                        PROPERTIES LABELS slow)
+  # Studies: bad study files, the sweep end to end (resume, interrupt, killed worker), the
+  # reports in a real browser, the Slurm array on a real single-node Slurm.
+  add_test(NAME cli.bad_studies
+           COMMAND ${CMAKE_COMMAND} -E env SLAMSIM=$<TARGET_FILE:slamsim>
+                   bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_studies_test.sh
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_studies ${CMAKE_SOURCE_DIR})
+  add_test(NAME cli.sweep
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_test.sh $<TARGET_FILE:slamsim>
+                   ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME cli.report_html
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_html_test.sh $<TARGET_FILE:slamsim>
+                   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_out/screenshots)
+  add_test(NAME cli.slurm_sweep
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/slurm_sweep_test.sh $<TARGET_FILE:slamsim>
+                   ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(cli.report_html cli.slurm_sweep PROPERTIES SKIP_RETURN_CODE 77)
+  # 30 runs; under the sanitizers the other sweep tests cover the same code with fewer.
+  set_tests_properties(cli.sweep PROPERTIES LABELS slow)
   add_test(NAME cli.floorplans_up_to_date
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/floorplan_test.sh $<TARGET_FILE:slamsim>
                    ${CMAKE_SOURCE_DIR})

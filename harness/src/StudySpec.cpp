@@ -185,13 +185,34 @@ void checkValuesAgainstScenario(const StudySpec& study, const sim::ResourceLocat
   }
 }
 
-void checkDistinctKeys(const StudySpec& study, const std::string& where) {
+void checkDistinctKeys(const StudySpec& study) {
   std::set<std::string> keys;
   for (const StudyDimension& d : study.dimensions) {
     for (const StudyParameter& p : d.parameters) {
       if (!keys.insert(p.key).second) {
-        throw ConfigError(where + ": " + p.key + ": varied twice");
+        throw ConfigError(p.values.front().where + ": " + p.key + ": varied twice");
       }
+    }
+  }
+}
+
+// The base scenario, then each `set:` override on top of it, so an error names its own place.
+void checkFixedOverrides(const StudySpec& study, const ConfigValue& scenario,
+                         const std::vector<ConfigValue>& fixed,
+                         const sim::ResourceLocator& resources) {
+  try {
+    loadScenario(study.scenario, {}, resources);
+  } catch (const ConfigError& e) {
+    scenario.fail("the scenario is invalid: " + std::string(e.what()));
+  }
+  for (size_t i = 0; i < fixed.size(); ++i) {
+    try {
+      loadScenario(
+          study.scenario,
+          {study.fixed_overrides.begin(), study.fixed_overrides.begin() + static_cast<long>(i) + 1},
+          resources);
+    } catch (const ConfigError& e) {
+      fixed[i].fail("the scenario rejects this override: " + std::string(e.what()));
     }
   }
 }
@@ -209,6 +230,15 @@ std::string resolveScenario(const std::string& typed, const std::string& study_p
   std::error_code ec;
   if (fs::is_regular_file(beside, ec)) return beside.string();
   return resources.scenarioPath(typed);
+}
+
+// The command line's --set overrides on top of the study's, each checked on its own.
+void addCommandLineOverrides(StudySpec& study, const std::vector<std::string>& overrides,
+                             const sim::ResourceLocator& resources) {
+  for (const std::string& o : overrides) {
+    study.fixed_overrides.push_back(o);
+    loadScenario(study.scenario, study.fixed_overrides, resources);  // errors name the --set
+  }
 }
 
 }  // namespace
@@ -244,21 +274,25 @@ bool isStudyFile(const std::string& path) {
     const YAML::Node root = YAML::LoadFile(path);
     return root.IsMap() && root["vary"].IsDefined();
   } catch (const YAML::Exception&) {
-    return false;  // the scenario loader reports what is wrong with it
+    return true;  // the study loader reports where the YAML is broken
   }
 }
 
-StudySpec loadStudy(const std::string& path, const sim::ResourceLocator& resources) {
+StudySpec loadStudy(const std::string& path, const sim::ResourceLocator& resources,
+                    const std::vector<std::string>& overrides) {
   const ConfigNode root = ConfigNode::loadFile(path, {});
   StudySpec study;
   study.source = path;
   study.text = readText(path);
   study.name = root.getString("name", fs::path(path).stem().string());
   study.description = root.getString("description", "");
+  const ConfigValue scenario = root.requireValue("scenario");
   study.scenario = resolveScenario(root.requireString("scenario"), path, resources);
   const ConfigNode fixed = root.child("set");
+  std::vector<ConfigValue> fixed_values;
   for (const std::string& key : fixed.keys()) {
-    study.fixed_overrides.push_back(key + "=" + fixed.requireValue(key).text);
+    fixed_values.push_back(fixed.requireValue(key));
+    study.fixed_overrides.push_back(key + "=" + fixed_values.back().text);
   }
   for (const ConfigNode& item : root.requireSectionList("vary")) {
     study.dimensions.push_back(readDimension(item));
@@ -271,19 +305,16 @@ StudySpec loadStudy(const std::string& path, const sim::ResourceLocator& resourc
     study.metrics = defaultStudyMetrics();
   }
   root.done();
-  checkDistinctKeys(study, path);
-  try {
-    loadScenario(study.scenario, study.fixed_overrides, resources);
-  } catch (const ConfigError& e) {
-    throw ConfigError(path +
-                      ": the study's scenario (with its set: overrides) is invalid: " + e.what());
-  }
+  checkDistinctKeys(study);
+  checkFixedOverrides(study, scenario, fixed_values, resources);
+  addCommandLineOverrides(study, overrides, resources);
   checkValuesAgainstScenario(study, resources);
   return study;
 }
 
 StudySpec quickStudy(const std::string& scenario, const std::vector<std::string>& vary,
-                     int seed_count, const sim::ResourceLocator& resources) {
+                     int seed_count, const sim::ResourceLocator& resources,
+                     const std::vector<std::string>& overrides) {
   StudySpec study;
   study.source = "command line";
   study.scenario = resources.scenarioPath(scenario);
@@ -321,10 +352,13 @@ StudySpec quickStudy(const std::string& scenario, const std::vector<std::string>
   if (study.dimensions.empty()) throw ConfigError("sweep: give at least one --vary key=values");
   if (seed_count < 1) throw ConfigError("--seeds: must be at least 1");
   for (int s = 1; s <= seed_count; ++s) study.seeds.push_back(static_cast<std::uint64_t>(s));
-  std::string text = "scenario: " + scenario + "\nvary:\n";
+  std::string text = "scenario: " + scenario + "\n";
+  for (const std::string& o : overrides) text += "# --set " + o + "\n";
+  text += "vary:\n";
   for (const std::string& option : vary) text += "  # --vary " + option + "\n";
   study.text = text + "seeds: {first: 1, count: " + std::to_string(seed_count) + "}\n";
-  checkDistinctKeys(study, "--vary");
+  checkDistinctKeys(study);
+  addCommandLineOverrides(study, overrides, resources);
   checkValuesAgainstScenario(study, resources);
   return study;
 }

@@ -86,7 +86,10 @@ SweepPlan planSweep(const StudySpec& study, const sim::ResourceLocator& resource
       try {
         config = loadScenario(study.scenario, with_seed, resources);
       } catch (const ConfigError& e) {
-        throw ConfigError(study.source + ": the scenario rejects the combination " +
+        // Each value alone passed, so name the place of the point's first value.
+        const ParameterValue& first =
+            study.dimensions.front().parameters.front().values[indices[0]];
+        throw ConfigError(first.where + ": the scenario rejects the combination " +
                           describePoint(plan, point) + ": " + e.what());
       }
       plan.runs.push_back({hashText(config.toJson().dump()), point, seed, overrides});

@@ -4,9 +4,9 @@
 # Sanitizer report (overflow, bad shift, misaligned or null access, bad enum or bool value)
 # fails the test that triggered it. The tree lists every test but those that build other trees
 # (fuzz.short, build.without_sim, this one) and the style check. Left out here, unless --all:
-# the three end-to-end repeats labelled `slow` (both Freiburg logs in full, every scenario
-# hashed twice, the determinism triple run), which take 18 minutes under the sanitizers while
-# their code runs in the other tests. The tests that render through EGL run without leak
+# the end-to-end repeats labelled `slow` (both Freiburg logs in full, every scenario hashed
+# twice, the determinism triple run, the 30-run sweep test), which take 18 minutes under the
+# sanitizers while their code runs in the other tests. The tests that render through EGL run without leak
 # checking: Mesa's driver leaves 112 bytes allocated in a module it unloads, which LeakSanitizer
 # cannot attribute (and so cannot suppress).
 set -eu

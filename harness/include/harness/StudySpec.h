@@ -62,10 +62,13 @@ bool isStudyFile(const std::string& path);
 // Reads and validates a study file. Throws config::ConfigError naming file, line and key:
 // unknown keys, an empty or endless range, a step of 0, values of the wrong kind, and any value
 // (or combination of values) the scenario itself rejects.
-StudySpec loadStudy(const std::string& path, const sim::ResourceLocator& resources);
+// `overrides` (the command line's --set) apply to every run after the study's own `set:`.
+StudySpec loadStudy(const std::string& path, const sim::ResourceLocator& resources,
+                    const std::vector<std::string>& overrides = {});
 
 // `slamsim sweep SCENARIO --vary key=v1,v2 --vary key=start:stop:step --seeds N`: seeds 1..N.
 StudySpec quickStudy(const std::string& scenario, const std::vector<std::string>& vary,
-                     int seed_count, const sim::ResourceLocator& resources);
+                     int seed_count, const sim::ResourceLocator& resources,
+                     const std::vector<std::string>& overrides = {});
 
 }  // namespace slamsim::harness

@@ -1,0 +1,6 @@
+# expect: unknown metric 'slam.ate'
+scenario: living_room_slam
+vary:
+  - {key: sensors.lidar2d.noise.range_sigma, values: [0.01]}
+seeds: [1]
+metrics: [slam.ate_rmse_m, slam.ate]

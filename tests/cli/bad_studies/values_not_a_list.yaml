@@ -1,0 +1,5 @@
+# expect: values: expected a non-empty list of values
+scenario: living_room_slam
+vary:
+  - {key: sensors.lidar2d.noise.range_sigma, values: 0.01}
+seeds: [1]

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Every malformed study in DIR, and bad `slamsim sweep` command lines, must give exit code 2,
+# exactly one line on stderr containing the text of its "# expect:" comment, the study file's
+# name and line, and no sweep folder.
+set -u
+dir=$1
+root=$2
+bin=${SLAMSIM:?SLAMSIM must name the slamsim binary}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+count=0
+
+check() {  # name, expected text, command...
+  local name=$1 expected=$2
+  shift 2
+  count=$((count + 1))
+  "$@" >"$work/stdout" 2>"$work/stderr"
+  local code=$?
+  local lines
+  lines=$(wc -l <"$work/stderr")
+  if [ "$code" -ne 2 ]; then
+    echo "FAIL $name: exit $code, expected 2"; cat "$work/stderr"; failures=$((failures + 1))
+  elif [ "$lines" -ne 1 ]; then
+    echo "FAIL $name: $lines lines on stderr, expected one:"; cat "$work/stderr"; failures=$((failures + 1))
+  elif ! grep -qF -- "$expected" "$work/stderr"; then
+    echo "FAIL $name: message lacks '$expected':"; cat "$work/stderr"; failures=$((failures + 1))
+  elif [ -e "$work/out" ]; then
+    echo "FAIL $name: the sweep folder was created"; failures=$((failures + 1))
+  else
+    echo "ok   $name: $(cat "$work/stderr")"
+  fi
+}
+
+for f in "$dir"/*.yaml; do
+  expected=$(sed -n 's/^# expect: //p' "$f" | head -n 1)
+  check "$(basename "$f")" "$expected" "$bin" sweep "$f" --out "$work/out"
+  if ! grep -q "$(basename "$f"):[0-9]" "$work/stderr"; then
+    echo "FAIL $(basename "$f"): message lacks file:line"; failures=$((failures + 1))
+  fi
+done
+
+scenario=$root/scenarios/living_room_slam.yaml
+check "--vary without =" "expected key=v1,v2" "$bin" sweep "$scenario" --vary speed --out "$work/out"
+check "--vary range of words" "--vary route.speed=a:b:c: range.start: expected a number" \
+  "$bin" sweep "$scenario" --vary route.speed=a:b:c --out "$work/out"
+check "--vary rejected value" "--vary route.speed=0.3,9: route.speed: the scenario rejects the value '9'" \
+  "$bin" sweep "$scenario" --vary route.speed=0.3,9 --out "$work/out"
+check "--vary empty range" "the range is empty" \
+  "$bin" sweep "$scenario" --vary route.speed=0.5:0.3:0.1 --out "$work/out"
+check "scenario without --vary" "not a study file" "$bin" sweep "$scenario" --out "$work/out"
+check "unknown study" "cannot read file" "$bin" sweep no_such_study --out "$work/out"
+check "--shard out of range" "--shard 3/2: need 0 <= K < N" \
+  "$bin" sweep "$scenario" --vary route.speed=0.3 --shard 3/2 --out "$work/out"
+check "--shard malformed" "--shard two: expected K/N" \
+  "$bin" sweep "$scenario" --vary route.speed=0.3 --shard two --out "$work/out"
+check "--collect without a sweep" "no sweep manifest here" "$bin" sweep --collect "$work"
+mkdir -p "$work/broken" && echo '{"format": "slamsim-sweep-1", "name": 3}' >"$work/broken/sweep.json"
+check "--collect of a broken manifest" "not a valid sweep manifest" \
+  "$bin" sweep --collect "$work/broken"
+check "--jobs 0" "--jobs" "$bin" sweep "$scenario" --vary route.speed=0.3 --jobs 0 --out "$work/out"
+
+echo "$((count - failures)) passed, $failures failed"
+[ "$failures" -eq 0 ]
