@@ -180,7 +180,9 @@ int sweepCommand(const SweepArgs& args) {
                      : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   options.shard_index = shard_index;
   options.shard_count = shard_count;
-  options.executable = selfExecutable();
+  // The running binary itself, even if a rebuild replaces the file during the sweep: every run
+  // of one sweep comes from the same build.
+  options.executable = "/proc/self/exe";
   harness::ProgressMeter progress(stderr, ::isatty(STDERR_FILENO) != 0, 0.0);
   const harness::SweepExecution done = harness::executeSweep(plan, options, progress);
   if (done.interrupted) {

@@ -54,7 +54,11 @@ slamsim_test(dataset_tests
 
 slamsim_test(harness_report_tests
   SOURCES
+    harness/HtmlPageTest.cpp
     harness/LinePlotTest.cpp
+    harness/ProgressMeterTest.cpp
+    harness/SampleSummaryTest.cpp
+    harness/SlurmArrayTest.cpp
   LIBS slamsim_report)
 
 if(SLAMSIM_WITH_SIM)
@@ -85,10 +89,12 @@ if(SLAMSIM_WITH_SIM)
       harness/FaultInjectorTest.cpp
       harness/FaultPlanTest.cpp
       harness/FaultReportTest.cpp
+      harness/RunMetricsTest.cpp
       harness/ScenarioConfigTest.cpp
       harness/ScenarioRunTest.cpp
       harness/SensorRegistryTest.cpp
       harness/SensorRecorderTest.cpp
+      harness/SweepResultsTest.cpp
     LIBS slamsim_harness)
   # End-to-end checks of the slamsim binary (exit codes, messages, outputs).
   add_test(NAME cli.bad_scenarios

@@ -68,6 +68,9 @@ nlohmann::ordered_json errorsJson(const core::TrajectoryErrors& t) {
           {"ate_rmse_m", t.ate_rmse},
           {"ate_rmse_aligned_m", t.ate_rmse_aligned},
           {"ate_max_m", t.ate_max},
+          {"ate_x_rmse_m", t.ate_x_rmse},
+          {"ate_y_rmse_m", t.ate_y_rmse},
+          {"yaw_rmse_rad", t.yaw_rmse},
           {"rpe_per_m", t.rpe_per_m},
           {"rpe_per_s_m", t.rpe_per_s},
           {"rpe_rot_per_s_rad", t.rpe_rot_per_s}};

@@ -166,20 +166,36 @@ std::vector<std::string> readMetrics(const ConfigNode& root) {
   return metrics;
 }
 
-// Each value alone on top of the fixed overrides, so a value the scenario rejects is reported
-// at its own place in the study file.
+// Each value on top of the fixed overrides and the first value of every other dimension (a
+// loop-closure setting needs the graph pipeline beside it), so a value the scenario rejects is
+// reported at its own place in the study file. planSweep then checks every combination.
 void checkValuesAgainstScenario(const StudySpec& study, const sim::ResourceLocator& resources) {
-  for (const StudyDimension& d : study.dimensions) {
-    for (const StudyParameter& p : d.parameters) {
-      for (const ParameterValue& v : p.values) {
-        std::vector<std::string> overrides = study.fixed_overrides;
-        overrides.push_back(p.key + "=" + v.text);
-        try {
-          loadScenario(study.scenario, overrides, resources);
-        } catch (const ConfigError& e) {
-          throw ConfigError(v.where + ": " + p.key + ": the scenario rejects the value '" + v.text +
-                            "': " + e.what());
+  for (size_t d = 0; d < study.dimensions.size(); ++d) {
+    for (size_t i = 0; i < study.dimensions[d].size(); ++i) {
+      std::vector<std::string> overrides = study.fixed_overrides;
+      for (size_t other = 0; other < study.dimensions.size(); ++other) {
+        for (const StudyParameter& p : study.dimensions[other].parameters) {
+          overrides.push_back(p.key + "=" + p.values[other == d ? i : 0].text);
         }
+      }
+      try {
+        loadScenario(study.scenario, overrides, resources);
+      } catch (const ConfigError& e) {
+        // Blame the value whose --set the message names, else this dimension's.
+        const std::string message = e.what();
+        const StudyParameter* blamed = &study.dimensions[d].parameters.front();
+        size_t index = i;
+        for (size_t other = 0; other < study.dimensions.size(); ++other) {
+          for (const StudyParameter& p : study.dimensions[other].parameters) {
+            if (message.find("--set " + p.key + "=") != std::string::npos) {
+              blamed = &p;
+              index = other == d ? i : 0;
+            }
+          }
+        }
+        const ParameterValue& v = blamed->values[index];
+        throw ConfigError(v.where + ": " + blamed->key + ": the scenario rejects the value '" +
+                          v.text + "': " + message);
       }
     }
   }

@@ -39,7 +39,7 @@ std::string describePoint(const SweepPlan& plan, size_t point) {
 }  // namespace
 
 std::string hashText(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
+  std::uint64_t h = 14695981039346656037ull;
   for (unsigned char c : text) {
     h ^= c;
     h *= 1099511628211ull;
@@ -155,8 +155,13 @@ SweepPlan SweepPlan::fromJson(const nlohmann::ordered_json& j, const std::string
       }
       std::vector<double> numbers;
       for (size_t i = 0; i < texts.size(); ++i) {
-        numbers.push_back(plan.parameters[i].numeric ? std::stod(texts[i])
-                                                     : std::numeric_limits<double>::quiet_NaN());
+        double v = std::numeric_limits<double>::quiet_NaN();
+        if (plan.parameters[i].numeric) {
+          size_t used = 0;
+          v = std::stod(texts[i], &used);
+          if (used != texts[i].size()) throw std::invalid_argument(texts[i]);
+        }
+        numbers.push_back(v);
       }
       plan.point_numbers.push_back(numbers);
     }

@@ -22,23 +22,31 @@ nlohmann::ordered_json readJson(const std::string& path) {
 RunRecord readRecord(const PlannedRun& run, const SweepLayout& layout) {
   RunRecord record;
   record.run = &run;
-  if (layout.finished(run.id)) {
-    const nlohmann::ordered_json metrics = readJson(layout.runDir(run.id) + "/metrics.json");
-    if (metrics.is_object()) {
-      record.state = RunState::kFinished;
-      record.metrics = flattenMetrics(metrics);
-      record.wall_time_s = metrics.value("/timing/wall_time_s"_json_pointer, 0.0);
+  // Files a run did not write as slamsim writes them (edited, truncated) make it a failed run
+  // with a message, never a stop of the whole collection.
+  try {
+    if (layout.finished(run.id)) {
+      const nlohmann::ordered_json metrics = readJson(layout.runDir(run.id) + "/metrics.json");
+      if (metrics.is_object()) {
+        record.metrics = flattenMetrics(metrics);
+        record.wall_time_s = metrics.value("/timing/wall_time_s"_json_pointer, 0.0);
+        record.state = RunState::kFinished;
+        return record;
+      }
+      record.state = RunState::kFailed;
+      record.message = layout.runDir(run.id) + "/metrics.json is not valid JSON";
       return record;
     }
+    const nlohmann::ordered_json failure = readJson(layout.failure(run.id));
+    if (failure.is_object()) {
+      record.state = RunState::kFailed;
+      record.exit_code = failure.value("exit_code", 0);
+      record.message = failure.value("message", "");
+    }
+  } catch (const nlohmann::json::exception& e) {
     record.state = RunState::kFailed;
-    record.message = layout.runDir(run.id) + "/metrics.json is not valid JSON";
-    return record;
-  }
-  const nlohmann::ordered_json failure = readJson(layout.failure(run.id));
-  if (failure.is_object()) {
-    record.state = RunState::kFailed;
-    record.exit_code = failure.value("exit_code", 0);
-    record.message = failure.value("message", "");
+    record.metrics.clear();
+    record.message = "unreadable result files: " + std::string(e.what());
   }
   return record;
 }
@@ -59,6 +67,7 @@ const char* stateName(RunState s) {
 
 std::string formatNumber(double v) {
   if (std::isnan(v)) return "";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   // Counts stay counts: 75000, not 75000.0.
   if (v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
   return nlohmann::json(v).dump();

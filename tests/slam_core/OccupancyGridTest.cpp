@@ -92,5 +92,17 @@ TEST(TrajectoryMetricsTest, ConstantTranslationErrorIsTheAte) {
   EXPECT_NEAR(evaluateTrajectory(pairs).ate_rmse, 0.05, 1e-12);
 }
 
+TEST(TrajectoryMetricsTest, ErrorSplitsAlongTheAxesAndHeading) {
+  std::vector<PosePair> pairs;
+  // 3 cm along x, 4 cm along y, and a heading off by 0.1 rad, wrapped across +-pi.
+  for (int i = 0; i < 10; ++i) {
+    pairs.push_back({double(i), {i + 0.03, 0.04, M_PI - 0.05}, {double(i), 0.0, -M_PI + 0.05}});
+  }
+  const TrajectoryErrors e = evaluateTrajectory(pairs);
+  EXPECT_NEAR(e.ate_x_rmse, 0.03, 1e-12);
+  EXPECT_NEAR(e.ate_y_rmse, 0.04, 1e-12);
+  EXPECT_NEAR(e.yaw_rmse, 0.1, 1e-9);
+}
+
 }  // namespace
 }  // namespace slamsim::core

@@ -34,16 +34,23 @@ TrajectoryErrors evaluateTrajectory(const std::vector<PosePair>& pairs) {
   out.poses = pairs.size();
   if (pairs.empty()) return out;
   const Pose2 align = alignEstimateToTruth(pairs);
-  double sq = 0.0, sq_aligned = 0.0;
+  double sq = 0.0, sq_aligned = 0.0, sq_x = 0.0, sq_y = 0.0, sq_yaw = 0.0;
   for (const PosePair& p : pairs) {
     const double e = p.estimate.distanceTo(p.truth);
     sq += e * e;
+    sq_x += (p.estimate.x - p.truth.x) * (p.estimate.x - p.truth.x);
+    sq_y += (p.estimate.y - p.truth.y) * (p.estimate.y - p.truth.y);
+    const double yaw = std::remainder(p.estimate.yaw - p.truth.yaw, 2.0 * M_PI);
+    sq_yaw += yaw * yaw;
     out.ate_max = std::max(out.ate_max, e);
     const double ea = align.compose(p.estimate).distanceTo(p.truth);
     sq_aligned += ea * ea;
   }
   out.ate_rmse = std::sqrt(sq / pairs.size());
   out.ate_rmse_aligned = std::sqrt(sq_aligned / pairs.size());
+  out.ate_x_rmse = std::sqrt(sq_x / pairs.size());
+  out.ate_y_rmse = std::sqrt(sq_y / pairs.size());
+  out.yaw_rmse = std::sqrt(sq_yaw / pairs.size());
 
   // RPE per second: pairs (i, j) with t_j the first time >= t_i + 1 s.
   double rpe_sq = 0.0, rpe_rot_sq = 0.0;

@@ -19,9 +19,14 @@ struct TrajectoryErrors {
   double ate_rmse = 0.0;          // m, in the shared start frame (no alignment)
   double ate_rmse_aligned = 0.0;  // m, after the best SE(2) alignment (Umeyama, no scale)
   double ate_max = 0.0;           // m, unaligned
-  double rpe_per_m = 0.0;         // m of translation error per m travelled, over 1 m segments
-  double rpe_per_s = 0.0;         // m of translation error per 1 s step (RMSE)
-  double rpe_rot_per_s = 0.0;     // rad per 1 s step (RMSE)
+  // The unaligned error split along the world axes, and the heading error: a scan matcher
+  // degenerate along a corridor shows it on one axis only.
+  double ate_x_rmse = 0.0;     // m
+  double ate_y_rmse = 0.0;     // m
+  double yaw_rmse = 0.0;       // rad
+  double rpe_per_m = 0.0;      // m of translation error per m travelled, over 1 m segments
+  double rpe_per_s = 0.0;      // m of translation error per 1 s step (RMSE)
+  double rpe_rot_per_s = 0.0;  // rad per 1 s step (RMSE)
 };
 
 // ATE and RPE (Sturm et al. 2012, in 2D) over time-ordered pairs.
