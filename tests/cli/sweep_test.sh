@@ -63,6 +63,14 @@ else
   fail "second call recomputed"; cat "$work/a2.out"
 fi
 
+# On a terminal, a bar redrawn in place (util-linux `script` gives the sweep a terminal).
+script -qec "$bin sweep $study --out $work/a --jobs 2" /dev/null >"$work/tty.out" 2>&1
+if grep -q $'\r\[########################\] 9/9 runs' "$work/tty.out"; then
+  pass "progress bar on a terminal"
+else
+  fail "no progress bar on a terminal"; cat -A "$work/tty.out" | head -5
+fi
+
 # 4. Interrupted mid-way with SIGINT, then resumed.
 long=(living_room_slam --vary route.speed=0.3,0.35,0.4,0.45,0.5,0.55 --seeds 1 --set duration=40 --set 'expect={}')
 "$bin" sweep "${long[@]}" --out "$work/c" --jobs 1 >"$work/c.out" 2>"$work/c.err" &
