@@ -25,6 +25,8 @@ void readPhysics(const ConfigNode& node, sim::PhysicsSettings& physics) {
   physics.tolerance = node.getDouble("tolerance", physics.tolerance, {0.0, 1e-2, true, false});
   physics.elliptic_cones = node.getString("cone", physics.elliptic_cones ? "elliptic" : "pyramidal",
                                           {"pyramidal", "elliptic"}) == "elliptic";
+  physics.floor_friction =
+      node.getDouble("floor_friction", physics.floor_friction, Range::closed(0.0, 10.0));
   node.done();
 }
 
@@ -203,6 +205,8 @@ nlohmann::ordered_json ScenarioConfig::toJson() const {
                   {"solver", physics.solver},
                   {"tolerance", physics.tolerance},
                   {"cone", physics.elliptic_cones ? "elliptic" : "pyramidal"}};
+  // Only when set, so scenarios that keep the models' friction echo (and hash) as before.
+  if (physics.floor_friction > 0.0) j["physics"]["floor_friction"] = physics.floor_friction;
   j["start"] = {{"x", start.x}, {"y", start.y}, {"yaw", start.yaw}};
   nlohmann::ordered_json waypoints = nlohmann::ordered_json::array();
   for (const auto& w : route.waypoints) waypoints.push_back({w.x(), w.y()});

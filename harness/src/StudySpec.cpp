@@ -151,16 +151,36 @@ std::vector<std::uint64_t> readSeeds(const ConfigNode& root) {
   return seeds;
 }
 
+std::string unknownMetric(const std::string& name) {
+  std::string list;
+  for (const std::string& m : knownMetrics()) list += (list.empty() ? "" : ", ") + m;
+  return "unknown metric '" + name + "' (metrics.json has: " + list +
+         ", slam.pipeline.*, sensors.*, faults.*)";
+}
+
+void checkMetricName(const ConfigNode& node, const std::string& key, const std::string& name) {
+  if (!isKnownMetric(name)) node.fail(key, unknownMetric(name));
+}
+
+// `plots: [{x: slam.loop_closures.accepted, y: slam.ate_rmse_m}]`
+std::vector<std::pair<std::string, std::string>> readMetricPlots(const ConfigNode& root) {
+  std::vector<std::pair<std::string, std::string>> plots;
+  for (const ConfigNode& item : root.requireSectionList("plots")) {
+    const std::string x = item.requireString("x");
+    const std::string y = item.requireString("y");
+    checkMetricName(item, "x", x);
+    checkMetricName(item, "y", y);
+    item.done();
+    plots.emplace_back(x, y);
+  }
+  return plots;
+}
+
 std::vector<std::string> readMetrics(const ConfigNode& root) {
   std::vector<std::string> metrics;
   for (const ConfigValue& v : root.requireValueList("metrics")) {
     if (!v.scalar) v.fail("expected a metric name like slam.ate_rmse_m");
-    if (!isKnownMetric(v.text)) {
-      std::string list;
-      for (const std::string& m : knownMetrics()) list += (list.empty() ? "" : ", ") + m;
-      v.fail("unknown metric '" + v.text + "' (metrics.json has: " + list +
-             ", slam.pipeline.*, sensors.*, faults.*)");
-    }
+    if (!isKnownMetric(v.text)) v.fail(unknownMetric(v.text));
     metrics.push_back(v.text);
   }
   return metrics;
@@ -320,6 +340,7 @@ StudySpec loadStudy(const std::string& path, const sim::ResourceLocator& resourc
   } else {
     study.metrics = defaultStudyMetrics();
   }
+  if (root.has("plots")) study.metric_plots = readMetricPlots(root);
   root.done();
   checkDistinctKeys(study);
   checkFixedOverrides(study, scenario, fixed_values, resources);

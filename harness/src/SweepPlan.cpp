@@ -59,6 +59,7 @@ SweepPlan planSweep(const StudySpec& study, const sim::ResourceLocator& resource
   plan.seeds = study.seeds;
   plan.metrics = study.metrics;
   plan.metrics_listed = study.metrics_listed;
+  plan.metric_plots = study.metric_plots;
   for (size_t d = 0; d < study.dimensions.size(); ++d) {
     for (const StudyParameter& p : study.dimensions[d].parameters) {
       plan.parameters.push_back({p.key, p.unit, p.numeric(), d});
@@ -125,6 +126,9 @@ nlohmann::ordered_json SweepPlan::toJson() const {
   j["seeds"] = seeds;
   j["metrics"] = metrics;
   j["metrics_listed"] = metrics_listed;
+  nlohmann::ordered_json plots = nlohmann::ordered_json::array();
+  for (const auto& [x, y] : metric_plots) plots.push_back({{"x", x}, {"y", y}});
+  j["metric_plots"] = plots;
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const PlannedRun& r : runs) {
     list.push_back({{"id", r.id}, {"point", r.point}, {"seed", r.seed}, {"set", r.overrides}});
@@ -168,6 +172,9 @@ SweepPlan SweepPlan::fromJson(const nlohmann::ordered_json& j, const std::string
     plan.seeds = j.at("seeds").get<std::vector<std::uint64_t>>();
     plan.metrics = j.at("metrics").get<std::vector<std::string>>();
     plan.metrics_listed = j.at("metrics_listed").get<bool>();
+    for (const auto& p : j.value("metric_plots", nlohmann::ordered_json::array())) {
+      plan.metric_plots.emplace_back(p.at("x").get<std::string>(), p.at("y").get<std::string>());
+    }
     for (const auto& r : j.at("runs")) {
       PlannedRun run{r.at("id").get<std::string>(), r.at("point").get<size_t>(),
                      r.at("seed").get<std::uint64_t>(),

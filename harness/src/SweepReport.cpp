@@ -82,6 +82,46 @@ SweepPlotImage plotMetric(const SweepResults& results, const std::string& metric
           plot.renderPng()};
 }
 
+// One metric's mean against another's, a marker per point with the y interval, one curve per
+// combination of the values of every dimension but the first (so a threshold sweep draws one
+// curve through its points, ordered by the x metric).
+SweepPlotImage plotMetricAgainstMetric(const SweepResults& results, const std::string& x_metric,
+                                       const std::string& y_metric) {
+  const SweepPlan& plan = *results.plan;
+  PlotAxes axes;
+  axes.title = y_metric + " against " + x_metric + ": means, 95 % CI of y";
+  axes.x_label = metricLabel(x_metric);
+  axes.y_label = metricLabel(y_metric);
+  std::vector<std::string> curve_order;
+  std::map<std::string, std::vector<std::pair<double, size_t>>> curves;  // (x, point)
+  for (size_t point = 0; point < plan.points.size(); ++point) {
+    const PointSummary* x = results.summary(point, x_metric);
+    const PointSummary* y = results.summary(point, y_metric);
+    if (!x || !y || x->stats.n == 0 || y->stats.n == 0) continue;
+    const std::string key = plan.parameters.empty() ? "" : curveKey(plan, point, 0);
+    if (!curves.count(key)) curve_order.push_back(key);
+    curves[key].emplace_back(x->stats.mean, point);
+  }
+  LinePlot plot(axes);
+  for (const std::string& key : curve_order) {
+    std::vector<std::pair<double, size_t>> ordered = curves[key];
+    std::stable_sort(ordered.begin(), ordered.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    PlotSeries series;
+    series.label = key;
+    for (const auto& [x, point] : ordered) {
+      const SampleSummary& y = results.summary(point, y_metric)->stats;
+      series.x.push_back(x);
+      series.y.push_back(y.mean);
+      series.y_low.push_back(y.n >= 2 ? y.ci95_low : y.mean);
+      series.y_high.push_back(y.n >= 2 ? y.ci95_high : y.mean);
+    }
+    plot.add(series);
+  }
+  return {"plots/" + fileSafe(y_metric) + "__vs__" + fileSafe(x_metric) + ".png", y_metric,
+          x_metric, plot.renderPng()};
+}
+
 std::string readText(const std::string& path) {
   std::ifstream in(path);
   std::ostringstream text;
@@ -135,6 +175,15 @@ std::vector<SweepPlotImage> sweepPlots(const SweepResults& results) {
     for (size_t p = 0; p < results.plan->parameters.size(); ++p) {
       plots.push_back(plotMetric(results, metric, p));
     }
+  }
+  for (const auto& [x, y] : results.plan->metric_plots) {
+    if (std::find(results.summarized.begin(), results.summarized.end(), x) ==
+            results.summarized.end() ||
+        std::find(results.summarized.begin(), results.summarized.end(), y) ==
+            results.summarized.end()) {
+      continue;  // no finished run reported one of them
+    }
+    plots.push_back(plotMetricAgainstMetric(results, x, y));
   }
   return plots;
 }

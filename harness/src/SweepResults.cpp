@@ -1,5 +1,6 @@
 #include "harness/SweepResults.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -103,7 +104,14 @@ SweepResults collectResults(const SweepPlan& plan, const SweepLayout& layout) {
       if (seen.insert(name).second) results.metric_columns.push_back(name);
     }
   }
-  for (const std::string& m : plan.metrics) {
+  // The study's metrics, then those its metric-against-metric plots need.
+  std::vector<std::string> wanted = plan.metrics;
+  for (const auto& [x, y] : plan.metric_plots) {
+    for (const std::string& m : {x, y}) {
+      if (std::find(wanted.begin(), wanted.end(), m) == wanted.end()) wanted.push_back(m);
+    }
+  }
+  for (const std::string& m : wanted) {
     if (seen.count(m)) results.summarized.push_back(m);
   }
   for (size_t point = 0; point < plan.points.size(); ++point) {

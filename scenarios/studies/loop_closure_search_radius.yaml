@@ -13,3 +13,6 @@ vary:
     unit: m
 seeds: {first: 1, count: 5}
 metrics: [slam.loop_closures.accepted, slam.loop_closures.false, slam.ate_rmse_m, slam.map.iou]
+plots:
+  - {x: slam.loop_closures.accepted, y: slam.ate_rmse_m}
+  - {x: slam.loop_closures.accepted, y: slam.map.iou}

@@ -13,3 +13,6 @@ vary:
     values: [0.3, 0.5, 0.7, 0.85, 0.9, 0.92, 0.925, 0.93, 0.935, 0.94]
 seeds: {first: 1, count: 5}
 metrics: [slam.loop_closures.accepted, slam.loop_closures.false, slam.ate_rmse_m, slam.map.iou]
+plots:
+  - {x: slam.loop_closures.accepted, y: slam.ate_rmse_m}
+  - {x: slam.loop_closures.accepted, y: slam.map.iou}

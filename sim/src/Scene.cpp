@@ -47,6 +47,9 @@ Scene Scene::create(const std::string& world_xml, const RobotDescription& robot,
   m->opt.solver = physics.solver == "pgs"  ? mjSOL_PGS
                   : physics.solver == "cg" ? mjSOL_CG
                                            : mjSOL_NEWTON;
+  if (physics.floor_friction > 0.0) {
+    for (int g = 0; g < m->ngeom; ++g) m->geom_friction[3 * g] = physics.floor_friction;
+  }
 
   scene.base_body_ = requireId(m, mjOBJ_BODY, robot.base_body, "body", robot);
   const int free_joint = m->body_jntadr[scene.base_body_];

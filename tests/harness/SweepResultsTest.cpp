@@ -402,6 +402,25 @@ TEST_F(SweepFolderTest, PlotsForEveryMetricAndParameter) {
   EXPECT_EQ(files.size(), plots.size()) << "plot files must not overwrite each other";
 }
 
+TEST_F(SweepFolderTest, MetricAgainstMetricPlotsSummariseBothMetrics) {
+  // slam.map.iou is not a study metric here: asking to plot it adds it to the summaries.
+  plan_.metric_plots = {{"slam.map.iou", "slam.ate_rmse_m"}, {"slam.nothing", "slam.ate_rmse_m"}};
+  const SweepResults r = collectResults(plan_, layout_);
+  ASSERT_NE(r.summary(0, "slam.map.iou"), nullptr);
+  EXPECT_NEAR(r.summary(0, "slam.map.iou")->stats.mean, 0.85, 1e-12);
+  const std::vector<SweepPlotImage> plots = sweepPlots(r);
+  // Per parameter for each summarised metric (now three), plus the one metric plot whose
+  // metrics some run reported; the plot of a metric no run has is left out.
+  ASSERT_EQ(plots.size(), 3u * plan_.parameters.size() + 1u);
+  const SweepPlotImage& last = plots.back();
+  EXPECT_EQ(last.file, "plots/slam-ate_rmse_m__vs__slam-map-iou.png");
+  EXPECT_EQ(last.metric, "slam.ate_rmse_m");
+  EXPECT_EQ(last.parameter, "slam.map.iou");
+  EXPECT_EQ(core::decodePng(last.png).width, 800);
+  // The manifest keeps the plots.
+  EXPECT_EQ(SweepPlan::fromJson(plan_.toJson(), "m").metric_plots, plan_.metric_plots);
+}
+
 TEST_F(SweepFolderTest, ReportEmbedsPlotsStudyAndFailures) {
   const SweepResults r = collectResults(plan_, layout_);
   const std::vector<SweepPlotImage> plots = sweepPlots(r);

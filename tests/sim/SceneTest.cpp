@@ -37,6 +37,39 @@ TEST(SceneTest, SettlingLeavesTheRobotAtRestWhereItWasPut) {
   EXPECT_LT(speed, 1e-3);
 }
 
+// Distance the base travels per metre the wheels' rims turn, driving straight from rest for 1 s
+// at full speed: the wheels' grip.
+double travelPerRimMetre(const PhysicsSettings& physics) {
+  const RobotDescription robot = RobotDescription::load(test::robotYaml());
+  Scene scene = Scene::create(test::worldXml("living_room"), robot, {1.0, 1.5, 0.0}, physics);
+  mjData* d = scene.data();
+  double hub0 = 0.0;
+  for (int w = 0; w < 4; ++w) hub0 += d->qpos[scene.wheelQposAddress(w)] / 4.0;
+  const double x0 = scene.basePose2().x;
+  for (int i = 0; i < 500; ++i) {
+    for (int w = 0; w < 4; ++w) d->ctrl[scene.wheelActuator(w)] = 20.0;
+    scene.step();
+  }
+  double hub = 0.0;
+  for (int w = 0; w < 4; ++w) hub += d->qpos[scene.wheelQposAddress(w)] / 4.0;
+  return std::abs(scene.basePose2().x - x0) / std::abs((hub - hub0) * robot.wheel_radius);
+}
+
+TEST(SceneTest, FloorFrictionSetsEveryContactAndLowFrictionSlips) {
+  const RobotDescription robot = RobotDescription::load(test::robotYaml());
+  PhysicsSettings slippery;
+  slippery.floor_friction = 0.02;
+  const Scene scene =
+      Scene::create(test::worldXml("living_room"), robot, {1.0, 1.5, 0.0}, slippery);
+  for (int g = 0; g < scene.model()->ngeom; ++g) {
+    EXPECT_DOUBLE_EQ(scene.model()->geom_friction[3 * g], 0.02);
+  }
+  const double grip = travelPerRimMetre({});
+  const double slip = travelPerRimMetre(slippery);
+  EXPECT_GT(grip, 0.9);  // the rollers' ~98 % of ideal forward speed, less the start
+  EXPECT_LT(slip, 0.8 * grip);
+}
+
 TEST(SceneTest, EveryRobotGeomIsInTheRobotGroup) {
   const RobotDescription robot = RobotDescription::load(test::robotYaml());
   Scene scene = Scene::create(test::flatWorldXml(), robot, {}, {});

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/ResourceLocator.h"
@@ -48,6 +49,8 @@ struct StudySpec {
   std::vector<std::uint64_t> seeds;
   std::vector<std::string> metrics;  // dotted paths into metrics.json
   bool metrics_listed = false;       // false: the default metrics, those a run reports
+  // Extra plots of one metric's mean against another's (ATE against closures accepted).
+  std::vector<std::pair<std::string, std::string>> metric_plots;  // (x, y)
 };
 
 // Metrics summarised when a study lists none: the SLAM accuracy figures and the route error.

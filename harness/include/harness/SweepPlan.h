@@ -43,6 +43,7 @@ struct SweepPlan {
   std::vector<std::uint64_t> seeds;
   std::vector<std::string> metrics;
   bool metrics_listed = false;
+  std::vector<std::pair<std::string, std::string>> metric_plots;  // (x metric, y metric)
   std::vector<PlannedRun> runs;
 
   nlohmann::ordered_json toJson() const;

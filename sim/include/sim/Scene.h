@@ -18,6 +18,10 @@ struct PhysicsSettings {
   double tolerance = 1e-8;        // solver early-exit tolerance
   bool elliptic_cones = false;    // friction cones: pyramidal (MuJoCo's default) or elliptic
   double settle_time = 0.5;       // s of physics before t = 0, motors holding still
+  // Sliding friction of every contact (the rollers on the floor), replacing the models' own
+  // (1.0); 0 keeps them. MuJoCo takes the larger of two geoms' coefficients, so every geom
+  // gets it: lower values let the wheels slip.
+  double floor_friction = 0.0;
 };
 
 // Geom group of every robot geom, so sensors' ray casts can leave the robot out.
