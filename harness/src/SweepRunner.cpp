@@ -112,17 +112,46 @@ void writeFailure(const SweepLayout& layout, const RunFailure& f) {
   core::writeFileAtomically(layout.failure(f.id), j.dump(2) + "\n");
 }
 
-// Stops running workers after a stop signal: their runs are not finished, so nothing of them
-// stays (the staging folder `slamsim run` had not committed, the partial log).
+// A run stopped before it finished leaves nothing: not the staging folder `slamsim run` had not
+// committed, not the partial log.
+void discardStopped(pid_t pid, const Worker& w, const SweepLayout& layout) {
+  std::error_code ec;
+  fs::remove_all(layout.runDir(w.run->id) + ".partial-" + std::to_string(pid), ec);
+  fs::remove(w.partial_log, ec);
+}
+
+// A worker's exit: its log moves into place, then exit 0 or 1 with committed outputs is a
+// finished run (1: an expectation failed, which is a result), anything else a failure.
+void recordExit(const Worker& w, int status, const SweepLayout& layout, SweepExecution& result,
+                ProgressMeter& progress) {
+  fs::rename(w.partial_log, layout.log(w.run->id));
+  const bool exited = WIFEXITED(status);
+  const int code = exited ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  const std::string where = w.run->id + " (point " + std::to_string(w.run->point) + ", seed " +
+                            std::to_string(w.run->seed) + ")";
+  if (exited && (code == 0 || code == 1) && layout.finished(w.run->id)) {
+    ++result.finished;
+    std::error_code ec;
+    fs::remove(layout.failure(w.run->id), ec);
+    if (code == 1) progress.message("run " + where + ": an expectation failed (kept)");
+    return;
+  }
+  RunFailure f{w.run->id, code,
+               exited ? failureMessage(layout.log(w.run->id)) : signalName(WTERMSIG(status))};
+  writeFailure(layout, f);
+  progress.message("run " + where + " FAILED, exit " + std::to_string(code) + ": " + f.message +
+                   " (log: " + layout.log(w.run->id) + ")");
+  result.failures.push_back(f);
+}
+
+// Stops running workers after a stop signal; their runs are not finished.
 void stopWorkers(std::map<pid_t, Worker>& workers, const SweepLayout& layout) {
   for (const auto& [pid, w] : workers) ::kill(pid, SIGTERM);
   for (const auto& [pid, w] : workers) {
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
-    std::error_code ec;
-    fs::remove_all(layout.runDir(w.run->id) + ".partial-" + std::to_string(pid), ec);
-    fs::remove(w.partial_log, ec);
+    discardStopped(pid, w, layout);
   }
   workers.clear();
 }
@@ -184,30 +213,10 @@ SweepExecution executeSweep(const SweepPlan& plan, const SweepOptions& options,
     const Worker w = it->second;
     workers.erase(it);
     if (stop.raised() && !layout.finished(w.run->id)) {
-      // Stopped by the same Ctrl-C as the sweep: not finished, and not a failure either.
-      std::error_code ec;
-      fs::remove_all(layout.runDir(w.run->id) + ".partial-" + std::to_string(pid), ec);
-      fs::remove(w.partial_log, ec);
+      discardStopped(pid, w, layout);  // stopped by the sweep's own Ctrl-C: not a failure
       continue;
     }
-    fs::rename(w.partial_log, layout.log(w.run->id));
-    const bool exited = WIFEXITED(status);
-    const int code = exited ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    const std::string where = w.run->id + " (point " + std::to_string(w.run->point) + ", seed " +
-                              std::to_string(w.run->seed) + ")";
-    if (exited && (code == 0 || code == 1) && layout.finished(w.run->id)) {
-      ++result.finished;
-      std::error_code ec;
-      fs::remove(layout.failure(w.run->id), ec);
-      if (code == 1) progress.message("run " + where + ": an expectation failed (kept)");
-    } else {
-      RunFailure f{w.run->id, code,
-                   exited ? failureMessage(layout.log(w.run->id)) : signalName(WTERMSIG(status))};
-      writeFailure(layout, f);
-      progress.message("run " + where + " FAILED, exit " + std::to_string(code) + ": " + f.message +
-                       " (log: " + layout.log(w.run->id) + ")");
-      result.failures.push_back(f);
-    }
+    recordExit(w, status, layout, result, progress);
     report();
   }
   progress.finish();
