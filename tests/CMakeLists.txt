@@ -146,8 +146,9 @@ if(SLAMSIM_WITH_SIM)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/slurm_sweep_test.sh $<TARGET_FILE:slamsim>
                    ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(cli.report_html cli.slurm_sweep PROPERTIES SKIP_RETURN_CODE 77)
-  # 30 runs; under the sanitizers the other sweep tests cover the same code with fewer.
-  set_tests_properties(cli.sweep PROPERTIES LABELS slow)
+  # 30 runs, and a repeat of a sweep on Slurm; under the sanitizers cli.report_html's sweep
+  # covers the same code with fewer runs.
+  set_tests_properties(cli.sweep cli.slurm_sweep PROPERTIES LABELS slow)
   add_test(NAME cli.floorplans_up_to_date
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/floorplan_test.sh $<TARGET_FILE:slamsim>
                    ${CMAKE_SOURCE_DIR})

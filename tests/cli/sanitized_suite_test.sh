@@ -5,10 +5,10 @@
 # fails the test that triggered it. The tree lists every test but those that build other trees
 # (fuzz.short, build.without_sim, this one) and the style check. Left out here, unless --all:
 # the end-to-end repeats labelled `slow` (both Freiburg logs in full, every scenario hashed
-# twice, the determinism triple run, the 30-run sweep test), which take 18 minutes under the
-# sanitizers while their code runs in the other tests. The tests that render through EGL run without leak
-# checking: Mesa's driver leaves 112 bytes allocated in a module it unloads, which LeakSanitizer
-# cannot attribute (and so cannot suppress).
+# twice, the determinism triple run, the 30-run sweep test and the Slurm sweep), which take 18
+# minutes or more under the sanitizers while their code runs in the other tests. The tests that
+# render through EGL run without leak checking: Mesa's driver leaves 112 bytes allocated in a
+# module it unloads, which LeakSanitizer cannot attribute (and so cannot suppress).
 set -eu
 build_dir=$1
 skip=(-LE slow)
