@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -108,10 +109,23 @@ std::vector<std::string> shardArgs(const SweepArgs& args, const SweepPlan& plan,
   return out;
 }
 
+// sbatch reads #SBATCH lines unquoted and expands % in --output.
+void checkSlurmPath(const std::string& out) {
+  if (absolute(out).find_first_of(" \t\n%'\"\\$`") != std::string::npos) {
+    throw ConfigError("--out " + out +
+                      ": --emit-slurm needs a folder path without spaces, quotes, $, ` or % "
+                      "(sbatch reads it unquoted and expands %)");
+  }
+}
+
 int emitSlurm(const SweepArgs& args, const SweepPlan& plan, const SweepLayout& layout,
               const sim::ResourceLocator& resources) {
   harness::SlurmArraySpec spec;
-  spec.job_name = "slamsim-" + plan.name;
+  // sbatch takes the name and the --output path unquoted: keep them to plain characters.
+  spec.job_name = "slamsim-";
+  for (char c : plan.name)
+    spec.job_name +=
+        std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ? c : '_';
   spec.out_dir = absolute(layout.dir);
   spec.executable = selfExecutable();
   spec.resources_root = absolute(resources.root());
@@ -163,6 +177,7 @@ int sweepCommand(const SweepArgs& args) {
   int shard_count = 1;
   if (!args.shard.empty()) parseShard(args.shard, shard_index, shard_count);
 
+  if (args.emit_slurm) checkSlurmPath(layout.dir);
   fs::create_directories(layout.dir);
   if (!args.shard.empty() && fs::exists(layout.manifest()) &&
       !sameRuns(readManifest(layout.manifest()), plan)) {
@@ -170,7 +185,10 @@ int sweepCommand(const SweepArgs& args) {
                       ": written for other runs than this study gives now (was the study "
                       "changed after --emit-slurm?); emit the array again");
   }
-  core::writeFileAtomically(layout.manifest(), plan.toJson().dump(1) + "\n");
+  // A shard leaves the manifest --emit-slurm wrote alone (many tasks start at once).
+  if (args.shard.empty() || !fs::exists(layout.manifest())) {
+    core::writeFileAtomically(layout.manifest(), plan.toJson().dump(1) + "\n");
+  }
   if (args.emit_slurm) return emitSlurm(args, plan, layout, resources);
 
   harness::SweepOptions options;

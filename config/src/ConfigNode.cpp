@@ -100,6 +100,12 @@ ConfigNode parse(const std::string& text, const std::string& file,
 }
 
 std::string yamlText(const YAML::Node& node) {
+  // A quoted scalar ("#x", "a: b") keeps its quotes, so it reads back as the same string.
+  if (node.IsScalar() && node.Tag() == "!") {
+    YAML::Emitter out;
+    out << YAML::DoubleQuoted << node.Scalar();
+    return out.c_str();
+  }
   if (node.IsScalar()) return node.Scalar();
   YAML::Emitter out;
   out << YAML::Flow << node;
@@ -243,6 +249,10 @@ std::vector<ConfigValue> ConfigNode::requireValueList(const std::string& key) co
   for (size_t i = 0; i < v.size(); ++i) {
     const std::string where =
         v[i].Mark().is_null() ? location(key) : markText(source_->file, v[i].Mark());
+    if (v[i].IsNull()) {
+      throw ConfigError(where + ": " + keyPath(key) + "[" + std::to_string(i) +
+                        "]: the value is empty (null)");
+    }
     items.push_back({yamlText(v[i]), v[i].IsScalar(), v[i].IsSequence(), where,
                      keyPath(key) + "[" + std::to_string(i) + "]"});
   }

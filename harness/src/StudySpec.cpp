@@ -74,7 +74,8 @@ std::vector<ParameterValue> readRange(const ConfigNode& range) {
   const std::string where = range.requireValue("start").where;
   std::vector<ParameterValue> values;
   for (int i = 0; i < static_cast<int>(count); ++i) {
-    const double v = start + i * step;
+    double v = start + i * step;
+    if (std::abs(v) < 1e-9 * std::abs(step)) v = 0.0;  // 0.3 - 3 * 0.1 is 0, not -5.6e-17
     values.push_back({formatRangeValue(v, integral), v, where});
   }
   return values;
@@ -221,12 +222,46 @@ void checkValuesAgainstScenario(const StudySpec& study, const sim::ResourceLocat
   }
 }
 
+// Checked before any value is tried against the scenario: two long ranges multiplied would
+// otherwise take hours to validate and plan.
+void checkRunCount(const StudySpec& study, const std::string& where) {
+  double runs = static_cast<double>(study.seeds.size());
+  for (const StudyDimension& d : study.dimensions) runs *= static_cast<double>(d.size());
+  if (runs > static_cast<double>(kMaxStudyRuns)) {
+    char count[32];
+    std::snprintf(count, sizeof count, "%.3g", runs);
+    throw ConfigError(where + ": the study has more than " + std::to_string(kMaxStudyRuns) +
+                      " runs (" + count + " values x seeds); split it or use coarser ranges");
+  }
+}
+
+// Whether one key path is the other or lies inside it (`slam` and `slam.pipeline`).
+bool overlaps(const std::string& a, const std::string& b) {
+  const std::string& shorter = a.size() <= b.size() ? a : b;
+  const std::string& longer = a.size() <= b.size() ? b : a;
+  return longer.compare(0, shorter.size(), shorter) == 0 &&
+         (longer.size() == shorter.size() || longer[shorter.size()] == '.');
+}
+
+// Every key varies in one place only, and no fixed override sets a varied key (it would be
+// overridden by the varied value, or override it, without a word).
 void checkDistinctKeys(const StudySpec& study) {
-  std::set<std::string> keys;
+  std::vector<const StudyParameter*> seen;
   for (const StudyDimension& d : study.dimensions) {
     for (const StudyParameter& p : d.parameters) {
-      if (!keys.insert(p.key).second) {
-        throw ConfigError(p.values.front().where + ": " + p.key + ": varied twice");
+      for (const StudyParameter* q : seen) {
+        if (overlaps(p.key, q->key)) {
+          throw ConfigError(p.values.front().where + ": " + p.key + ": varied twice (" +
+                            (p.key == q->key ? "listed again" : "overlaps " + q->key) + ")");
+        }
+      }
+      seen.push_back(&p);
+      for (const std::string& fixed : study.fixed_overrides) {
+        const std::string key = fixed.substr(0, fixed.find('='));
+        if (overlaps(p.key, key)) {
+          throw ConfigError(p.values.front().where + ": " + p.key + ": varied, and also fixed by " +
+                            key + " (set: or --set)");
+        }
       }
     }
   }
@@ -334,6 +369,7 @@ StudySpec loadStudy(const std::string& path, const sim::ResourceLocator& resourc
     study.dimensions.push_back(readDimension(item));
   }
   study.seeds = readSeeds(root);
+  checkRunCount(study, root.requireValue("vary").where + ": vary");
   if (root.has("metrics")) {
     study.metrics = readMetrics(root);
     study.metrics_listed = true;
@@ -342,9 +378,9 @@ StudySpec loadStudy(const std::string& path, const sim::ResourceLocator& resourc
   }
   if (root.has("plots")) study.metric_plots = readMetricPlots(root);
   root.done();
-  checkDistinctKeys(study);
   checkFixedOverrides(study, scenario, fixed_values, resources);
   addCommandLineOverrides(study, overrides, resources);
+  checkDistinctKeys(study);
   checkValuesAgainstScenario(study, resources);
   return study;
 }
@@ -389,13 +425,14 @@ StudySpec quickStudy(const std::string& scenario, const std::vector<std::string>
   if (study.dimensions.empty()) throw ConfigError("sweep: give at least one --vary key=values");
   if (seed_count < 1) throw ConfigError("--seeds: must be at least 1");
   for (int s = 1; s <= seed_count; ++s) study.seeds.push_back(static_cast<std::uint64_t>(s));
+  checkRunCount(study, "--vary");
   std::string text = "scenario: " + scenario + "\n";
   for (const std::string& o : overrides) text += "# --set " + o + "\n";
   text += "vary:\n";
   for (const std::string& option : vary) text += "  # --vary " + option + "\n";
   study.text = text + "seeds: {first: 1, count: " + std::to_string(seed_count) + "}\n";
-  checkDistinctKeys(study);
   addCommandLineOverrides(study, overrides, resources);
+  checkDistinctKeys(study);
   checkValuesAgainstScenario(study, resources);
   return study;
 }

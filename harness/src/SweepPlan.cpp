@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 
 #include "config/ConfigNode.h"
 #include "harness/ScenarioConfig.h"
@@ -36,6 +37,22 @@ std::string describePoint(const SweepPlan& plan, size_t point) {
   return text;
 }
 
+// Two points that make the same run (values 0.01 and 0.010, a section that sets a key another
+// dimension varies) would race for one output folder.
+void checkNewRunIsDistinct(const SweepPlan& plan, const StudySpec& study,
+                           const std::vector<size_t>& indices,
+                           std::map<std::string, size_t>& run_by_id) {
+  const PlannedRun& last = plan.runs.back();
+  const auto [it, added] = run_by_id.emplace(last.id, plan.runs.size() - 1);
+  if (added) return;
+  const PlannedRun& earlier = plan.runs[it->second];
+  const ParameterValue& first = study.dimensions.front().parameters.front().values[indices[0]];
+  throw ConfigError(first.where + ": points " + std::to_string(earlier.point) + " (" +
+                    describePoint(plan, earlier.point) + ") and " + std::to_string(last.point) +
+                    " (" + describePoint(plan, last.point) + ") give the same run (seed " +
+                    std::to_string(last.seed) + "): list each value once");
+}
+
 }  // namespace
 
 std::string hashText(const std::string& text) {
@@ -50,6 +67,13 @@ std::string hashText(const std::string& text) {
 }
 
 SweepPlan planSweep(const StudySpec& study, const sim::ResourceLocator& resources) {
+  // loadStudy has checked this with the file's line; a StudySpec made in code may not have been.
+  double runs = static_cast<double>(study.seeds.size());
+  for (const StudyDimension& d : study.dimensions) runs *= static_cast<double>(d.size());
+  if (runs > static_cast<double>(kMaxStudyRuns)) {
+    throw ConfigError(study.source + ": the study has more than " + std::to_string(kMaxStudyRuns) +
+                      " runs");
+  }
   SweepPlan plan;
   plan.name = study.name;
   plan.description = study.description;
@@ -65,6 +89,7 @@ SweepPlan planSweep(const StudySpec& study, const sim::ResourceLocator& resource
       plan.parameters.push_back({p.key, p.unit, p.numeric(), d});
     }
   }
+  std::map<std::string, size_t> run_by_id;
   for (const std::vector<size_t>& indices : dimensionProduct(study.dimensions)) {
     std::vector<std::string> texts;
     std::vector<double> numbers;
@@ -94,6 +119,7 @@ SweepPlan planSweep(const StudySpec& study, const sim::ResourceLocator& resource
                           describePoint(plan, point) + ": " + e.what());
       }
       plan.runs.push_back({hashText(config.toJson().dump()), point, seed, overrides});
+      checkNewRunIsDistinct(plan, study, indices, run_by_id);
     }
   }
   return plan;

@@ -36,16 +36,23 @@ class StopSignals {
     sigemptyset(&action.sa_mask);
     sigaction(SIGINT, &action, &old_int_);
     sigaction(SIGTERM, &action, &old_term_);
+    // An inherited SIGCHLD = SIG_IGN would reap the workers before waitpid could see them.
+    struct sigaction child {};
+    child.sa_handler = SIG_DFL;
+    sigemptyset(&child.sa_mask);
+    sigaction(SIGCHLD, &child, &old_child_);
   }
   ~StopSignals() {
     sigaction(SIGINT, &old_int_, nullptr);
     sigaction(SIGTERM, &old_term_, nullptr);
+    sigaction(SIGCHLD, &old_child_, nullptr);
   }
   bool raised() const { return g_stop_signal != 0; }
 
  private:
   struct sigaction old_int_ {};
   struct sigaction old_term_ {};
+  struct sigaction old_child_ {};
 };
 
 struct Worker {
@@ -81,7 +88,8 @@ pid_t launch(const PlannedRun& run, const std::string& scenario, const SweepLayo
       posix_spawn(&pid, options.executable.c_str(), &files, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&files);
   if (error != 0) {
-    throw core::IoError("sweep: cannot start " + options.executable + ": " + std::strerror(error));
+    errno = error;
+    return -1;
   }
   return pid;
 }
@@ -124,14 +132,14 @@ void discardStopped(pid_t pid, const Worker& w, const SweepLayout& layout) {
 // finished run (1: an expectation failed, which is a result), anything else a failure.
 void recordExit(const Worker& w, int status, const SweepLayout& layout, SweepExecution& result,
                 ProgressMeter& progress) {
-  fs::rename(w.partial_log, layout.log(w.run->id));
+  std::error_code ec;
+  fs::rename(w.partial_log, layout.log(w.run->id), ec);
   const bool exited = WIFEXITED(status);
   const int code = exited ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   const std::string where = w.run->id + " (point " + std::to_string(w.run->point) + ", seed " +
                             std::to_string(w.run->seed) + ")";
   if (exited && (code == 0 || code == 1) && layout.finished(w.run->id)) {
     ++result.finished;
-    std::error_code ec;
     fs::remove(layout.failure(w.run->id), ec);
     if (code == 1) progress.message("run " + where + ": an expectation failed (kept)");
     return;
@@ -179,6 +187,13 @@ SweepExecution executeSweep(const SweepPlan& plan, const SweepOptions& options,
   }
   const StopSignals stop;
   std::map<pid_t, Worker> workers;
+  // Whatever ends the loop early (an exception included) stops and reaps the workers: no run
+  // goes on writing into DIR after the sweep has given up on it.
+  struct WorkerReaper {
+    std::map<pid_t, Worker>& workers;
+    const SweepLayout& layout;
+    ~WorkerReaper() { stopWorkers(workers, layout); }
+  } reaper{workers, layout};
   size_t next = 0;
   const auto report = [&] {
     const size_t done = result.skipped + result.finished + result.failures.size();
@@ -199,6 +214,17 @@ SweepExecution executeSweep(const SweepPlan& plan, const SweepOptions& options,
       const PlannedRun* run = pending[next++];
       Worker w{run, partialLogPath(layout, run->id)};
       const pid_t pid = launch(*run, plan.scenario, layout, options, w.partial_log);
+      if (pid < 0) {
+        // No process (too many on a shared node, no memory): a failed run, the others go on.
+        RunFailure f{run->id, 127,
+                     "cannot start " + options.executable + ": " + std::strerror(errno)};
+        writeFailure(layout, f);
+        progress.message("run " + run->id + " FAILED: " + f.message);
+        result.failures.push_back(f);
+        std::error_code ec;
+        fs::remove(w.partial_log, ec);
+        continue;
+      }
       workers.emplace(pid, w);
     }
     int status = 0;

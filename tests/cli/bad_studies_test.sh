@@ -58,6 +58,9 @@ check "--collect without a sweep" "no sweep manifest here" "$bin" sweep --collec
 mkdir -p "$work/broken" && echo '{"format": "slamsim-sweep-1", "name": 3}' >"$work/broken/sweep.json"
 check "--collect of a broken manifest" "not a valid sweep manifest" \
   "$bin" sweep --collect "$work/broken"
+check "--emit-slurm into a path with a space" "--emit-slurm needs a folder path without spaces" \
+  "$bin" sweep "$scenario" --vary route.speed=0.3 --emit-slurm --out "$work/out dir"
+[ -e "$work/out dir" ] && { echo "FAIL --emit-slurm made its folder"; failures=$((failures + 1)); }
 check "--jobs 0" "--jobs" "$bin" sweep "$scenario" --vary route.speed=0.3 --jobs 0 --out "$work/out"
 
 echo "$((count - failures)) passed, $failures failed"

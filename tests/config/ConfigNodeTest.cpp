@@ -49,6 +49,17 @@ TEST(ConfigNodeTest, ValuesComeBackAsYamlTextWithTheirPlace) {
   EXPECT_NO_THROW(root.done());
 }
 
+TEST(ConfigNodeTest, ValueListsKeepQuotesAndRejectNulls) {
+  const ConfigNode root =
+      ConfigNode::loadString("q: ['#x', \"a: b\", plain]\nn: [1, ~]\n", "t.yaml");
+  const std::vector<ConfigValue> q = root.requireValueList("q");
+  EXPECT_EQ(q[0].text, "\"#x\"");
+  EXPECT_EQ(q[1].text, "\"a: b\"");
+  EXPECT_EQ(q[2].text, "plain");
+  EXPECT_EQ(errorOf([&] { root.requireValueList("n"); }),
+            "t.yaml:2:8: n[1]: the value is empty (null)");
+}
+
 TEST(ConfigNodeTest, UnknownKeyNamesFileLineAndPath) {
   const ConfigNode root = ConfigNode::loadString("a: 1\nsec:\n  n: 3\n  typo: 4\n", "t.yaml");
   const ConfigNode sec = root.child("sec");

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "slam_core/io/AtomicFile.h"
 #include "slam_core/io/TumTrajectory.h"
@@ -49,7 +50,10 @@ TEST(TumTrajectoryTest, AtomicWriteLeavesNoTemporaryFile) {
   const std::string path = tempPath("atomic.txt");
   writeFileAtomically(path, "hello");
   EXPECT_EQ(readFile(path), "hello");
-  EXPECT_EQ(std::fopen((path + ".tmp").c_str(), "r"), nullptr);
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::filesystem::path(path).parent_path())) {
+    EXPECT_EQ(entry.path().filename().string().find("atomic.txt.tmp"), std::string::npos);
+  }
 }
 
 TEST(TumTrajectoryTest, UnwritableDirectoryIsAnIoError) {

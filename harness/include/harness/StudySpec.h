@@ -53,6 +53,9 @@ struct StudySpec {
   std::vector<std::pair<std::string, std::string>> metric_plots;  // (x, y)
 };
 
+// More runs than a study means: two long ranges multiplied by mistake.
+constexpr size_t kMaxStudyRuns = 200000;
+
 // Metrics summarised when a study lists none: the SLAM accuracy figures and the route error.
 const std::vector<std::string>& defaultStudyMetrics();
 

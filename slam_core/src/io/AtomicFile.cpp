@@ -1,5 +1,7 @@
 #include "slam_core/io/AtomicFile.h"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -10,7 +12,9 @@
 namespace slamsim::core {
 
 void writeFileAtomically(const std::string& path, const std::string& contents) {
-  const std::string temp = path + ".tmp";
+  // Per process: writers of the same file at once (sweep shards on a shared file system) must
+  // not truncate each other's temporary file; the last rename wins whole.
+  const std::string temp = path + ".tmp-" + std::to_string(::getpid());
   std::FILE* file = std::fopen(temp.c_str(), "wb");
   if (file == nullptr) {
     throw IoError("cannot write " + path + ": " + std::strerror(errno));
