@@ -243,8 +243,15 @@ bool overlaps(const std::string& a, const std::string& b) {
          (longer.size() == shorter.size() || longer[shorter.size()] == '.');
 }
 
-// Every key varies in one place only, and no fixed override sets a varied key (it would be
-// overridden by the varied value, or override it, without a word).
+// Whether `key` is `outer` or lies inside it.
+bool inside(const std::string& key, const std::string& outer) {
+  return key.compare(0, outer.size(), outer) == 0 &&
+         (key.size() == outer.size() || key[outer.size()] == '.');
+}
+
+// Every key varies in one place only, and no fixed override sets a varied key or a key inside
+// a varied section: the varied value, applied after it, would replace it without a word. (A
+// fixed section with a varied key inside it is fine: the section gives the rest.)
 void checkDistinctKeys(const StudySpec& study) {
   std::vector<const StudyParameter*> seen;
   for (const StudyDimension& d : study.dimensions) {
@@ -258,7 +265,7 @@ void checkDistinctKeys(const StudySpec& study) {
       seen.push_back(&p);
       for (const std::string& fixed : study.fixed_overrides) {
         const std::string key = fixed.substr(0, fixed.find('='));
-        if (overlaps(p.key, key)) {
+        if (inside(key, p.key)) {
           throw ConfigError(p.values.front().where + ": " + p.key + ": varied, and also fixed by " +
                             key + " (set: or --set)");
         }

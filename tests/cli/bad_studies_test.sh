@@ -63,5 +63,16 @@ check "--emit-slurm into a path with a space" "--emit-slurm needs a folder path 
 [ -e "$work/out dir" ] && { echo "FAIL --emit-slurm made its folder"; failures=$((failures + 1)); }
 check "--jobs 0" "--jobs" "$bin" sweep "$scenario" --vary route.speed=0.3 --jobs 0 --out "$work/out"
 
+# And every shipped study is valid (planned and emitted, nothing run).
+for f in "$root"/scenarios/studies/*.yaml; do
+  count=$((count + 1))
+  if "$bin" sweep "$f" --emit-slurm --out "$work/shipped" >/dev/null 2>"$work/stderr"; then
+    echo "ok   shipped $(basename "$f")"
+  else
+    echo "FAIL shipped $(basename "$f"):"; cat "$work/stderr"; failures=$((failures + 1))
+  fi
+  rm -rf "$work/shipped"
+done
+
 echo "$((count - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]
