@@ -136,7 +136,7 @@ ScenarioConfig loadScenario(const ConfigNode& root, const std::string& source,
     root.fail("robot", "unknown robot '" + config.robot +
                            "' (available: " + joined(resources.robots()) + ")");
   }
-  config.seed = static_cast<std::uint64_t>(root.getInt("seed", 0, {0.0, 9.0e15}));
+  config.seed = static_cast<std::uint64_t>(root.getInt("seed", 0, {0.0, kMaxScenarioSeed}));
   config.duration = root.requireDouble("duration", {0.0, 86400.0, true, false});
   readPhysics(root.child("physics"), config.physics);
 

@@ -5,13 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "config/ConfigNode.h"
 #include "harness/RunMetrics.h"
 #include "harness/ScenarioConfig.h"
+#include "slam_core/io/AtomicFile.h"
 
 namespace slamsim::harness {
 namespace fs = std::filesystem;
@@ -132,9 +131,12 @@ std::vector<std::uint64_t> readSeeds(const ConfigNode& root) {
   if (!root.requireValue("seeds").list) {
     // {first: 1, count: 10}
     const ConfigNode range = root.requireChild("seeds");
-    const long long first = range.getInt("first", 1, Range::nonNegative());
+    const long long first = range.getInt("first", 1, Range::closed(0, kMaxScenarioSeed));
     const long long count = range.requireInt("count", Range::closed(1, 100000));
     range.done();
+    if (first + count - 1 > kMaxScenarioSeed) {
+      range.fail("count", "the last seed would exceed the scenario's largest seed 9e15");
+    }
     for (long long i = 0; i < count; ++i) seeds.push_back(static_cast<std::uint64_t>(first + i));
     return seeds;
   }
@@ -142,7 +144,7 @@ std::vector<std::uint64_t> readSeeds(const ConfigNode& root) {
   std::set<std::uint64_t> seen;
   for (const ConfigValue& v : listed) {
     const std::optional<double> n = v.scalar ? asNumber(v.text) : std::nullopt;
-    if (!n || *n < 0 || *n != std::floor(*n) || *n > 9.007e15) {
+    if (!n || *n < 0 || *n != std::floor(*n) || *n > kMaxScenarioSeed) {
       v.fail("expected a non-negative integer seed, got '" + v.text + "'");
     }
     const auto seed = static_cast<std::uint64_t>(*n);
@@ -295,13 +297,6 @@ void checkFixedOverrides(const StudySpec& study, const ConfigValue& scenario,
   }
 }
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 std::string resolveScenario(const std::string& typed, const std::string& study_path,
                             const sim::ResourceLocator& resources) {
   const fs::path beside = fs::path(study_path).parent_path() / typed;
@@ -361,7 +356,7 @@ StudySpec loadStudy(const std::string& path, const sim::ResourceLocator& resourc
   const ConfigNode root = ConfigNode::loadFile(path, {});
   StudySpec study;
   study.source = path;
-  study.text = readText(path);
+  study.text = core::readFile(path);
   study.name = root.getString("name", fs::path(path).stem().string());
   study.description = root.getString("description", "");
   const ConfigValue scenario = root.requireValue("scenario");

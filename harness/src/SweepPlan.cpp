@@ -105,19 +105,19 @@ SweepPlan planSweep(const StudySpec& study, const sim::ResourceLocator& resource
     const size_t point = plan.points.size();
     plan.points.push_back(texts);
     plan.point_numbers.push_back(numbers);
+    ScenarioConfig config;
+    try {
+      config = loadScenario(study.scenario, overrides, resources);
+    } catch (const ConfigError& e) {
+      // Each value alone passed, so name the place of the point's first value.
+      const ParameterValue& first = study.dimensions.front().parameters.front().values[indices[0]];
+      throw ConfigError(first.where + ": the scenario rejects the combination " +
+                        describePoint(plan, point) + ": " + e.what());
+    }
     for (const std::uint64_t seed : study.seeds) {
-      std::vector<std::string> with_seed = overrides;
-      with_seed.push_back("seed=" + std::to_string(seed));  // as `slamsim run --seed` adds it
-      ScenarioConfig config;
-      try {
-        config = loadScenario(study.scenario, with_seed, resources);
-      } catch (const ConfigError& e) {
-        // Each value alone passed, so name the place of the point's first value.
-        const ParameterValue& first =
-            study.dimensions.front().parameters.front().values[indices[0]];
-        throw ConfigError(first.where + ": the scenario rejects the combination " +
-                          describePoint(plan, point) + ": " + e.what());
-      }
+      // `slamsim run --seed S` only sets the seed (readSeeds keeps it in the scenario's range),
+      // so the point's configuration with that seed is the run's effective configuration.
+      config.seed = seed;
       plan.runs.push_back({hashText(config.toJson().dump()), point, seed, overrides});
       checkNewRunIsDistinct(plan, study, indices, run_by_id);
     }

@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "harness/HtmlPage.h"
 #include "harness/LinePlot.h"
@@ -25,6 +23,14 @@ std::string fileSafe(const std::string& text) {
 std::string metricLabel(const std::string& metric) {
   const std::string unit = metricUnit(metric);
   return unit.empty() ? metric : metric + " (" + unit + ")";
+}
+
+// A point's mean with its 95 % interval as the error bar; one run has no interval, so none.
+void addMean(PlotSeries& series, const SampleSummary& stats) {
+  const bool spread = stats.n >= 2;
+  series.y.push_back(stats.mean);
+  series.y_low.push_back(spread ? stats.ci95_low : stats.mean);
+  series.y_high.push_back(spread ? stats.ci95_high : stats.mean);
 }
 
 // The curve a point belongs to in a plot against `parameter`: the values of every parameter of
@@ -67,10 +73,7 @@ SweepPlotImage plotMetric(const SweepResults& results, const std::string& metric
     PlotSeries& series = curves[key];
     series.x.push_back(p.numeric ? plan.point_numbers[point][parameter]
                                  : static_cast<double>(category[plan.points[point][parameter]]));
-    series.y.push_back(s->stats.mean);
-    const bool spread = s->stats.n >= 2;
-    series.y_low.push_back(spread ? s->stats.ci95_low : s->stats.mean);
-    series.y_high.push_back(spread ? s->stats.ci95_high : s->stats.mean);
+    addMean(series, s->stats);
   }
   LinePlot plot(axes);
   for (const std::string& key : curve_order) {
@@ -112,21 +115,12 @@ SweepPlotImage plotMetricAgainstMetric(const SweepResults& results, const std::s
     for (const auto& [x, point] : ordered) {
       const SampleSummary& y = results.summary(point, y_metric)->stats;
       series.x.push_back(x);
-      series.y.push_back(y.mean);
-      series.y_low.push_back(y.n >= 2 ? y.ci95_low : y.mean);
-      series.y_high.push_back(y.n >= 2 ? y.ci95_high : y.mean);
+      addMean(series, y);
     }
     plot.add(series);
   }
   return {"plots/" + fileSafe(y_metric) + "__vs__" + fileSafe(x_metric) + ".png", y_metric,
           x_metric, plot.renderPng()};
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 // The versions recorded by the finished runs (normally one).
@@ -136,10 +130,11 @@ std::string runVersions(const SweepResults& results, const SweepLayout& layout) 
     if (r.state != RunState::kFinished) continue;
     try {
       const auto j =
-          nlohmann::ordered_json::parse(readText(layout.runDir(r.run->id) + "/run.json"));
+          nlohmann::ordered_json::parse(core::readFile(layout.runDir(r.run->id) + "/run.json"));
       const std::string v = j.at("versions").dump();
       if (std::find(seen.begin(), seen.end(), v) == seen.end()) seen.push_back(v);
     } catch (const nlohmann::json::exception&) {
+    } catch (const core::IoError&) {
     }
   }
   std::string text;

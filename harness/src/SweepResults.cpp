@@ -88,10 +88,11 @@ size_t SweepResults::count(RunState state) const {
 }
 
 const PointSummary* SweepResults::summary(size_t point, const std::string& metric) const {
-  for (const PointSummary& s : summaries) {
-    if (s.point == point && s.metric == metric) return &s;
-  }
-  return nullptr;
+  // collectResults lays the summaries out point by point, each in `summarized` order.
+  const auto m = std::find(summarized.begin(), summarized.end(), metric);
+  const size_t index = point * summarized.size() + static_cast<size_t>(m - summarized.begin());
+  if (m == summarized.end() || index >= summaries.size()) return nullptr;
+  return &summaries[index];
 }
 
 SweepResults collectResults(const SweepPlan& plan, const SweepLayout& layout) {
@@ -114,16 +115,21 @@ SweepResults collectResults(const SweepPlan& plan, const SweepLayout& layout) {
   for (const std::string& m : wanted) {
     if (seen.count(m)) results.summarized.push_back(m);
   }
-  for (size_t point = 0; point < plan.points.size(); ++point) {
-    for (const std::string& metric : results.summarized) {
-      std::vector<double> values;
-      for (const RunRecord& r : results.records) {
-        if (r.run->point != point || r.state != RunState::kFinished) continue;
-        for (const auto& [name, value] : r.metrics) {
-          if (name == metric) values.push_back(value);
-        }
+  // values[point][metric]: each finished run's figures, gathered in one pass over the records.
+  std::vector<std::vector<std::vector<double>>> values(
+      plan.points.size(), std::vector<std::vector<double>>(results.summarized.size()));
+  for (const RunRecord& r : results.records) {
+    if (r.state != RunState::kFinished) continue;
+    for (const auto& [name, value] : r.metrics) {
+      const auto m = std::find(results.summarized.begin(), results.summarized.end(), name);
+      if (m != results.summarized.end()) {
+        values[r.run->point][static_cast<size_t>(m - results.summarized.begin())].push_back(value);
       }
-      results.summaries.push_back({point, metric, summarize(values)});
+    }
+  }
+  for (size_t point = 0; point < plan.points.size(); ++point) {
+    for (size_t m = 0; m < results.summarized.size(); ++m) {
+      results.summaries.push_back({point, results.summarized[m], summarize(values[point][m])});
     }
   }
   return results;

@@ -78,6 +78,9 @@ struct ScenarioConfig {
   nlohmann::ordered_json toJson() const;
 };
 
+// Largest `seed` a scenario accepts (integers up to it are exact as doubles).
+constexpr double kMaxScenarioSeed = 9.0e15;
+
 // Pipeline names `slam.pipeline` accepts (sensor names are SensorRegistry::names()).
 const std::vector<std::string>& knownPipelineNames();
 

@@ -37,7 +37,7 @@ struct SweepResults {
   std::vector<RunRecord> records;
   std::vector<std::string> metric_columns;
   std::vector<std::string> summarized;  // the study's metrics that some run reported
-  std::vector<PointSummary> summaries;  // per point, per summarised metric
+  std::vector<PointSummary> summaries;  // point by point, each in `summarized` order
 
   size_t count(RunState state) const;
   const PointSummary* summary(size_t point, const std::string& metric) const;
