@@ -40,6 +40,7 @@ slamsim_require_package(PNG DEBIAN libpng-dev)
 slamsim_require_package(BZip2 DEBIAN libbz2-dev)
 slamsim_require_package(nanoflann DEBIAN libnanoflann-dev)
 slamsim_require_package(Ceres 2.1 DEBIAN libceres-dev)
+slamsim_require_package(Boost 1.74 DEBIAN libboost-dev)
 slamsim_require_package(OpenCVImgproc DEBIAN "libopencv-core-dev libopencv-imgproc-dev")
 
 # Where the binaries find robots/, worlds/ and scenarios/ unless SLAMSIM_ROOT says otherwise.

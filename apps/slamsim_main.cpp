@@ -226,6 +226,8 @@ int main(int argc, char** argv) {
                       "override a key of the pipeline's slam: settings: key=value (repeatable)");
   dataset->add_option("--matcher", matcher,
                       "short for --set matcher=VALUE: icp or correlative (search, then ICP)");
+  dataset->add_option("--seed", dataset_options.seed,
+                      "seed of the pipeline's random draws (particle filters)");
   dataset->add_option("--out", dataset_out, "output directory")->required();
   dataset->add_flag("--force", dataset_force, "replace an existing output directory");
 

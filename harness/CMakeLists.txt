@@ -3,6 +3,7 @@
 add_library(slamsim_dataset
   src/DatasetRun.cpp
   src/OutputStaging.cpp
+  src/ProcessUsage.cpp
 )
 target_include_directories(slamsim_dataset PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(slamsim_dataset PUBLIC slam_core slamsim_config nlohmann_json::nlohmann_json)

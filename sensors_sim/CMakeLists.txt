@@ -9,7 +9,6 @@ add_library(slamsim_sensors
   src/Survey.cpp
   src/TotalStationSensor.cpp
   src/WheelEncoderSensor.cpp
-  src/noise/NoiseRng.cpp
   src/noise/ScalarNoise.cpp
 )
 target_include_directories(slamsim_sensors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -25,15 +25,25 @@ add_library(slam_core
   src/odometry/WheelOdometry.cpp
   src/pipelines/EkfOdometry.cpp
   src/pipelines/EkfOdometryPipeline.cpp
+  src/pipelines/GmappingPipeline.cpp
   src/pipelines/GraphSlamPipeline.cpp
   src/pipelines/LidarOdometry.cpp
   src/pipelines/LidarOdometryPipeline.cpp
   src/pipelines/PipelineRegistry.cpp
+  src/random/SeededRng.cpp
+  src/rbpf/KldSampling.cpp
+  src/rbpf/LowVarianceResampler.cpp
+  src/rbpf/ParticleSnapshot.cpp
+  src/rbpf/ParticleConvergence.cpp
+  src/rbpf/PoseGaussian.cpp
+  src/rbpf/RbpfFilter.cpp
+  src/rbpf/RbpfScanMatcher.cpp
+  src/rbpf/SharedTileMap.cpp
   src/scan_matching/BranchAndBoundMatcher.cpp
   src/scan_matching/CorrelativeScanMatcher.cpp
   src/scan_matching/LocalMap2d.cpp
   src/scan_matching/PointToLineIcp.cpp
 )
 target_include_directories(slam_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(slam_core PUBLIC Eigen3::Eigen slamsim_config PRIVATE PNG::PNG BZip2::BZip2 nanoflann::nanoflann Ceres::ceres
+target_link_libraries(slam_core PUBLIC Eigen3::Eigen slamsim_config PRIVATE PNG::PNG BZip2::BZip2 nanoflann::nanoflann Ceres::ceres Boost::headers
                       OpenCV::imgproc)

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "config/ConfigNode.h"
+#include "harness/ProcessUsage.h"
 #include "slam_core/geometry/TrajectoryInterpolation.h"
 #include "slam_core/io/AtomicFile.h"
 #include "slam_core/io/CarmenLogReader.h"
@@ -74,6 +75,7 @@ nlohmann::ordered_json DatasetResult::metricsJson(const DatasetOptions& options)
   nlohmann::ordered_json j;
   j["log"] = options.log_path;
   j["pipeline"] = options.pipeline;
+  j["seed"] = options.seed;
   j["settings"] = settings;
   j["scans"] = scans;
   j["no_return_range_m"] = no_return_range;
@@ -91,6 +93,9 @@ nlohmann::ordered_json DatasetResult::metricsJson(const DatasetOptions& options)
   }
   j["timing"] = {{"wall_time_s", wall_time},
                  {"real_time_factor", wall_time > 0.0 ? data_duration / wall_time : 0.0}};
+  const ProcessUsage usage = ProcessUsage::now();
+  j["timing"]["cpu_time_s"] = usage.cpu_time_s;
+  j["timing"]["peak_rss_mb"] = usage.peak_rss_mb;
   for (const core::PipelineCounter& c : counters) {
     if (c.timing) j["timing"][c.name] = c.value;
   }
@@ -127,7 +132,7 @@ DatasetResult runDataset(const DatasetOptions& options) {
     if (m.kind != core::CarmenMessage::Kind::kLaser) continue;
     // The map frame is the first odometry pose; the filters integrate the monotonic time
     // (Intel's stamps jitter backwards), the outputs keep the original stamps.
-    if (!pipeline) pipeline = entry->create(*settings, m.odometry);
+    if (!pipeline) pipeline = entry->create(*settings, m.odometry, options.seed);
     pipeline->addOdometry({m.monotonic_time, m.odometry, std::nullopt});
     core::LidarScan scan = m.scan;
     scan.time = m.monotonic_time;

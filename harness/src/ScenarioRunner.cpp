@@ -9,6 +9,7 @@
 #include "harness/DeliveryQueue.h"
 #include "harness/FaultInjector.h"
 #include "harness/FaultReport.h"
+#include "harness/ProcessUsage.h"
 #include "harness/RunReport.h"
 #include "harness/SensorRecorder.h"
 #include "harness/SensorRegistry.h"
@@ -132,6 +133,9 @@ nlohmann::ordered_json RunResult::metricsJson() const {
   j["passed"] = allExpectationsPassed();
   j["timing"] = {{"wall_time_s", wall_time},
                  {"real_time_factor", wall_time > 0.0 ? sim_duration / wall_time : 0.0}};
+  const ProcessUsage usage = ProcessUsage::now();
+  j["timing"]["cpu_time_s"] = usage.cpu_time_s;
+  j["timing"]["peak_rss_mb"] = usage.peak_rss_mb;
   for (const core::PipelineCounter& c : slam_counters) {
     if (c.timing) j["timing"]["slam_" + c.name] = c.value;
   }
@@ -202,7 +206,7 @@ class ScenarioRun : public SensorWiring {
     const core::PipelineEntry& entry =
         core::PipelineRegistry::instance().find(config_.slam_pipeline);
     // The harness shares the start frame: the map's origin is the start pose.
-    pipeline_ = entry.create(*config_.slam_settings, config_.start);
+    pipeline_ = entry.create(*config_.slam_settings, config_.start, config_.seed);
     if (config_.sensors.encoders) {
       pipeline_->addOdometry({0.0, odometry_.pose(), odometry_.velocity()});
     }

@@ -31,6 +31,8 @@ RunRecord readRecord(const PlannedRun& run, const SweepLayout& layout) {
       if (metrics.is_object()) {
         record.metrics = flattenMetrics(metrics);
         record.wall_time_s = metrics.value("/timing/wall_time_s"_json_pointer, 0.0);
+        record.cpu_time_s = metrics.value("/timing/cpu_time_s"_json_pointer, 0.0);
+        record.peak_rss_mb = metrics.value("/timing/peak_rss_mb"_json_pointer, 0.0);
         record.state = RunState::kFinished;
         return record;
       }
@@ -141,7 +143,7 @@ std::string resultsCsv(const SweepResults& results) {
   for (const SweepParameter& p : plan.parameters) out += "," + csvField(p.key);
   out += ",seed,status,exit_code";
   for (const std::string& m : results.metric_columns) out += "," + csvField(m);
-  out += ",wall_time_s\n";
+  out += ",wall_time_s,cpu_time_s,peak_rss_mb\n";
   for (const RunRecord& r : results.records) {
     out += r.run->id + "," + std::to_string(r.run->point);
     for (const std::string& v : plan.points[r.run->point]) out += "," + csvField(v);
@@ -153,7 +155,12 @@ std::string resultsCsv(const SweepResults& results) {
         if (name == m) out += formatNumber(value);
       }
     }
-    out += "," + (r.state == RunState::kFinished ? formatNumber(r.wall_time_s) : "") + "\n";
+    if (r.state == RunState::kFinished) {
+      out += "," + formatNumber(r.wall_time_s) + "," + formatNumber(r.cpu_time_s) + "," +
+             formatNumber(r.peak_rss_mb) + "\n";
+    } else {
+      out += ",,,\n";
+    }
   }
   return out;
 }

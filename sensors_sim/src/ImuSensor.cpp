@@ -8,7 +8,7 @@
 namespace slamsim::sensors {
 namespace {
 
-std::unique_ptr<ScalarNoise> makeAxis(const ImuAxisNoise& a, double rate, NoiseRng& rng) {
+std::unique_ptr<ScalarNoise> makeAxis(const ImuAxisNoise& a, double rate, core::SeededRng& rng) {
   ScalarNoiseSpec spec;
   spec.stddev = a.noise_density * std::sqrt(rate);
   spec.random_walk = a.random_walk;

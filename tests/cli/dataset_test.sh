@@ -3,7 +3,9 @@
 # lidar_odom (no loop closure) must beat the published scan-matching baseline of Kuemmerle et
 # al. (Intel < 0.220 m, ACES < 0.173 m); graph (loop closure) must reach Cartographer's figures
 # of Hess et al. 2016, Table II (Intel <= 0.0229 m, ACES <= 0.0375 m), with the relations found
-# beside the log. Bad input gives exit 2 and no output.
+# beside the log; gmapping_improved (particle filter, 30 particles, seed 0) must beat the
+# original OpenSLAM GMapping's final path on this kind of machine (ROS defaults: Intel 0.039 m,
+# ACES 0.050 m). Bad input gives exit 2 and no output.
 # Logs: $SLAMSIM_CARMEN_DIR, else ../shared/data/carmen beside the source tree.
 set -u
 bin=$1
@@ -17,7 +19,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failures=0
 passed=0
-for spec in lidar_odom:intel:0.220 lidar_odom:aces:0.173 graph:intel:0.0229 graph:aces:0.0375; do
+for spec in lidar_odom:intel:0.220 lidar_odom:aces:0.173 graph:intel:0.0229 graph:aces:0.0375 \
+            gmapping_improved:intel:0.039 gmapping_improved:aces:0.050; do
   IFS=: read -r pipeline name bar <<<"$spec"
   out="$work/$pipeline-$name"
   if ! "$bin" dataset "$data/$name.clf.bz2" --pipeline "$pipeline" --out "$out" >"$out.txt"; then
@@ -54,6 +57,9 @@ bad "malformed log" "broken.clf:2" "$bin" dataset "$work/broken.clf" --out "$wor
 bad "unknown pipeline" "unknown pipeline" "$bin" dataset "$data/aces.clf.bz2" --pipeline magic --out "$work/bad"
 bad "unknown matcher" "matcher" "$bin" dataset "$data/aces.clf.bz2" --matcher magic --out "$work/bad"
 bad "pipeline needing an IMU" "needs an IMU" "$bin" dataset "$data/aces.clf.bz2" --pipeline ekf_lei --out "$work/bad"
+bad "bad particle count" "particles" "$bin" dataset "$data/aces.clf.bz2" --pipeline gmapping --set particles=0 --out "$work/bad"
+bad "bad KLD schedule" "kld.schedule" "$bin" dataset "$data/aces.clf.bz2" --pipeline gmapping_improved --set kld.schedule=often --out "$work/bad"
+bad "KLD key on gmapping" "kld" "$bin" dataset "$data/aces.clf.bz2" --pipeline gmapping --set kld.epsilon=0.1 --out "$work/bad"
 bad "bad pipeline setting" "loop_closure.threshold" "$bin" dataset "$data/aces.clf.bz2" --pipeline graph --set loop_closure.threshold=2 --out "$work/bad"
 bad "missing relations" "cannot read" "$bin" dataset "$data/aces.clf.bz2" --relations "$work/none" --out "$work/bad"
 echo "$passed passed, $failures failed"

@@ -17,7 +17,7 @@ if ! slurm_local_start "$work/slurm"; then
 fi
 failures=0
 study=$tests/cli/studies/pipelines_2x2.yaml
-no_wall() { cut -d, -f"1-$(($(head -1 "$1" | tr ',' '\n' | wc -l) - 1))" "$1"; }
+no_wall() { cut -d, -f"1-$(($(head -1 "$1" | tr ',' '\n' | wc -l) - 3))" "$1"; }  # drops the cost columns
 
 "$bin" sweep "$study" --out "$work/local" --jobs 2 >"$work/local.out" 2>&1 ||
   { echo "FAIL local sweep"; cat "$work/local.out"; exit 1; }

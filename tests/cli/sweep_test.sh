@@ -13,7 +13,7 @@ failures=0
 pass() { echo "ok   $1"; }
 fail() { echo "FAIL $1"; failures=$((failures + 1)); }
 study=$tests/cli/studies/living_room_3x3.yaml
-no_wall() { cut -d, -f"1-$(($(head -1 "$1" | tr ',' '\n' | wc -l) - 1))" "$1"; }
+no_wall() { cut -d, -f"1-$(($(head -1 "$1" | tr ',' '\n' | wc -l) - 3))" "$1"; }  # drops the cost columns
 partials() { find "$1" -name '*.partial-*' | wc -l; }
 
 # 1. The study on one worker, then on two.

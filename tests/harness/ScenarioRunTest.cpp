@@ -49,7 +49,7 @@ TEST(ScenarioRunTest, LidarOdometryMapsTheLivingRoom) {
 }
 
 // ekf_lei (laser + encoders + gyro and accelerometer) with default noise on the same run: the
-// issue's bar.
+// accuracy docs/RESULTS.md reports for it, with margin.
 TEST(ScenarioRunTest, EkfLeiMapsTheLivingRoom) {
   const ScenarioConfig c = loadScenario(
       test::sourceDir() + "/scenarios/living_room_slam.yaml",
@@ -112,6 +112,25 @@ TEST(ScenarioRunTest, GraphClosesTrueLoopsInTheLivingRoom) {
   EXPECT_EQ(r.estimate.size(), r.estimate_online.size());
   ASSERT_EQ(r.slam_files.size(), 1u);
   EXPECT_EQ(r.slam_files[0].name, "graph.g2o");
+}
+
+// gmapping_improved (particle filter, selective resampling with KLD-sampling) with default
+// settings on the same run: within 3 cm of the truth, and the best particle's map matches the
+// floor plan.
+TEST(ScenarioRunTest, GmappingImprovedMapsTheLivingRoom) {
+  const ScenarioConfig c = loadScenario(test::sourceDir() + "/scenarios/living_room_slam.yaml",
+                                        {"slam.pipeline=gmapping_improved"}, kResources);
+  const RunResult r = runScenario(c);
+  ASSERT_TRUE(r.trajectory_errors.has_value());
+  ASSERT_TRUE(r.map_agreement.has_value());
+  std::printf("gmapping_improved: ATE %.4f m (online %.4f), IoU %.3f\n",
+              r.trajectory_errors->ate_rmse, r.online_errors->ate_rmse, r.map_agreement->iou);
+  EXPECT_LE(r.trajectory_errors->ate_rmse, 0.03);
+  EXPECT_GE(r.map_agreement->iou, 0.8);
+  EXPECT_EQ(r.estimate.size(), r.estimate_online.size());
+  bool has_particle_log = false;
+  for (const core::PipelineFile& f : r.slam_files) has_particle_log |= f.name == "particles.csv";
+  EXPECT_TRUE(has_particle_log);
 }
 
 TEST(ScenarioRunTest, ExpectationFailureIsReported) {

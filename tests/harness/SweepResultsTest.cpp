@@ -253,7 +253,8 @@ class SweepFolderTest : public ::testing::Test {
     };
     // Point 0: two finished runs and one failure.
     metrics(0, R"({"slam": {"ate_rmse_m": 0.1, "map": {"iou": 0.9}},
-                   "route": {"end_error_m": 0.25}, "timing": {"wall_time_s": 3.5}})");
+                   "route": {"end_error_m": 0.25},
+                   "timing": {"wall_time_s": 3.5, "cpu_time_s": 3.25, "peak_rss_mb": 40.5}})");
     metrics(1, R"({"slam": {"ate_rmse_m": 0.2, "map": {"iou": 0.8}},
                    "timing": {"wall_time_s": 4.0}})");
     writeFile(layout_.failure(plan_.runs[2].id),
@@ -330,24 +331,26 @@ TEST_F(SweepFolderTest, ResultsCsvHasOneRowPerRunInPlanOrder) {
   ASSERT_EQ(rows.size(), 7u) << csv;
   EXPECT_EQ(rows[0], std::string("run_id,point,") + kSigma +
                          ",slam.pipeline,seed,status,exit_code,slam.ate_rmse_m,slam.map.iou,"
-                         "route.end_error_m,passed,wall_time_s");
+                         "route.end_error_m,passed,wall_time_s,cpu_time_s,peak_rss_mb");
   const std::vector<std::vector<std::string>> expected = {
-      {plan_.runs[0].id, "0", "0.01", "graph", "1", "finished", "", "0.1", "0.9", "0.25", "",
-       "3.5"},
-      {plan_.runs[1].id, "0", "0.01", "graph", "2", "finished", "", "0.2", "0.8", "", "", "4"},
-      {plan_.runs[2].id, "0", "0.01", "graph", "3", "failed", "2", "", "", "", "", ""},
-      {plan_.runs[3].id, "1", "0.05", kOddPipeline, "1", "finished", "", "0.4", "", "", "1", "2"},
+      {plan_.runs[0].id, "0", "0.01", "graph", "1", "finished", "", "0.1", "0.9", "0.25", "", "3.5",
+       "3.25", "40.5"},
+      {plan_.runs[1].id, "0", "0.01", "graph", "2", "finished", "", "0.2", "0.8", "", "", "4", "0",
+       "0"},
+      {plan_.runs[2].id, "0", "0.01", "graph", "3", "failed", "2", "", "", "", "", "", "", ""},
+      {plan_.runs[3].id, "1", "0.05", kOddPipeline, "1", "finished", "", "0.4", "", "", "1", "2",
+       "0", "0"},
   };
   for (size_t i = 0; i < expected.size(); ++i) {
     EXPECT_EQ(csvFields(rows[i + 1]), expected[i]) << rows[i + 1];
   }
   const std::vector<std::string> corrupt = csvFields(rows[5]);
-  ASSERT_EQ(corrupt.size(), 12u);
+  ASSERT_EQ(corrupt.size(), 14u);
   EXPECT_EQ(corrupt[0], plan_.runs[4].id);
   EXPECT_EQ(corrupt[5], "failed");
   EXPECT_EQ(csvFields(rows[6]),
             (std::vector<std::string>{plan_.runs[5].id, "1", "0.05", kOddPipeline, "3", "not run",
-                                      "", "", "", "", "", ""}));
+                                      "", "", "", "", "", "", "", ""}));
   // The comma inside the categorical value is quoted, not a column break.
   EXPECT_NE(rows[4].find(",\"{rate: 200, x: 1}\","), std::string::npos) << rows[4];
 }

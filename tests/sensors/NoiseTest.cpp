@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "SensorTestSupport.h"
-#include "sensors_sim/noise/NoiseRng.h"
 #include "sensors_sim/noise/ScalarNoise.h"
+#include "slam_core/random/SeededRng.h"
 
 namespace slamsim::sensors {
 namespace {
@@ -13,7 +13,7 @@ using test::mean;
 using test::stddev;
 
 TEST(NoiseRngTest, StreamsDependOnSeedAndNameOnly) {
-  NoiseRng a(42, "lidar2d"), b(42, "lidar2d"), c(42, "imu"), d(43, "lidar2d");
+  core::SeededRng a(42, "lidar2d"), b(42, "lidar2d"), c(42, "imu"), d(43, "lidar2d");
   const std::uint64_t first = a.next();
   EXPECT_EQ(first, b.next());
   EXPECT_NE(first, c.next());
@@ -24,18 +24,18 @@ TEST(NoiseRngTest, KnownFirstValuesPinTheSequenceAcrossPlatforms) {
   // Golden values of the stream (seed 1, "lidar2d"), recorded once: xoshiro256** and the
   // polar method use only integer and IEEE arithmetic, so every platform must give these
   // exact numbers. If they change, every recorded noise stream changes: a deliberate decision.
-  NoiseRng raw(1, "lidar2d");
+  core::SeededRng raw(1, "lidar2d");
   EXPECT_EQ(raw.next(), 0x606e15f2f6bd4594ULL);
   EXPECT_EQ(raw.next(), 0xc3cea0f723657efdULL);
   EXPECT_EQ(raw.next(), 0xe32d1afa6f8bb494ULL);
-  NoiseRng rng(1, "lidar2d");
+  core::SeededRng rng(1, "lidar2d");
   EXPECT_EQ(rng.uniform(), 0.3766797750638391);
   EXPECT_EQ(rng.gaussian(), 0.28415423309100502);
   EXPECT_EQ(rng.gaussian(), 0.41561011900049272);
 }
 
 TEST(NoiseRngTest, GaussianHasUnitMomentsOver200kSamples) {
-  NoiseRng rng(7, "test");
+  core::SeededRng rng(7, "test");
   std::vector<double> v(200000);
   for (double& x : v) x = rng.gaussian();
   EXPECT_NEAR(mean(v), 0.0, 0.01);
@@ -46,7 +46,7 @@ TEST(NoiseRngTest, GaussianHasUnitMomentsOver200kSamples) {
 }
 
 TEST(ScalarNoiseTest, WhiteNoiseBiasAndScale) {
-  NoiseRng rng(3, "scalar");
+  core::SeededRng rng(3, "scalar");
   ScalarNoiseSpec spec;
   spec.stddev = 0.5;
   spec.bias_mean = 2.0;
@@ -59,7 +59,7 @@ TEST(ScalarNoiseTest, WhiteNoiseBiasAndScale) {
 }
 
 TEST(ScalarNoiseTest, GaussMarkovBiasIsStationaryWithItsCorrelation) {
-  NoiseRng rng(5, "gm");
+  core::SeededRng rng(5, "gm");
   ScalarNoiseSpec spec;
   spec.dynamic_bias_stddev = 0.3;
   spec.dynamic_bias_correlation_time = 1.0;
@@ -80,7 +80,7 @@ TEST(ScalarNoiseTest, RandomWalkVarianceGrowsLinearly) {
   // 2000 independent walks of 100 s each: the final bias has sigma = random_walk * sqrt(100).
   std::vector<double> finals;
   for (int k = 0; k < 2000; ++k) {
-    NoiseRng rng(k, "rw");
+    core::SeededRng rng(k, "rw");
     ScalarNoiseSpec spec;
     spec.random_walk = 0.02;
     ScalarNoise noise(spec, rng);
@@ -91,7 +91,7 @@ TEST(ScalarNoiseTest, RandomWalkVarianceGrowsLinearly) {
 }
 
 TEST(ScalarNoiseTest, QuantizationAndSaturation) {
-  NoiseRng rng(1, "q");
+  core::SeededRng rng(1, "q");
   ScalarNoiseSpec spec;
   spec.precision = 0.25;
   spec.max = 1.0;

@@ -17,11 +17,12 @@ std::shared_ptr<const PipelineSettings> readSettings(const PipelineEntry& entry,
 
 TEST(PipelineRegistryTest, KnowsEveryPipelineByName) {
   const std::vector<std::string> names = PipelineRegistry::instance().names();
-  for (const char* n : {"lidar_odom", "ekf_le", "ekf_lei", "graph"}) {
+  for (const char* n :
+       {"lidar_odom", "ekf_le", "ekf_lei", "graph", "gmapping", "gmapping_improved"}) {
     EXPECT_TRUE(PipelineRegistry::instance().has(n)) << n;
     EXPECT_EQ(PipelineRegistry::instance().find(n).name, n);
   }
-  EXPECT_EQ(names.size(), 4u);
+  EXPECT_EQ(names.size(), 6u);
 }
 
 TEST(PipelineRegistryTest, UnknownNameListsTheKnownOnes) {
@@ -80,7 +81,7 @@ TEST(PipelineRegistryTest, EveryPipelineRunsFromItsEntry) {
   for (const std::string& n : PipelineRegistry::instance().names()) {
     const PipelineEntry& entry = PipelineRegistry::instance().find(n);
     auto settings = entry.read(config::ConfigNode::loadString("{}", "d"));
-    std::unique_ptr<SlamPipeline> p = entry.create(*settings, origin);
+    std::unique_ptr<SlamPipeline> p = entry.create(*settings, origin, 0);
     for (int i = 0; i < 5; ++i) {
       p->addOdometry({0.1 * i, {0.0, 0.0, 0.0}, Twist2{}});
       ImuSample imu;

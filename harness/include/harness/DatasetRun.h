@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -19,6 +20,7 @@ struct DatasetOptions {
   std::string relations_path;  // ground-truth relations; empty: LOG's stem + .relations if any
   std::string pipeline = "lidar_odom";
   std::vector<std::string> overrides;  // the pipeline's slam: keys, "key=value"
+  std::uint64_t seed = 0;              // for pipelines that draw random numbers
 };
 
 struct DatasetResult {

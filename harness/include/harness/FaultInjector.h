@@ -7,12 +7,12 @@
 #include <vector>
 
 #include "harness/FaultPlan.h"
-#include "sensors_sim/noise/NoiseRng.h"
 #include "slam_core/messages/ImuSample.h"
 #include "slam_core/messages/LidarScan.h"
 #include "slam_core/messages/PointCloud.h"
 #include "slam_core/messages/TotalStationObservation.h"
 #include "slam_core/messages/WheelEncoderSample.h"
+#include "slam_core/random/SeededRng.h"
 
 namespace slamsim::harness {
 
@@ -43,15 +43,15 @@ class FaultInjector {
  private:
   struct Active {
     const Fault* fault;
-    sensors::NoiseRng* rng;
+    core::SeededRng* rng;
     std::int64_t* affected;
   };
   // The faults of `types` active at `time`.
   std::vector<Active> active(std::initializer_list<FaultType> types, double time);
-  double randomSign(sensors::NoiseRng& rng) { return rng.uniform() < 0.5 ? -1.0 : 1.0; }
+  double randomSign(core::SeededRng& rng) { return rng.uniform() < 0.5 ? -1.0 : 1.0; }
 
   std::vector<Fault> faults_;
-  std::vector<sensors::NoiseRng> rngs_;
+  std::vector<core::SeededRng> rngs_;
   std::vector<std::int64_t> affected_;
 
   // Encoder counts as reported: the true increments times each wheel's gain, accumulated.

@@ -19,7 +19,11 @@ struct RunRecord {
   int exit_code = 0;
   std::string message;  // why it failed
   std::vector<std::pair<std::string, double>> metrics;
+  // What the run cost (metrics.json's timing block): never deterministic, so kept apart from
+  // the metrics.
   double wall_time_s = 0.0;
+  double cpu_time_s = 0.0;
+  double peak_rss_mb = 0.0;
 };
 
 // One metric at one parameter point over its seeds.
@@ -46,8 +50,9 @@ struct SweepResults {
 SweepResults collectResults(const SweepPlan& plan, const SweepLayout& layout);
 
 // results.csv: one row per run (id, point, parameters, seed, status, exit code, every metric,
-// wall time). summary.csv: one row per point and metric (n, mean, std, median, min, max, 95 %
-// confidence interval). Empty cells where a value does not exist.
+// then the cost columns wall_time_s, cpu_time_s, peak_rss_mb). summary.csv: one row per point and
+// metric (n, mean, std, median, min, max, 95 % confidence interval). Empty cells where a value does
+// not exist.
 std::string resultsCsv(const SweepResults& results);
 std::string summaryCsv(const SweepResults& results);
 

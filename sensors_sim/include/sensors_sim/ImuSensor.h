@@ -7,10 +7,10 @@
 #include <string>
 
 #include "config/ConfigNode.h"
-#include "sensors_sim/noise/NoiseRng.h"
 #include "sensors_sim/noise/ScalarNoise.h"
 #include "sim/Scene.h"
 #include "slam_core/messages/ImuSample.h"
+#include "slam_core/random/SeededRng.h"
 
 namespace slamsim::sensors {
 
@@ -82,7 +82,7 @@ class ImuSensor {
   ImuConfig config_;
   const sim::Scene& scene_;
   int site_;
-  NoiseRng rng_;
+  core::SeededRng rng_;
   // Site state at the previous sample: world-frame orientation and linear velocity.
   bool has_previous_ = false;
   double previous_time_ = 0.0;

@@ -6,9 +6,9 @@
 
 #include "config/ConfigNode.h"
 #include "sensors_sim/RayCaster.h"
-#include "sensors_sim/noise/NoiseRng.h"
 #include "sim/Scene.h"
 #include "slam_core/messages/LidarScan.h"
+#include "slam_core/random/SeededRng.h"
 
 namespace slamsim::sensors {
 
@@ -82,7 +82,7 @@ class Lidar2dSensor {
   const sim::Scene& scene_;
   int site_;
   RayCaster rays_;
-  NoiseRng rng_;
+  core::SeededRng rng_;
   double increment_;
   double bias_;
   std::int64_t scan_index_ = 0;

@@ -7,9 +7,9 @@
 
 #include "config/ConfigNode.h"
 #include "sensors_sim/RayCaster.h"
-#include "sensors_sim/noise/NoiseRng.h"
 #include "sim/Scene.h"
 #include "slam_core/messages/PointCloud.h"
+#include "slam_core/random/SeededRng.h"
 
 namespace slamsim::sensors {
 
@@ -83,7 +83,7 @@ class Lidar3dSensor {
   const sim::Scene& scene_;
   int site_;
   RayCaster rays_;
-  NoiseRng rng_;
+  core::SeededRng rng_;
   std::int64_t next_point_ = 0;  // index of the next point overall
   core::PointCloud cloud_;
   // Per-step scratch, reused so the every-step call allocates nothing in steady state.

@@ -9,9 +9,9 @@
 
 #include "config/ConfigNode.h"
 #include "sensors_sim/EglContext.h"
-#include "sensors_sim/noise/NoiseRng.h"
 #include "sim/Scene.h"
 #include "slam_core/messages/RgbdFrame.h"
+#include "slam_core/random/SeededRng.h"
 
 namespace slamsim::sensors {
 
@@ -73,7 +73,7 @@ class RgbdCamera {
   RgbdConfig config_;
   sim::Scene& scene_;
   EglContext egl_;
-  NoiseRng rng_;
+  core::SeededRng rng_;
   int camera_id_;
   core::CameraIntrinsics intrinsics_;
   mjvScene vscene_;

@@ -8,9 +8,9 @@
 #include "config/ConfigNode.h"
 #include "sensors_sim/RayCaster.h"
 #include "sensors_sim/Survey.h"
-#include "sensors_sim/noise/NoiseRng.h"
 #include "sim/Scene.h"
 #include "slam_core/messages/TotalStationObservation.h"
+#include "slam_core/random/SeededRng.h"
 
 namespace slamsim::sensors {
 
@@ -73,7 +73,7 @@ class TotalStationSensor {
   const sim::Scene& scene_;
   int prism_site_;
   RayCaster rays_;
-  NoiseRng rng_;
+  core::SeededRng rng_;
   std::int64_t next_index_ = 0;
   bool surveyed_ = false;
   std::int64_t attempts_ = 0;

@@ -4,9 +4,9 @@
 #include <cstdint>
 
 #include "config/ConfigNode.h"
-#include "sensors_sim/noise/NoiseRng.h"
 #include "sim/Scene.h"
 #include "slam_core/messages/WheelEncoderSample.h"
+#include "slam_core/random/SeededRng.h"
 
 namespace slamsim::sensors {
 
@@ -42,7 +42,7 @@ class WheelEncoderSensor {
  private:
   WheelEncoderConfig config_;
   const sim::Scene& scene_;
-  NoiseRng rng_;
+  core::SeededRng rng_;
   int ticks_per_rev_;
   std::array<std::int64_t, 4> last_true_{};
   std::array<std::int64_t, 4> counted_{};

@@ -11,7 +11,8 @@ bool ScalarNoiseSpec::isZero() const {
          precision == 0.0;
 }
 
-ScalarNoise::ScalarNoise(const ScalarNoiseSpec& spec, NoiseRng& rng) : spec_(spec), rng_(rng) {
+ScalarNoise::ScalarNoise(const ScalarNoiseSpec& spec, core::SeededRng& rng)
+    : spec_(spec), rng_(rng) {
   constant_bias_ = spec.bias_mean + spec.bias_stddev * rng_.gaussian();
   if (spec.dynamic_bias_correlation_time > 0.0) {
     dynamic_bias_ = spec.dynamic_bias_stddev * rng_.gaussian();  // start in steady state

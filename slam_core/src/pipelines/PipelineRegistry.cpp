@@ -1,6 +1,7 @@
 #include "slam_core/pipelines/PipelineRegistry.h"
 
 #include "slam_core/pipelines/EkfOdometryPipeline.h"
+#include "slam_core/pipelines/GmappingPipeline.h"
 #include "slam_core/pipelines/GraphSlamPipeline.h"
 #include "slam_core/pipelines/LidarOdometryPipeline.h"
 
@@ -12,17 +13,17 @@ PipelineRegistry makeRegistry() {
   // One line per pipeline: name, what it is, the inputs it needs, how it is built.
   r.add(makePipelineEntry<LidarOdometrySettings>(
       "lidar_odom", "scan-to-local-map ICP, predicted by wheel odometry when present",
-      {false, false, true}, [](const LidarOdometrySettings& s, const Pose2& origin) {
+      {false, false, true}, [](const LidarOdometrySettings& s, const Pose2& origin, std::uint64_t) {
         return std::make_unique<LidarOdometryPipeline>(s, origin);
       }));
   r.add(makePipelineEntry<EkfLeSettings>(
       "ekf_le", "EKF of wheel odometry and scan matches", {true, false, true},
-      [](const EkfLeSettings&, const Pose2& origin) {
+      [](const EkfLeSettings&, const Pose2& origin, std::uint64_t) {
         return std::make_unique<EkfOdometryPipeline>(EkfOdometrySettings{}, origin);
       }));
   r.add(makePipelineEntry<EkfLeiSettings>(
       "ekf_lei", "EKF of IMU, wheel odometry and scan matches", {true, true, true},
-      [](const EkfLeiSettings& s, const Pose2& origin) {
+      [](const EkfLeiSettings& s, const Pose2& origin, std::uint64_t) {
         EkfOdometrySettings settings;
         settings.use_imu = true;
         settings.imu = s.imu_noise;
@@ -30,8 +31,26 @@ PipelineRegistry makeRegistry() {
       }));
   r.add(makePipelineEntry<GraphSlamSettings>(
       "graph", "pose graph of scan-matched keyframes with loop closure (Ceres)",
-      {false, false, true}, [](const GraphSlamSettings& s, const Pose2& origin) {
+      {false, false, true}, [](const GraphSlamSettings& s, const Pose2& origin, std::uint64_t) {
         return std::make_unique<GraphSlamPipeline>(s, origin);
+      }));
+  r.add(makePipelineEntry<GmappingSettings>(
+      "gmapping",
+      "Rao-Blackwellized particle filter with the improved proposal, selective resampling",
+      {true, false, true}, [](const GmappingSettings& s, const Pose2& origin, std::uint64_t seed) {
+        return std::make_unique<GmappingPipeline>(s, origin, seed);
+      }));
+  r.add(makePipelineEntry<GmappingImprovedSettings>(
+      "gmapping_improved", "gmapping with selective resampling and KLD-sampling alternated",
+      {true, false, true},
+      [](const GmappingImprovedSettings& s, const Pose2& origin, std::uint64_t seed) {
+        GmappingSettings settings = s.gmapping;
+        settings.filter.scheme = s.kld.schedule;
+        settings.filter.kld = s.kld.kld;
+        if (settings.filter.kld.max_particles == 0) {
+          settings.filter.kld.max_particles = settings.filter.particles;
+        }
+        return std::make_unique<GmappingPipeline>(settings, origin, seed);
       }));
   return r;
 }

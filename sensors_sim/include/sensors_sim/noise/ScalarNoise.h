@@ -3,7 +3,7 @@
 #include <limits>
 
 #include "config/ConfigNode.h"
-#include "sensors_sim/noise/NoiseRng.h"
+#include "slam_core/random/SeededRng.h"
 
 namespace slamsim::sensors {
 
@@ -43,7 +43,7 @@ struct ScalarNoiseSpec {
 class ScalarNoise {
  public:
   // Draws the turn-on bias from `rng` now.
-  ScalarNoise(const ScalarNoiseSpec& spec, NoiseRng& rng);
+  ScalarNoise(const ScalarNoiseSpec& spec, core::SeededRng& rng);
 
   // The measured value of `truth`, `dt` seconds after the previous call (drives the biases).
   double apply(double truth, double dt);
@@ -51,7 +51,7 @@ class ScalarNoise {
 
  private:
   ScalarNoiseSpec spec_;
-  NoiseRng& rng_;
+  core::SeededRng& rng_;
   double constant_bias_ = 0.0;
   double dynamic_bias_ = 0.0;
   double walk_bias_ = 0.0;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -21,14 +22,15 @@ class PipelineSettings {
 };
 
 // One registered pipeline: its name, the inputs it cannot work without, its settings reader and
-// its factory. `create` receives the settings `read` returned.
+// its factory. `create` receives the settings `read` returned, the map frame's origin and the
+// run's seed (a pipeline that draws random numbers seeds them from it).
 struct PipelineEntry {
   std::string name;
   std::string description;
   PipelineInputs needs;
   std::function<std::shared_ptr<const PipelineSettings>(const config::ConfigNode& slam)> read;
-  std::function<std::unique_ptr<SlamPipeline>(const PipelineSettings& settings,
-                                              const Pose2& origin)>
+  std::function<std::unique_ptr<SlamPipeline>(const PipelineSettings& settings, const Pose2& origin,
+                                              std::uint64_t seed)>
       create;
 };
 
@@ -50,7 +52,7 @@ class FieldSettings : public PipelineSettings {
 };
 
 // An entry for a pipeline configured by `Settings` (a struct with fields()) and built by
-// `factory(const Settings&, const Pose2& origin)`.
+// `factory(const Settings&, const Pose2& origin, std::uint64_t seed)`.
 template <class Settings, class Factory>
 PipelineEntry makePipelineEntry(std::string name, std::string description, PipelineInputs needs,
                                 Factory factory) {
@@ -63,9 +65,9 @@ PipelineEntry makePipelineEntry(std::string name, std::string description, Pipel
     config::readFields(slam, settings);
     return std::make_shared<FieldSettings<Settings>>(settings);
   };
-  entry.create = [factory](const PipelineSettings& settings,
-                           const Pose2& origin) -> std::unique_ptr<SlamPipeline> {
-    return factory(static_cast<const FieldSettings<Settings>&>(settings).value, origin);
+  entry.create = [factory](const PipelineSettings& settings, const Pose2& origin,
+                           std::uint64_t seed) -> std::unique_ptr<SlamPipeline> {
+    return factory(static_cast<const FieldSettings<Settings>&>(settings).value, origin, seed);
   };
   return entry;
 }

@@ -1,8 +1,8 @@
-#include "sensors_sim/noise/NoiseRng.h"
+#include "slam_core/random/SeededRng.h"
 
 #include <cmath>
 
-namespace slamsim::sensors {
+namespace slamsim::core {
 namespace {
 
 std::uint64_t splitMix64(std::uint64_t& x) {
@@ -25,12 +25,12 @@ std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); 
 
 }  // namespace
 
-NoiseRng::NoiseRng(std::uint64_t scenario_seed, const std::string& stream_name) {
-  std::uint64_t x = scenario_seed ^ rotl(fnv1a(stream_name), 17);
+SeededRng::SeededRng(std::uint64_t seed, const std::string& stream_name) {
+  std::uint64_t x = seed ^ rotl(fnv1a(stream_name), 17);
   for (std::uint64_t& s : state_) s = splitMix64(x);
 }
 
-std::uint64_t NoiseRng::next() {
+std::uint64_t SeededRng::next() {
   const std::uint64_t result = rotl(state_[1] * 5, 7) * 9;
   const std::uint64_t t = state_[1] << 17;
   state_[2] ^= state_[0];
@@ -42,9 +42,9 @@ std::uint64_t NoiseRng::next() {
   return result;
 }
 
-double NoiseRng::uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+double SeededRng::uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
-double NoiseRng::gaussian() {
+double SeededRng::gaussian() {
   if (has_spare_) {
     has_spare_ = false;
     return spare_;
@@ -61,4 +61,4 @@ double NoiseRng::gaussian() {
   return u * factor;
 }
 
-}  // namespace slamsim::sensors
+}  // namespace slamsim::core
