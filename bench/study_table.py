@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Prints a sweep's summary.csv as the Markdown table docs/RESULTS.md shows: one row per
-parameter point, one column per study metric, "mean ± std" over the seeds.
+parameter point, one column per study metric, "mean ± std" over the seeds, then the mean CPU
+time and peak memory of the finished runs (results.csv's cost columns, when it has them).
 
 Usage: bench/study_table.py DIR [--digits 4]   (DIR: the --out of `slamsim sweep`)
 """
@@ -29,10 +30,22 @@ def main():
         if r["std"] != "":
             text += f" ± {float(r['std']):.{digits}g}"
         cells[(int(r["point"]), r["metric"])] = text
-    print("| " + " | ".join(keys + metrics) + " |")
-    print("|" + "---|" * (len(keys) + len(metrics)))
+    costs = {}
+    cost_names = ["cpu_time_s", "peak_rss_mb"]
+    runs = list(csv.DictReader(open(f"{folder}/results.csv")))
+    if runs and all(c in runs[0] for c in cost_names):
+        for c in cost_names:
+            for point in range(len(plan["points"])):
+                vals = [float(r[c]) for r in runs
+                        if int(r["point"]) == point and r["status"] == "finished" and r[c] != ""]
+                costs[(point, c)] = f"{sum(vals) / len(vals):.{digits}g}" if vals else ""
+    else:
+        cost_names = []
+    print("| " + " | ".join(keys + metrics + cost_names) + " |")
+    print("|" + "---|" * (len(keys) + len(metrics) + len(cost_names)))
     for point, values in enumerate(plan["points"]):
         row = values + [cells.get((point, m), "") for m in metrics]
+        row += [costs.get((point, c), "") for c in cost_names]
         print("| " + " | ".join(row) + " |")
 
 

@@ -44,6 +44,15 @@ slamsim_test(slam_core_tests
     slam_core/PcdFileTest.cpp
     slam_core/MapImageTest.cpp
     slam_core/LocalMap2dTest.cpp
+    slam_core/KldSamplingTest.cpp
+    slam_core/LowVarianceResamplerTest.cpp
+    slam_core/PoseGaussianTest.cpp
+    slam_core/SharedTileMapTest.cpp
+    slam_core/RbpfScanMatcherTest.cpp
+    slam_core/ParticleConvergenceTest.cpp
+    slam_core/RbpfFilterTest.cpp
+    slam_core/ParticleSnapshotTest.cpp
+    slam_core/GmappingPipelineTest.cpp
   LIBS slam_core ZLIB::ZLIB)
 
 slamsim_test(dataset_tests

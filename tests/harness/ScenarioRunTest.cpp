@@ -114,12 +114,14 @@ TEST(ScenarioRunTest, GraphClosesTrueLoopsInTheLivingRoom) {
   EXPECT_EQ(r.slam_files[0].name, "graph.g2o");
 }
 
-// gmapping_improved (particle filter, selective resampling with KLD-sampling) with default
-// settings on the same run: within 3 cm of the truth, and the best particle's map matches the
-// floor plan.
+// gmapping_improved (particle filter, selective resampling with KLD-sampling) on the same run:
+// within 3 cm of the truth, and the best particle's map matches the floor plan. 3 cm cells:
+// the room's walls lie on a 5 cm grid, which at 5 cm cells puts them on the borders between
+// cells (docs/SLAM.md).
 TEST(ScenarioRunTest, GmappingImprovedMapsTheLivingRoom) {
-  const ScenarioConfig c = loadScenario(test::sourceDir() + "/scenarios/living_room_slam.yaml",
-                                        {"slam.pipeline=gmapping_improved"}, kResources);
+  const ScenarioConfig c =
+      loadScenario(test::sourceDir() + "/scenarios/living_room_slam.yaml",
+                   {"slam={pipeline: gmapping_improved, delta: 0.03}"}, kResources);
   const RunResult r = runScenario(c);
   ASSERT_TRUE(r.trajectory_errors.has_value());
   ASSERT_TRUE(r.map_agreement.has_value());

@@ -48,6 +48,7 @@ RbpfPathNode::~RbpfPathNode() {
 
 RbpfFilter::RbpfFilter(const RbpfFilterSettings& settings, const Pose2& origin, std::uint64_t seed)
     : settings_(settings), matcher_(settings.matcher), rng_(seed, "rbpf") {
+  if (settings_.kld.max_particles <= 0) settings_.kld.max_particles = settings.particles;
   particles_.resize(static_cast<size_t>(settings.particles));
   for (RbpfParticle& p : particles_) {
     p.map = SharedTileMap(settings.resolution);

@@ -28,9 +28,10 @@ RbpfScan RbpfScan::prepare(const LidarScan& scan, const Pose2& laser_in_base,
       continue;
     }
     out.hits.push_back(p);
-    const double length = p.norm();
-    out.in_front.push_back(length > resolution ? Eigen::Vector2d(p * (1.0 - resolution / length))
-                                               : Eigen::Vector2d::Zero());
+    // sqrt(2) cells back, as GMapping does: far enough to leave the end cell in any direction.
+    const double back = std::sqrt(2.0) * resolution, length = p.norm();
+    out.in_front.push_back(length > back ? Eigen::Vector2d(p * (1.0 - back / length))
+                                         : Eigen::Vector2d::Zero());
   }
   return out;
 }
@@ -50,8 +51,14 @@ void RbpfScanMatcher::matchBeams(const SharedTileMap& map, const Pose2& base_pos
     const double ey = laser.y + s * p.x() + c * p.y();
     const int hx = map.cellOf(ex), hy = map.cellOf(ey);
     // The cell in front of a real surface is free.
-    const int fdx = map.cellOf(laser.x + c * q.x() - s * q.y()) - hx;
-    const int fdy = map.cellOf(laser.y + s * q.x() + c * q.y()) - hy;
+    int fdx = map.cellOf(laser.x + c * q.x() - s * q.y()) - hx;
+    int fdy = map.cellOf(laser.y + s * q.x() + c * q.y()) - hy;
+    if (fdx == 0 && fdy == 0) {
+      // Rounding kept the point in the end cell: step back along the beam's main axis.
+      const double bx = laser.x - ex, by = laser.y - ey;
+      (std::fabs(bx) >= std::fabs(by) ? fdx : fdy) =
+          (std::fabs(bx) >= std::fabs(by) ? bx : by) > 0.0 ? 1 : -1;
+    }
     double best = std::numeric_limits<double>::infinity();
     const auto consider = [&](const HitCell* cell, const HitCell* front) {
       if (!cell || cell->hits <= occupied * cell->visits) return;

@@ -44,11 +44,13 @@ struct RbpfFilterSettings {
   RbpfMatcherSettings matcher;
   // Where the improved proposal evaluates the likelihood around the matched pose: a grid of
   // +-range in steps of step (ROS gmapping's llsamplerange, llsamplestep, lasamplerange,
-  // lasamplestep).
-  double linear_sample_range = 0.01;
-  double linear_sample_step = 0.01;
-  double angular_sample_range = 0.005;
-  double angular_sample_step = 0.005;
+  // lasamplestep). Half the ROS defaults: GMapping's tempered likelihood is nearly flat over
+  // the grid, so the fitted Gaussian is about as wide as the grid and every draw adds that
+  // width as noise to the particle's pose and map (docs/SLAM.md).
+  double linear_sample_range = 0.005;
+  double linear_sample_step = 0.005;
+  double angular_sample_range = 0.0025;
+  double angular_sample_step = 0.0025;
   ResamplingScheme scheme = ResamplingScheme::kSelective;
   KldSettings kld;
   // Prior of the first pose: particles drawn around the origin with these deviations.
