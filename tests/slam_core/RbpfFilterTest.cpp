@@ -129,6 +129,34 @@ TEST(RbpfFilterTest, InitialSigmaSpreadsTheParticles) {
   EXPECT_NEAR(std::sqrt(stt / n), 0.05, 0.005);
 }
 
+// An uncertain start: the first scan is mapped once, from the origin, and every particle
+// holds that one map; at the next scans the particles match against it and the cloud
+// gathers around the true pose, so the spread falls well below the prior's.
+TEST(RbpfFilterTest, UncertainStartSharesTheFirstMapAndGathers) {
+  RbpfFilterSettings s = smallFilter(30);
+  s.initial_sigma_xy = 0.03;
+  s.initial_sigma_theta = 0.02;
+  RbpfFilter filter(s, linePose(0), 11);
+  const RbpfUpdateRecord first = step(filter, 0);
+  EXPECT_GT(first.spread.position, 0.02);
+  const std::set<const SharedTileMap::Tile*> tiles = tilesOf(filter.particles().front().map);
+  for (const RbpfParticle& p : filter.particles()) EXPECT_EQ(tilesOf(p.map), tiles);
+  EXPECT_EQ(filter.mapBytes(), tiles.size() * SharedTileMap::kTileBytes);
+  // The map is the scan from the origin: it matches best there, not at a particle's pose.
+  const RbpfScanMatcher matcher{RbpfMatcherSettings{}};
+  const double at_origin = matcher.score(filter.particles().front().map, linePose(0), lineScan(0));
+  for (const RbpfParticle& p : filter.particles()) {
+    if (p.pose.distanceTo(linePose(0)) > 0.04) {
+      EXPECT_GT(at_origin, matcher.score(p.map, p.pose, lineScan(0)));
+    }
+  }
+  RbpfUpdateRecord last;
+  for (int k = 1; k <= 3; ++k) last = step(filter, k);
+  EXPECT_LT(last.spread.position, 0.5 * first.spread.position);
+  const RbpfParticle& best = filter.particles()[filter.bestIndex()];
+  EXPECT_LT(best.pose.distanceTo(linePose(3)), 0.03);
+}
+
 TEST(RbpfFilterTest, SameSeedSameParticlesOtherSeedOthers) {
   RbpfFilter a(smallFilter(6), linePose(0), 11), b(smallFilter(6), linePose(0), 11),
       c(smallFilter(6), linePose(0), 12);
@@ -220,12 +248,12 @@ TEST(RbpfFilterTest, AlternatingKldShrinksAConcentratedCloudToTheMinimum) {
   EXPECT_EQ(step(filter, 3).particles_after, 10u);
 }
 
-// Particles spread over half a metre occupy many bins: KLD asks for more than the maximum,
-// so the count stays at max_particles.
+// Particles spread over metres and radians occupy many bins (too far from the first map for
+// its matches to gather them): KLD asks for more than the maximum, so the count stays there.
 TEST(RbpfFilterTest, AlternatingKldKeepsTheMaximumForASpreadCloud) {
   RbpfFilterSettings s = kldFilter(ResamplingScheme::kAlternatingKld);
-  s.initial_sigma_xy = 0.5;
-  s.initial_sigma_theta = 0.3;
+  s.initial_sigma_xy = 1.0;
+  s.initial_sigma_theta = 1.0;
   RbpfFilter filter(s, linePose(0), 7);
   step(filter, 0);
   step(filter, 1);
@@ -268,7 +296,8 @@ TEST(RbpfFilterTest, KldMaximumZeroMeansTheInitialCount) {
   s.scheme = ResamplingScheme::kAlternatingKld;
   s.kld.min_particles = 10;
   ASSERT_EQ(s.kld.max_particles, 0);  // the default
-  s.initial_sigma_xy = 0.5;           // many bins: KLD asks for the maximum
+  s.initial_sigma_xy = 1.0;           // many bins: KLD asks for the maximum
+  s.initial_sigma_theta = 1.0;
   RbpfFilter filter(s, linePose(0), 7);
   for (int k = 0; k < 3; ++k) step(filter, k);
   EXPECT_EQ(filter.particles().size(), 30u);
@@ -284,14 +313,6 @@ TEST(RbpfFilterTest, SelectiveSchemeKeepsTheParticleCount) {
   EXPECT_EQ(filter.particles().size(), 30u);
 }
 
-size_t ownTileBytes(const RbpfFilter& filter) {
-  size_t bytes = 0;
-  for (const RbpfParticle& p : filter.particles()) {
-    bytes += tilesOf(p.map).size() * SharedTileMap::kTileBytes;
-  }
-  return bytes;
-}
-
 // A threshold of 1 resamples as soon as the weights differ, and a tiny ogain makes them differ
 // a lot: resampling duplicates particles, and the duplicates share their map tiles and path
 // nodes with their source.
@@ -301,11 +322,7 @@ TEST(RbpfFilterTest, ResampledDuplicatesShareMapTiles) {
   s.ogain = 0.001;
   RbpfFilter filter(s, linePose(0), 9);
   RbpfUpdateRecord r;
-  for (int k = 0; k < 4 && r.resampling != "selective"; ++k) {
-    // Until the first resampling every particle built its own map: nothing is shared.
-    EXPECT_EQ(filter.mapBytes(), ownTileBytes(filter)) << k;
-    r = step(filter, k);
-  }
+  for (int k = 0; k < 4 && r.resampling != "selective"; ++k) r = step(filter, k);
   ASSERT_EQ(r.resampling, "selective");
   EXPECT_EQ(filter.resamplings(), 1u);
   const size_t single_map = tilesOf(filter.particles()[0].map).size() * SharedTileMap::kTileBytes;

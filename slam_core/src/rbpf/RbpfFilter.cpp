@@ -47,7 +47,7 @@ RbpfPathNode::~RbpfPathNode() {
 }
 
 RbpfFilter::RbpfFilter(const RbpfFilterSettings& settings, const Pose2& origin, std::uint64_t seed)
-    : settings_(settings), matcher_(settings.matcher), rng_(seed, "rbpf") {
+    : settings_(settings), matcher_(settings.matcher), rng_(seed, "rbpf"), origin_(origin) {
   if (settings_.kld.max_particles <= 0) settings_.kld.max_particles = settings.particles;
   particles_.resize(static_cast<size_t>(settings.particles));
   for (RbpfParticle& p : particles_) {
@@ -197,10 +197,15 @@ RbpfUpdateRecord RbpfFilter::update(const RbpfScan& scan, const Pose2& odometry_
   std::vector<Pose2> poses;
   for (const RbpfParticle& p : particles_) poses.push_back(p.pose);
   record.spread = weightedSpread(poses, weights);
+  if (updates_ == 0) {
+    // The first scan anchors the map at the origin: one map, shared by every particle.
+    RbpfScanMatcher::insert(particles_.front().map, origin_, scan);
+    for (RbpfParticle& p : particles_) p.map = particles_.front().map;
+  }
   // The scan goes into the maps before resampling, so the copies resampling makes share
   // every tile until their next scans differ.
   for (RbpfParticle& p : particles_) {
-    RbpfScanMatcher::insert(p.map, p.pose, scan);
+    if (updates_ > 0) RbpfScanMatcher::insert(p.map, p.pose, scan);
     auto node = std::make_shared<RbpfPathNode>();
     node->pose = p.pose;
     node->scan = scan_index;

@@ -53,7 +53,9 @@ struct RbpfFilterSettings {
   double angular_sample_step = 0.0025;
   ResamplingScheme scheme = ResamplingScheme::kSelective;
   KldSettings kld;
-  // Prior of the first pose: particles drawn around the origin with these deviations.
+  // Uncertainty of the start: particles drawn around the origin with these deviations. The
+  // first scan is mapped from the origin in every particle's map (the map's frame is anchored
+  // there), so the particles start uncertain of where they are in that first map.
   double initial_sigma_xy = 0.0;
   double initial_sigma_theta = 0.0;
 };
@@ -123,6 +125,7 @@ class RbpfFilter {
   RbpfFilterSettings settings_;
   RbpfScanMatcher matcher_;
   SeededRng rng_;
+  Pose2 origin_;
   std::vector<RbpfParticle> particles_;
   size_t updates_ = 0;
   size_t resamplings_ = 0;
