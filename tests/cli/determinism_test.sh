@@ -14,8 +14,8 @@ cmp "$work/a/gt.tum" "$work/b/gt.tum"
 cmp "$work/a/run.json" "$work/b/run.json"
 cmp <(strip_timing "$work/a/metrics.json") <(strip_timing "$work/b/metrics.json")
 # Only the timing block may differ in the raw metrics file.
-diff <(grep -v -e wall_time_s -e real_time_factor "$work/a/metrics.json") \
-     <(grep -v -e wall_time_s -e real_time_factor "$work/b/metrics.json")
+costs=(-e wall_time_s -e real_time_factor -e cpu_time_s -e peak_rss_mb)
+diff <(grep -v "${costs[@]}" "$work/a/metrics.json") <(grep -v "${costs[@]}" "$work/b/metrics.json")
 # SLAM outputs too: the estimate, the map files and the overlay.
 slam_scenario="$(dirname "$scenario")/living_room_slam.yaml"
 "$bin" run "$slam_scenario" --out "$work/s1" >/dev/null
@@ -37,6 +37,15 @@ for f in estimate.tum estimate_online.tum graph.g2o map.pgm overlay.png; do
   cmp "$work/g1/$f" "$work/graph_second_run/$f"
 done
 cmp <(strip_timing "$work/g1/metrics.json") <(strip_timing "$work/graph_second_run/metrics.json")
+# The particle filter (seeded draws, KLD-sampling, particle snapshots) from an uncertain start.
+rbpf=(--set "slam={pipeline: gmapping_improved, initial_sigma_xy: 0.1, initial_sigma_theta: 0.05}")
+"$bin" run "$slam_scenario" "${rbpf[@]}" --out "$work/p1" >/dev/null
+"$bin" run "$slam_scenario" "${rbpf[@]}" --out "$work/p2" >/dev/null
+for f in estimate.tum estimate_online.tum particles.csv particles_initial.png particles_final.png \
+         map.pgm; do
+  cmp "$work/p1/$f" "$work/p2/$f"
+done
+cmp <(strip_timing "$work/p1/metrics.json") <(strip_timing "$work/p2/metrics.json")
 # The seed is echoed in run.json, so another seed gives another run.json.
 ! cmp -s "$work/a/run.json" "$work/c/run.json"
 echo "1 passed, 0 failed"
