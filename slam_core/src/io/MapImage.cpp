@@ -64,16 +64,18 @@ void paint(std::uint8_t* px, const Rgb& colour) { std::copy(colour.begin(), colo
 
 }  // namespace
 
+std::uint8_t mapCellShade(OccupancyRaster::Cell cell) {
+  return cell == OccupancyRaster::Cell::kOccupied ? 0
+         : cell == OccupancyRaster::Cell::kFree   ? 255
+                                                  : 205;
+}
+
 std::string encodeMapPng(const OccupancyRaster& raster) {
   std::vector<std::uint8_t> gray(static_cast<size_t>(raster.width()) * raster.height());
   for (int r = 0; r < raster.height(); ++r) {
     const int image_row = raster.height() - 1 - r;
     for (int c = 0; c < raster.width(); ++c) {
-      const OccupancyRaster::Cell cell = raster.at(c, r);
-      gray[static_cast<size_t>(image_row) * raster.width() + c] =
-          cell == OccupancyRaster::Cell::kOccupied ? 0
-          : cell == OccupancyRaster::Cell::kFree   ? 255
-                                                   : 205;
+      gray[static_cast<size_t>(image_row) * raster.width() + c] = mapCellShade(raster.at(c, r));
     }
   }
   return encodePngGray8(raster.width(), raster.height(), gray);

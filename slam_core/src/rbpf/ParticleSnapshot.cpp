@@ -4,6 +4,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "slam_core/io/MapImage.h"
 #include "slam_core/io/PngImage.h"
 
 namespace slamsim::core {
@@ -23,10 +24,7 @@ void paintMap(cv::Mat& image, const cv::Rect& view, const OccupancyRaster& map, 
   for (int v = 0; v < view.height; ++v) {
     for (int u = 0; u < view.width; ++u) {
       const auto [x, y] = to_world(u, v);
-      const OccupancyRaster::Cell c = map.atPoint(x, y);
-      const std::uint8_t g = c == OccupancyRaster::Cell::kOccupied ? 0
-                             : c == OccupancyRaster::Cell::kFree   ? 255
-                                                                   : 205;
+      const std::uint8_t g = mapCellShade(map.atPoint(x, y));
       image.at<cv::Vec3b>(view.y + v, view.x + u) = cv::Vec3b(g, g, g);
     }
   }

@@ -27,6 +27,14 @@ MotionSigmas motionSigmas(const RbpfMotionNoise& n, const Pose2& d) {
           std::max(kMinMotionSigmaTheta, n.stt * turn + n.str * dist)};
 }
 
+// log of the motion model's density at `candidate`, up to a constant: the offset from the
+// noiseless prediction in its frame, whitened by the deviations of the increment.
+double logMotionDensity(const MotionSigmas& s, const Pose2& predicted, const Pose2& candidate) {
+  const Pose2 r = predicted.between(candidate);
+  return -0.5 * ((r.x / s.x) * (r.x / s.x) + (r.y / s.y) * (r.y / s.y) +
+                 (r.yaw / s.theta) * (r.yaw / s.theta));
+}
+
 // Offsets -range, ..., 0, ..., +range in steps of `step` (just 0 when the range is 0).
 std::vector<double> sampleOffsets(double range, double step) {
   std::vector<double> out;
@@ -47,7 +55,12 @@ RbpfPathNode::~RbpfPathNode() {
 }
 
 RbpfFilter::RbpfFilter(const RbpfFilterSettings& settings, const Pose2& origin, std::uint64_t seed)
-    : settings_(settings), matcher_(settings.matcher), rng_(seed, "rbpf"), origin_(origin) {
+    : settings_(settings),
+      matcher_(settings.matcher),
+      rng_(seed, "rbpf"),
+      origin_(origin),
+      linear_offsets_(sampleOffsets(settings.linear_sample_range, settings.linear_sample_step)),
+      angular_offsets_(sampleOffsets(settings.angular_sample_range, settings.angular_sample_step)) {
   if (settings_.kld.max_particles <= 0) settings_.kld.max_particles = settings.particles;
   particles_.resize(static_cast<size_t>(settings.particles));
   for (RbpfParticle& p : particles_) {
@@ -68,14 +81,6 @@ Pose2 RbpfFilter::sampleMotion(const Pose2& pose, const Pose2& increment) {
   return pose.compose(noisy);
 }
 
-double RbpfFilter::logMotionDensity(const Pose2& predicted, const Pose2& increment,
-                                    const Pose2& candidate) const {
-  const MotionSigmas s = motionSigmas(settings_.motion, increment);
-  const Pose2 r = predicted.between(candidate);
-  return -0.5 * ((r.x / s.x) * (r.x / s.x) + (r.y / s.y) * (r.y / s.y) +
-                 (r.yaw / s.theta) * (r.yaw / s.theta));
-}
-
 void RbpfFilter::improvedProposal(RbpfParticle& particle, const Pose2& predicted,
                                   const Pose2& increment, const RbpfScan& scan,
                                   RbpfUpdateRecord& record) {
@@ -93,16 +98,16 @@ void RbpfFilter::improvedProposal(RbpfParticle& particle, const Pose2& predicted
     particle.log_weight_sum += l;
     return;
   }
+  const MotionSigmas sigmas = motionSigmas(settings_.motion, increment);
   std::vector<Pose2> samples;
   std::vector<double> values;
-  for (double dx : sampleOffsets(settings_.linear_sample_range, settings_.linear_sample_step)) {
-    for (double dy : sampleOffsets(settings_.linear_sample_range, settings_.linear_sample_step)) {
-      for (double dt :
-           sampleOffsets(settings_.angular_sample_range, settings_.angular_sample_step)) {
+  for (double dx : linear_offsets_) {
+    for (double dy : linear_offsets_) {
+      for (double dt : angular_offsets_) {
         const Pose2 x{mode.x + dx, mode.y + dy, normalizeAngle(mode.yaw + dt)};
         samples.push_back(x);
         values.push_back(matcher_.logLikelihood(particle.map, x, scan) +
-                         logMotionDensity(predicted, increment, x));
+                         logMotionDensity(sigmas, predicted, x));
       }
     }
   }

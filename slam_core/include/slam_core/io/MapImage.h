@@ -1,10 +1,15 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "slam_core/mapping/OccupancyRaster.h"
 
 namespace slamsim::core {
+
+// The grey a map image shows a cell in: occupied black, free white, unknown 205 (map_server's
+// grey).
+std::uint8_t mapCellShade(OccupancyRaster::Cell cell);
 
 // map.png: the raster as an 8-bit grey image (occupied black, free white, unknown grey),
 // first row = highest y, like the PGM.

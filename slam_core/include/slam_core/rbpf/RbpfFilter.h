@@ -115,8 +115,7 @@ class RbpfFilter {
 
  private:
   Pose2 sampleMotion(const Pose2& pose, const Pose2& increment);
-  double logMotionDensity(const Pose2& predicted, const Pose2& increment,
-                          const Pose2& candidate) const;
+
   void improvedProposal(RbpfParticle& particle, const Pose2& predicted, const Pose2& increment,
                         const RbpfScan& scan, RbpfUpdateRecord& record);
   void resample(const std::vector<size_t>& chosen);
@@ -126,6 +125,9 @@ class RbpfFilter {
   RbpfScanMatcher matcher_;
   SeededRng rng_;
   Pose2 origin_;
+  // The proposal's sample grid around the mode, fixed by the settings.
+  std::vector<double> linear_offsets_;
+  std::vector<double> angular_offsets_;
   std::vector<RbpfParticle> particles_;
   size_t updates_ = 0;
   size_t resamplings_ = 0;

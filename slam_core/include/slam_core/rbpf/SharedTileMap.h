@@ -46,9 +46,7 @@ class SharedTileMap {
   // The cell, or nullptr where no tile was ever written. Inline: scan matching calls it for
   // every beam, kernel cell and candidate pose.
   const HitCell* find(int col, int row) const {
-    const int c = (col >> kTileBits) - tile_col0_, r = (row >> kTileBits) - tile_row0_;
-    if (c < 0 || r < 0 || c >= tile_cols_ || r >= tile_rows_) return nullptr;
-    const Tile* tile = tiles_[static_cast<size_t>(r) * tile_cols_ + c].get();
+    const Tile* tile = findTile(col, row);
     if (!tile) return nullptr;
     return &(*tile)[(row & (kTileSize - 1)) * kTileSize + (col & (kTileSize - 1))];
   }
