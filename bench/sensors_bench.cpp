@@ -1,8 +1,10 @@
-// Cost of each simulated sensor in the living room, and of one ray against the number of geoms
-// in a world (MuJoCo 2.2.2's mj_ray tests every geom). docs/PERFORMANCE.md records the figures.
+// Cost of each simulated sensor in the living room, and of rays against the number of geoms in
+// a world for both ray casters (MuJoCo 2.2.2's mj_ray tests every geom; Embree's hierarchy
+// tests the few a ray crosses). docs/PERFORMANCE.md records the figures.
 #include <benchmark/benchmark.h>
 
 #include <sstream>
+#include <vector>
 
 #include "sensors_sim/ImuSensor.h"
 #include "sensors_sim/Lidar2dSensor.h"
@@ -81,9 +83,8 @@ void BM_ImuSample(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(imu.sample(t += 0.005));
 }
 
-// A room of `n` boxes on a grid; rays are cast horizontally in all directions from its centre.
-void BM_RayVsGeomCount(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
+// A room of `n` boxes on a grid, rays cast horizontally in all directions from its centre.
+sim::MujocoModel boxGrid(int n) {
   std::ostringstream xml;
   xml << "<mujoco><worldbody><geom type=\"plane\" size=\"50 50 .1\"/>";
   const int side = static_cast<int>(std::ceil(std::sqrt(n)));
@@ -93,8 +94,18 @@ void BM_RayVsGeomCount(benchmark::State& state) {
     xml << "<geom type=\"box\" pos=\"" << x << " " << y << " 0.5\" size=\"0.2 0.2 0.5\"/>";
   }
   xml << "</worldbody></mujoco>";
-  const sim::MujocoModel world = sim::MujocoModel::fromXmlString(xml.str());
-  const sensors::RayCaster rays(world.model(), world.data());
+  return sim::MujocoModel::fromXmlString(xml.str());
+}
+
+sensors::RayCasterBackend backendArg(const benchmark::State& state) {
+  return state.range(1) == 0 ? sensors::RayCasterBackend::kMujoco
+                             : sensors::RayCasterBackend::kEmbree;
+}
+
+// One ray per call. Args: geom count, backend (0 mj_ray, 1 Embree).
+void BM_RayVsGeomCount(benchmark::State& state) {
+  const sim::MujocoModel world = boxGrid(static_cast<int>(state.range(0)));
+  const sensors::RayCaster rays(world.model(), world.data(), 1, backendArg(state));
   const Eigen::Vector3d origin(0.0, 0.0, 0.3);
   std::int64_t k = 0;
   for (auto _ : state) {
@@ -102,6 +113,35 @@ void BM_RayVsGeomCount(benchmark::State& state) {
     benchmark::DoNotOptimize(rays.cast(origin, Eigen::Vector3d(std::cos(a), std::sin(a), 0.0)));
   }
   state.counters["geoms"] = world.model()->ngeom;
+  state.counters["rays_per_s"] =
+      benchmark::Counter(static_cast<double>(k), benchmark::Counter::kIsRate);
+}
+
+// One spinning lidar's firing sweep (16 x 1800 rays) per call, as the sensors cast them: one
+// stream (Embree) or one mj_ray per ray. Args: geom count, backend.
+void BM_RayStreamVsGeomCount(benchmark::State& state) {
+  const sim::MujocoModel world = boxGrid(static_cast<int>(state.range(0)));
+  const sensors::RayCaster rays(world.model(), world.data(), 1, backendArg(state));
+  const Eigen::Vector3d origin(0.0, 0.0, 0.3);
+  std::vector<Eigen::Vector3d> directions;
+  for (int ring = 0; ring < 16; ++ring) {
+    const double el = (-15.0 + 2.0 * ring) * M_PI / 180.0;
+    for (int i = 0; i < 1800; ++i) {
+      const double az = 2.0 * M_PI * i / 1800.0;
+      directions.push_back(
+          {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)});
+    }
+  }
+  std::vector<double> out;
+  std::int64_t cast = 0;
+  for (auto _ : state) {
+    rays.castAll(origin, directions, out);
+    benchmark::DoNotOptimize(out.data());
+    cast += static_cast<std::int64_t>(directions.size());
+  }
+  state.counters["geoms"] = world.model()->ngeom;
+  state.counters["rays_per_s"] =
+      benchmark::Counter(static_cast<double>(cast), benchmark::Counter::kIsRate);
 }
 
 }  // namespace
@@ -111,12 +151,9 @@ BENCHMARK(BM_Lidar3dScanSpinning16x1800)->Unit(benchmark::kMillisecond)->MinTime
 BENCHMARK(BM_Lidar3dScanRosette24k)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_RgbdFrame640x480)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_ImuSample)->MinTime(1.0);
-BENCHMARK(BM_RayVsGeomCount)
-    ->Arg(10)
-    ->Arg(50)
-    ->Arg(100)
-    ->Arg(200)
-    ->Arg(400)
-    ->Arg(800)
+BENCHMARK(BM_RayVsGeomCount)->ArgsProduct({{10, 100, 1000, 5000}, {0, 1}})->MinTime(0.5);
+BENCHMARK(BM_RayStreamVsGeomCount)
+    ->ArgsProduct({{10, 100, 1000, 5000}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
     ->MinTime(0.5);
 BENCHMARK_MAIN();

@@ -19,6 +19,7 @@ packages=(
   libbz2-dev             # CARMEN .clf.bz2 logs
   libnanoflann-dev       # k-d trees for scan matching
   libceres-dev           # pose-graph optimisation (Ceres 2.1)
+  libembree-dev          # ray casting for the lidars, the total station and depth images
   libboost-dev           # Boost.Math: chi-square and normal quantiles for KLD-sampling
   libegl-dev libgl-dev libopengl-dev   # headless OpenGL through EGL for the RGB-D camera
   libegl-mesa0 libgl1-mesa-dri libglx-mesa0   # Mesa's surfaceless EGL and llvmpipe

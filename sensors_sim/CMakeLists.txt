@@ -1,6 +1,7 @@
 # slamsim_sensors: simulated sensors. Read mjData, return slam_core message types.
 add_library(slamsim_sensors
   src/EglContext.cpp
+  src/EmbreeWorldScene.cpp
   src/ImuSensor.cpp
   src/Lidar2dSensor.cpp
   src/Lidar3dSensor.cpp
@@ -14,4 +15,5 @@ add_library(slamsim_sensors
 target_include_directories(slamsim_sensors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
 slamsim_require_package(OpenGL COMPONENTS OpenGL EGL DEBIAN "libopengl-dev libegl-dev")
-target_link_libraries(slamsim_sensors PUBLIC slamsim_sim slam_core PRIVATE Threads::Threads OpenGL::EGL)
+slamsim_require_package(embree 3 DEBIAN libembree-dev)
+target_link_libraries(slamsim_sensors PUBLIC slamsim_sim slam_core embree PRIVATE Threads::Threads OpenGL::EGL)

@@ -91,6 +91,7 @@ if(SLAMSIM_WITH_SIM)
       sensors/TotalStationSensorTest.cpp
       sensors/WheelEncoderSensorTest.cpp
       sensors/RayCasterTest.cpp
+      sensors/EmbreeWorldSceneTest.cpp
     LIBS slamsim_sensors)
   slamsim_test(harness_tests
     SOURCES
@@ -128,6 +129,9 @@ if(SLAMSIM_WITH_SIM)
   add_test(NAME cli.determinism
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism_test.sh $<TARGET_FILE:slamsim>
                    ${CMAKE_SOURCE_DIR}/scenarios/living_room_loop.yaml)
+  add_test(NAME cli.raycaster_backends
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/raycaster_test.sh $<TARGET_FILE:slamsim>
+                   ${CMAKE_SOURCE_DIR}/scenarios)
   add_test(NAME cli.recording
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/recording_test.sh $<TARGET_FILE:slamsim>
                    ${CMAKE_SOURCE_DIR}/scenarios/all_sensors.yaml)

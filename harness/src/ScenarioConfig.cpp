@@ -63,10 +63,17 @@ void readSensors(const ConfigNode& node, ScenarioConfig& config,
   const SensorReadContext context{1.0 / config.physics.dt, config.world,
                                   resources.worldDir(config.world)};
   for (const std::string& name : node.keys()) {
+    if (name == "raycaster") continue;
     if (!registry.has(name)) {
       node.fail(name, "unknown sensor (expected one of: " + joined(registry.names()) + ")");
     }
     registry.find(name).read(node, context, config.sensors);
+  }
+  std::vector<std::string> backends;
+  for (const auto& [name, backend] : sensors::rayCasterBackendNames()) backends.push_back(name);
+  const std::string backend = node.getString("raycaster", "embree", backends);
+  for (const auto& [name, value] : sensors::rayCasterBackendNames()) {
+    if (name == backend) config.sensors.raycaster = value;
   }
   node.done();
 }
@@ -187,6 +194,9 @@ nlohmann::ordered_json SensorsConfig::toJson() const {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   for (const SensorEntry& entry : SensorRegistry::instance().entries()) {
     if (const auto echo = entry.echo(*this)) j[entry.name] = *echo;
+  }
+  for (const auto& [name, backend] : sensors::rayCasterBackendNames()) {
+    if (backend == raycaster) j["raycaster"] = name;
   }
   return j;
 }

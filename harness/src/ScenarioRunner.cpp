@@ -299,6 +299,15 @@ class ScenarioRun : public SensorWiring {
 
   // SensorWiring: what the sensors' registry entries see of this run.
   sim::Scene& scene() override { return scene_; }
+  // Built on first use, after the robot has settled, so the static scene sees the world as
+  // the sensors will.
+  const sensors::RayCaster& rays() override {
+    if (!rays_) {
+      rays_ = std::make_unique<sensors::RayCaster>(scene_.model(), scene_.data(), 1,
+                                                   config_.sensors.raycaster);
+    }
+    return *rays_;
+  }
   std::uint64_t seed() const override { return config_.seed; }
   double physicsRate() const override { return 1.0 / config_.physics.dt; }
   void observe(const std::string& name, double rate, std::function<void(double)> fn) override {
@@ -347,6 +356,7 @@ class ScenarioRun : public SensorWiring {
   sim::LockstepScheduler clock_;
   core::WheelOdometry odometry_;
   std::unique_ptr<SensorRecorder> recorder_;
+  std::unique_ptr<sensors::RayCaster> rays_;
   std::unique_ptr<core::SlamPipeline> pipeline_;
   std::vector<core::PoseEstimate> online_;
   FaultInjector faults_;

@@ -98,16 +98,19 @@ void SensorRecorder::rgbd(const core::RgbdFrame& frame) {
   std::snprintf(name, sizeof(name), "%06lld.png", rgbd_count_);
   if (rgbd_count_ == 0) {
     std::filesystem::create_directories(dir_ + "/depth");
-    std::filesystem::create_directories(dir_ + "/rgb");
+    if (!frame.rgb.empty()) std::filesystem::create_directories(dir_ + "/rgb");
   }
   const core::CameraIntrinsics& k = frame.intrinsics;
   core::writeFileAtomically(dir_ + "/depth/" + name,
                             core::encodePngGray16(k.width, k.height, frame.depth));
-  core::writeFileAtomically(dir_ + "/rgb/" + name,
-                            core::encodePngRgb8(k.width, k.height, frame.rgb));
+  // A depth-only camera (color: false) leaves the rgb column empty.
+  const std::string rgb = frame.rgb.empty() ? "" : "rgb/" + std::string(name);
+  if (!frame.rgb.empty()) {
+    core::writeFileAtomically(dir_ + "/" + rgb, core::encodePngRgb8(k.width, k.height, frame.rgb));
+  }
   std::FILE* f = open(rgbd_index_, "rgbd.csv", "t,depth,rgb,width,height,fx,fy,cx,cy\n");
-  failed_ |= std::fprintf(f, "%.6f,depth/%s,rgb/%s,%d,%d,%.6f,%.6f,%.6f,%.6f\n", frame.time, name,
-                          name, k.width, k.height, k.fx, k.fy, k.cx, k.cy) < 0;
+  failed_ |= std::fprintf(f, "%.6f,depth/%s,%s,%d,%d,%.6f,%.6f,%.6f,%.6f\n", frame.time, name,
+                          rgb.c_str(), k.width, k.height, k.fx, k.fy, k.cx, k.cy) < 0;
   ++rgbd_count_;
 }
 

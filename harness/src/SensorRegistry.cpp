@@ -39,7 +39,7 @@ void attachImu(const sensors::ImuConfig& c, SensorWiring& run) {
 }
 
 void attachLidar2d(const sensors::Lidar2dConfig& c, SensorWiring& run) {
-  auto lidar = std::make_shared<sensors::Lidar2dSensor>(c, run.scene(), run.seed());
+  auto lidar = std::make_shared<sensors::Lidar2dSensor>(c, run.scene(), run.seed(), run.rays());
   const core::Pose2 mount = sensors::mountInBase(run.scene(), c.mount);
   if (run.recorder()) run.recorder()->startLaser(mount, 1.0 / c.rate);
   run.observe("lidar2d", lidar->updateRate(run.physicsRate()), [lidar, mount, &run](double t) {
@@ -54,7 +54,7 @@ void attachLidar2d(const sensors::Lidar2dConfig& c, SensorWiring& run) {
 }
 
 void attachLidar3d(const sensors::Lidar3dConfig& c, SensorWiring& run) {
-  auto lidar = std::make_shared<sensors::Lidar3dSensor>(c, run.scene(), run.seed());
+  auto lidar = std::make_shared<sensors::Lidar3dSensor>(c, run.scene(), run.seed(), run.rays());
   run.observe("lidar3d", run.physicsRate(), [lidar, &run](double t) {
     std::optional<core::PointCloud> cloud = lidar->update(t);
     if (!cloud) return;
@@ -65,7 +65,7 @@ void attachLidar3d(const sensors::Lidar3dConfig& c, SensorWiring& run) {
 }
 
 void attachRgbd(const sensors::RgbdConfig& c, SensorWiring& run) {
-  auto camera = std::make_shared<sensors::RgbdCamera>(c, run.scene(), run.seed());
+  auto camera = std::make_shared<sensors::RgbdCamera>(c, run.scene(), run.seed(), run.rays());
   run.observe("rgbd", c.rate, [camera, &run](double t) {
     const core::RgbdFrame frame = camera->capture(t);
     run.count("rgbd_frames");
@@ -82,8 +82,8 @@ SensorEntry totalStationEntry() {
     if (!enabled.total_station) return;
     const auto survey =
         std::make_shared<sensors::Survey>(sensors::Survey::load(enabled.survey_yaml));
-    auto station = std::make_shared<sensors::TotalStationSensor>(*enabled.total_station, *survey,
-                                                                 run.scene(), run.seed());
+    auto station = std::make_shared<sensors::TotalStationSensor>(
+        *enabled.total_station, *survey, run.scene(), run.seed(), run.rays());
     run.observe("total_station", run.physicsRate(), [station, survey, &run](double t) {
       for (core::TotalStationObservation o : station->update(t)) {
         if (!run.faults().totalStation(o, survey->station(o.station)->position)) continue;

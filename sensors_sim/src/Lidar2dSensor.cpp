@@ -1,6 +1,7 @@
 #include "sensors_sim/Lidar2dSensor.h"
 
 #include <cmath>
+#include <utility>
 
 #include "config/ConfigNode.h"
 #include "sensors_sim/SiteFrame.h"
@@ -17,10 +18,14 @@ void Lidar2dConfig::validate(const config::ConfigNode& node, double max_rate) co
 
 Lidar2dSensor::Lidar2dSensor(const Lidar2dConfig& config, const sim::Scene& scene,
                              std::uint64_t seed)
+    : Lidar2dSensor(config, scene, seed, RayCaster(scene.model(), scene.data())) {}
+
+Lidar2dSensor::Lidar2dSensor(const Lidar2dConfig& config, const sim::Scene& scene,
+                             std::uint64_t seed, RayCaster rays)
     : config_(config),
       scene_(scene),
       site_(scene.mountSite(config.mount)),
-      rays_(scene.model(), scene.data()),
+      rays_(std::move(rays)),
       rng_(seed, "lidar2d"),
       increment_(config.fov / config.beams) {
   bias_ = config.bias_mean + config.bias_stddev * rng_.gaussian();

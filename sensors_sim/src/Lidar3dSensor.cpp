@@ -1,6 +1,7 @@
 #include "sensors_sim/Lidar3dSensor.h"
 
 #include <cmath>
+#include <utility>
 
 #include "config/ConfigNode.h"
 #include "sensors_sim/SiteFrame.h"
@@ -28,10 +29,14 @@ void Lidar3dConfig::validate(const config::ConfigNode& node, double max_rate) co
 
 Lidar3dSensor::Lidar3dSensor(const Lidar3dConfig& config, const sim::Scene& scene,
                              std::uint64_t seed)
+    : Lidar3dSensor(config, scene, seed, RayCaster(scene.model(), scene.data())) {}
+
+Lidar3dSensor::Lidar3dSensor(const Lidar3dConfig& config, const sim::Scene& scene,
+                             std::uint64_t seed, RayCaster rays)
     : config_(config),
       scene_(scene),
       site_(scene.mountSite(config.mount)),
-      rays_(scene.model(), scene.data()),
+      rays_(std::move(rays)),
       rng_(seed, "lidar3d") {}
 
 double Lidar3dSensor::pointTime(std::int64_t n) const {

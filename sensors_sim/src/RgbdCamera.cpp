@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "config/ConfigNode.h"
 
@@ -15,7 +16,11 @@ void RgbdConfig::validate(const config::ConfigNode& node, double max_rate) const
 }
 
 RgbdCamera::RgbdCamera(const RgbdConfig& config, sim::Scene& scene, std::uint64_t seed)
-    : config_(config), scene_(scene), rng_(seed, "rgbd") {
+    : RgbdCamera(config, scene, seed, RayCaster(scene.model(), scene.data())) {}
+
+RgbdCamera::RgbdCamera(const RgbdConfig& config, sim::Scene& scene, std::uint64_t seed,
+                       RayCaster rays)
+    : config_(config), scene_(scene), rays_(std::move(rays)), rng_(seed, "rgbd") {
   mjModel* m = scene.model();
   camera_id_ = mj_name2id(m, mjOBJ_CAMERA, config.camera.c_str());
   if (camera_id_ < 0)
@@ -29,13 +34,29 @@ RgbdCamera::RgbdCamera(const RgbdConfig& config, sim::Scene& scene, std::uint64_
   intrinsics_.fx = intrinsics_.fy;
   intrinsics_.cx = 0.5 * config.width - 0.5;  // pixel centres at integer coordinates
   intrinsics_.cy = 0.5 * config.height - 0.5;
-
+  metric_.resize(static_cast<size_t>(config.width) * config.height);
+  mjv_defaultScene(&vscene_);
+  mjr_defaultContext(&context_);
+  if (!config.color) {
+    // One ray per pixel centre in the camera frame (x right, y up, looking along -z), scaled
+    // so the distance along it is the z-depth.
+    for (int row = 0; row < config.height; ++row) {
+      for (int col = 0; col < config.width; ++col) {
+        pixel_rays_.emplace_back((col - intrinsics_.cx) / intrinsics_.fx,
+                                 -(row - intrinsics_.cy) / intrinsics_.fy, -1.0);
+      }
+    }
+    world_rays_.resize(pixel_rays_.size());
+    return;
+  }
+  egl_ = std::make_unique<EglContext>();
   m->vis.global.offwidth = std::max(m->vis.global.offwidth, config.width);
   m->vis.global.offheight = std::max(m->vis.global.offheight, config.height);
-  mjv_defaultScene(&vscene_);
+  // No multisampling: resolving a multisampled depth buffer keeps one sample, which lies off
+  // the pixel centre (3/8 px up in llvmpipe), so depth would not belong to the intrinsics' ray.
+  m->vis.quality.offsamples = 0;
   mjv_defaultCamera(&vcamera_);
   mjv_defaultOption(&voption_);
-  mjr_defaultContext(&context_);
   // The robot does not see itself, nor any site marker.
   voption_.geomgroup[sim::kRobotGeomGroup] = 0;
   for (int g = 0; g < mjNGROUP; ++g) voption_.sitegroup[g] = 0;
@@ -49,15 +70,39 @@ RgbdCamera::RgbdCamera(const RgbdConfig& config, sim::Scene& scene, std::uint64_
   }
   rgb_flipped_.resize(static_cast<size_t>(config.width) * config.height * 3);
   depth_buffer_.resize(static_cast<size_t>(config.width) * config.height);
-  metric_.resize(depth_buffer_.size());
 }
 
 RgbdCamera::~RgbdCamera() {
+  if (!egl_) return;
   mjr_freeContext(&context_);
   mjv_freeScene(&vscene_);
 }
 
+std::string RgbdCamera::backend() const {
+  if (egl_) return egl_->description();
+  return rays_.backend() == RayCasterBackend::kEmbree ? "ray casting (Embree)"
+                                                      : "ray casting (mj_ray)";
+}
+
+void RgbdCamera::castDepth() {
+  const mjData* d = scene_.data();
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rotation(d->cam_xmat +
+                                                                                9 * camera_id_);
+  const Eigen::Vector3d origin = Eigen::Map<const Eigen::Vector3d>(d->cam_xpos + 3 * camera_id_);
+  for (size_t i = 0; i < pixel_rays_.size(); ++i) world_rays_[i] = rotation * pixel_rays_[i];
+  rays_.castAll(origin, world_rays_, ray_depth_);
+  for (size_t i = 0; i < ray_depth_.size(); ++i) {
+    const double z = ray_depth_[i];
+    metric_[i] =
+        (z < 0.0 || z < config_.range_min || z > config_.range_max) ? 0.0f : static_cast<float>(z);
+  }
+}
+
 void RgbdCamera::render(double) {
+  if (!egl_) {
+    castDepth();
+    return;
+  }
   const mjModel* m = scene_.model();
   mjv_updateScene(m, scene_.data(), &voption_, nullptr, &vcamera_, mjCAT_ALL, &vscene_);
   const mjrRect viewport = {0, 0, config_.width, config_.height};
@@ -88,8 +133,8 @@ core::RgbdFrame RgbdCamera::capture(double time) {
   core::RgbdFrame frame;
   frame.time = time;
   frame.intrinsics = intrinsics_;
-  frame.rgb.resize(rgb_flipped_.size());
-  for (int row = 0; row < h; ++row) {
+  frame.rgb.resize(egl_ ? rgb_flipped_.size() : 0);
+  for (int row = 0; egl_ && row < h; ++row) {
     std::copy_n(&rgb_flipped_[static_cast<size_t>(h - 1 - row) * w * 3], w * 3,
                 &frame.rgb[static_cast<size_t>(row) * w * 3]);
   }

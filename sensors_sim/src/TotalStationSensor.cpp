@@ -1,6 +1,7 @@
 #include "sensors_sim/TotalStationSensor.h"
 
 #include <cmath>
+#include <utility>
 
 #include "config/ConfigNode.h"
 #include "sim/MujocoModel.h"
@@ -25,11 +26,15 @@ void TotalStationConfig::validate(const config::ConfigNode& node, double max_rat
 
 TotalStationSensor::TotalStationSensor(const TotalStationConfig& config, const Survey& survey,
                                        const sim::Scene& scene, std::uint64_t seed)
+    : TotalStationSensor(config, survey, scene, seed, RayCaster(scene.model(), scene.data())) {}
+
+TotalStationSensor::TotalStationSensor(const TotalStationConfig& config, const Survey& survey,
+                                       const sim::Scene& scene, std::uint64_t seed, RayCaster rays)
     : config_(config),
       survey_(survey),
       scene_(scene),
       prism_site_(scene.mountSite(config.mount)),
-      rays_(scene.model(), scene.data()),
+      rays_(std::move(rays)),
       rng_(seed, "total_station") {
   const Survey::Station* s = config.station.empty()
                                  ? (survey.stations.empty() ? nullptr : &survey.stations.front())

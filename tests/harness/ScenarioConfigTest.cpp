@@ -83,13 +83,25 @@ TEST(ScenarioConfigTest, EveryShippedScenarioReadsBackItsEchoedSensors) {
     const std::string path = test::sourceDir() + "/" + s;
     const ScenarioConfig first = loadScenario(path, {}, kResources);
     const nlohmann::ordered_json sensors = first.toJson()["sensors"];
-    for (const auto& [name, echo] : sensors.items()) used.insert(name);
+    for (const auto& [name, echo] : sensors.items()) {
+      if (name != "raycaster") used.insert(name);  // a choice of the section, not a sensor
+    }
     const ScenarioConfig again = loadScenario(path, {"sensors=" + sensors.dump()}, kResources);
     EXPECT_EQ(again.toJson()["sensors"].dump(), sensors.dump()) << s;
     EXPECT_EQ(again.toJson().dump(), first.toJson().dump()) << s;
   }
   const std::vector<std::string> names = SensorRegistry::instance().names();
   EXPECT_EQ(used, std::set<std::string>(names.begin(), names.end()));
+}
+
+TEST(ScenarioConfigTest, RaycasterDefaultsToEmbreeAndEchoesTheChoice) {
+  const std::string path = test::sourceDir() + "/scenarios/living_room_slam.yaml";
+  const ScenarioConfig embree = loadScenario(path, {}, kResources);
+  EXPECT_EQ(embree.sensors.raycaster, sensors::RayCasterBackend::kEmbree);
+  EXPECT_EQ(embree.toJson()["sensors"]["raycaster"], "embree");
+  const ScenarioConfig mujoco = loadScenario(path, {"sensors.raycaster=mujoco"}, kResources);
+  EXPECT_EQ(mujoco.sensors.raycaster, sensors::RayCasterBackend::kMujoco);
+  EXPECT_EQ(mujoco.toJson()["sensors"]["raycaster"], "mujoco");
 }
 
 }  // namespace

@@ -45,6 +45,37 @@ TEST(RgbdCameraTest, CentreDepthOfAWallAt2_5mIsExactWithinOneMillimetre) {
   EXPECT_EQ(frame.rgb.size(), 640u * 480u * 3u);
 }
 
+TEST(RgbdCameraTest, DepthOnlyCameraCastsTheRenderedDepthWithoutOpenGl) {
+  // From a corner of the wall world, so the image holds the wall, its edge, the floor and sky.
+  sim::Scene scene = test::makeScene("wall", {0.5, 0.8, 0.5});
+  RgbdCamera rendered({}, scene, 1);
+  RgbdConfig depth_only;
+  depth_only.color = false;
+  RgbdCamera cast(depth_only, scene, 1);
+  EXPECT_NE(cast.backend().find("ray casting"), std::string::npos);
+  const core::RgbdFrame a = rendered.capture(0.0), b = cast.capture(0.0);
+  EXPECT_TRUE(b.rgb.empty());
+  ASSERT_EQ(a.depth.size(), b.depth.size());
+  const std::vector<float>& za = rendered.trueDepth();
+  const std::vector<float>& zb = cast.trueDepth();
+  size_t both = 0, agree = 0, only_one = 0;
+  for (size_t i = 0; i < za.size(); ++i) {
+    if ((za[i] > 0.0f) != (zb[i] > 0.0f)) {
+      ++only_one;
+      continue;
+    }
+    if (za[i] <= 0.0f) continue;
+    ++both;
+    // Both are the depth of the pixel centre's ray (a multisampled render would be 3/8 px
+    // off on the floor); the 24-bit depth buffer quantises z by about z^2 / (znear * 2^24).
+    agree += std::abs(za[i] - zb[i]) <= 2e-4;
+  }
+  EXPECT_GT(both, za.size() / 2);
+  EXPECT_GE(agree, both * 999 / 1000);
+  // Pixels valid in one image only lie on silhouettes and the range limits.
+  EXPECT_LT(only_one, za.size() / 200);
+}
+
 TEST(RgbdCameraTest, DepthSigmaGrowsWithTheSquareOfDepth) {
   for (const double start_x : {0.0, -1.5}) {  // wall at 2.5 m and 4.0 m
     sim::Scene scene = test::makeScene("wall", {start_x, 0.0, 0.0});

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "SplitMix64.h"
 #include "TestPaths.h"
 #include "sim/FloorPlanRasterizer.h"
 #include "slam_core/io/MapServerFormat.h"
@@ -14,17 +15,7 @@
 namespace slamsim::sim {
 namespace {
 
-// SplitMix64: a fixed, portable random sequence for picking test cells and angles.
-struct SplitMix64 {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return (next() >> 11) * (1.0 / 9007199254740992.0); }
-};
+using test::SplitMix64;
 
 double agreement(const std::string& world, int rays) {
   const MujocoModel model = MujocoModel::fromFile(test::worldXml(world));

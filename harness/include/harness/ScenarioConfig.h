@@ -37,6 +37,8 @@ struct SensorsConfig {
   std::optional<sensors::WheelEncoderConfig> encoders;
   std::optional<sensors::TotalStationConfig> total_station;
   std::string survey_yaml;  // the world's survey.yaml, when a total station is enabled
+  // `sensors.raycaster`: how the lidars and the total station cast rays (same distances).
+  sensors::RayCasterBackend raycaster = sensors::RayCasterBackend::kEmbree;
 
   // Every enabled sensor's echo, in registry order.
   nlohmann::ordered_json toJson() const;

@@ -6,6 +6,7 @@
 
 #include "harness/FaultInjector.h"
 #include "harness/SensorRecorder.h"
+#include "sensors_sim/RayCaster.h"
 #include "sim/Scene.h"
 #include "slam_core/geometry/Pose2.h"
 #include "slam_core/messages/ImuSample.h"
@@ -22,6 +23,8 @@ class SensorWiring {
   virtual ~SensorWiring() = default;
 
   virtual sim::Scene& scene() = 0;
+  // The run's one ray caster (`sensors.raycaster`); sensors take copies, which share it.
+  virtual const sensors::RayCaster& rays() = 0;
   virtual std::uint64_t seed() const = 0;
   virtual double physicsRate() const = 0;
   // Registers an observer that runs at `rate` after each physics step (LockstepScheduler).

@@ -59,6 +59,9 @@ struct Lidar2dConfig {
 
 class Lidar2dSensor {
  public:
+  // Casts its beams with `rays` (a run's sensors share one), or with a caster of its own.
+  Lidar2dSensor(const Lidar2dConfig& config, const sim::Scene& scene, std::uint64_t seed,
+                RayCaster rays);
   Lidar2dSensor(const Lidar2dConfig& config, const sim::Scene& scene, std::uint64_t seed);
 
   // Call after each physics step (with motion distortion) or at each scan time (without):

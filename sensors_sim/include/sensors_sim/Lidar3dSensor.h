@@ -70,6 +70,9 @@ struct Lidar3dConfig {
 // robot sees the motion distortion a real scanner does; every point keeps its own time.
 class Lidar3dSensor {
  public:
+  // Casts its rays with `rays` (a run's sensors share one), or with a caster of its own.
+  Lidar3dSensor(const Lidar3dConfig& config, const sim::Scene& scene, std::uint64_t seed,
+                RayCaster rays);
   Lidar3dSensor(const Lidar3dConfig& config, const sim::Scene& scene, std::uint64_t seed);
 
   // Call after every physics step; returns the scan that completed, if one did.

@@ -52,6 +52,9 @@ struct TotalStationConfig {
 // geoms aside) blocks the measurement, as does a target beyond max_range.
 class TotalStationSensor {
  public:
+  // Tests lines of sight with `rays` (a run's sensors share one), or with a caster of its own.
+  TotalStationSensor(const TotalStationConfig& config, const Survey& survey,
+                     const sim::Scene& scene, std::uint64_t seed, RayCaster rays);
   TotalStationSensor(const TotalStationConfig& config, const Survey& survey,
                      const sim::Scene& scene, std::uint64_t seed);
 

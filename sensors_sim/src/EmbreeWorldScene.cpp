@@ -1,0 +1,241 @@
+#include "sensors_sim/EmbreeWorldScene.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace slamsim::sensors {
+namespace {
+
+// mj_ray's ray_eliminate with flg_static = 1 and no excluded body (MuJoCo 2.2.2).
+bool takesPartInRays(const mjModel* m, int geom, const mjtByte* groups) {
+  const int material = m->geom_matid[geom];
+  if (material < 0 && m->geom_rgba[4 * geom + 3] == 0.0f) return false;
+  if (material >= 0 && m->mat_rgba[4 * material + 3] == 0.0f) return false;
+  const int type = m->geom_type[geom];
+  if (type == mjGEOM_PLANE || type == mjGEOM_HFIELD) return true;
+  const int group = std::clamp(m->geom_group[geom], 0, mjNGROUP - 1);
+  return groups[group] != 0;
+}
+
+// Whether the geom's body can move: it or an ancestor has a joint or is a mocap body.
+bool onMovingBody(const mjModel* m, int geom) {
+  for (int b = m->geom_bodyid[geom]; b > 0; b = m->body_parentid[b]) {
+    if (m->body_jntnum[b] > 0 || m->body_mocapid[b] >= 0) return true;
+  }
+  return false;
+}
+
+// Half extents along the world axes of the geom's tight box. Meshes and height fields use
+// their bounding sphere, which is loose but always contains them.
+Eigen::Vector3d halfExtents(const mjModel* m, const mjData* d, int geom) {
+  const double* s = m->geom_size + 3 * geom;
+  const double* r = d->geom_xmat + 9 * geom;  // row-major: world = R * local
+  Eigen::Vector3d h;
+  for (int i = 0; i < 3; ++i) {
+    const double ax = std::abs(r[3 * i + 2]);  // the geom's z axis along world axis i
+    switch (m->geom_type[geom]) {
+      case mjGEOM_SPHERE:
+        h[i] = s[0];
+        break;
+      case mjGEOM_BOX:
+        h[i] = std::abs(r[3 * i]) * s[0] + std::abs(r[3 * i + 1]) * s[1] + ax * s[2];
+        break;
+      case mjGEOM_CYLINDER:
+        h[i] = s[0] * std::sqrt(std::max(0.0, 1.0 - ax * ax)) + ax * s[1];
+        break;
+      case mjGEOM_CAPSULE:
+        h[i] = s[0] + ax * s[1];
+        break;
+      case mjGEOM_ELLIPSOID:
+        h[i] = std::hypot(r[3 * i] * s[0], r[3 * i + 1] * s[1], r[3 * i + 2] * s[2]);
+        break;
+      default:
+        h[i] = m->geom_rbound[geom];
+    }
+  }
+  return h;
+}
+
+float roundedDown(double v) {
+  float f = static_cast<float>(v);
+  return f > v ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+
+float roundedUp(double v) {
+  float f = static_cast<float>(v);
+  return f < v ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
+
+// Embree's context with what the intersection callbacks need to test in double precision:
+// the ray's exact origin and direction, and the nearest distance found so far per ray.
+struct StreamContext {
+  RTCIntersectContext embree;  // first member: Embree hands back a pointer to it
+  const double* origin;
+  const Eigen::Vector3d* directions;  // indexed by the ray's id
+  double* nearest;                    // indexed by the ray's id; -1 until a hit
+};
+
+}  // namespace
+
+EmbreeWorldScene::EmbreeWorldScene(const mjModel* model, const mjData* data,
+                                   const mjtByte groups[mjNGROUP])
+    : model_(model), data_(data) {
+  for (int g = 0; g < model->ngeom; ++g) {
+    if (!takesPartInRays(model, g, groups)) continue;
+    const bool always = model->geom_type[g] == mjGEOM_PLANE || onMovingBody(model, g);
+    (always ? always_tested_ : static_geoms_).push_back(g);
+  }
+  // One thread: the scene is built once per run and the simulator keeps to its core.
+  device_ = rtcNewDevice("threads=1");
+  if (device_ == nullptr) throw std::runtime_error("Embree: cannot create a device");
+  scene_ = rtcNewScene(device_);
+  rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+
+  for (int g : static_geoms_) {
+    const Eigen::Vector3d c = Eigen::Map<const Eigen::Vector3d>(data->geom_xpos + 3 * g);
+    const Eigen::Vector3d h = halfExtents(model, data, g);
+    std::array<float, 6> box{};
+    for (int i = 0; i < 3; ++i) {
+      // The pad covers single-precision rays: Embree only ever culls boxes, so a box a little
+      // too large costs one extra exact test, never a missed hit.
+      const double pad = 1e-4 + 1e-6 * (std::abs(c[i]) + h[i]);
+      box[i] = roundedDown(c[i] - h[i] - pad);
+      box[3 + i] = roundedUp(c[i] + h[i] + pad);
+    }
+    boxes_.push_back(box);
+  }
+  if (!static_geoms_.empty()) {
+    RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(geometry, static_cast<unsigned>(static_geoms_.size()));
+    rtcSetGeometryUserData(geometry, this);
+    rtcSetGeometryBoundsFunction(geometry, &EmbreeWorldScene::bounds, this);
+    rtcSetGeometryIntersectFunction(geometry, &EmbreeWorldScene::intersect);
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(scene_, geometry);
+    rtcReleaseGeometry(geometry);
+  }
+  rtcCommitScene(scene_);
+  const RTCError error = rtcGetDeviceError(device_);
+  if (error != RTC_ERROR_NONE) {
+    throw std::runtime_error("Embree: building the world's scene failed (error " +
+                             std::to_string(static_cast<int>(error)) + ")");
+  }
+}
+
+EmbreeWorldScene::~EmbreeWorldScene() {
+  if (scene_ != nullptr) rtcReleaseScene(scene_);
+  if (device_ != nullptr) rtcReleaseDevice(device_);
+}
+
+void EmbreeWorldScene::bounds(const RTCBoundsFunctionArguments* args) {
+  const auto* self = static_cast<const EmbreeWorldScene*>(args->geometryUserPtr);
+  const std::array<float, 6>& b = self->boxes_[args->primID];
+  RTCBounds* out = args->bounds_o;
+  out->lower_x = b[0];
+  out->lower_y = b[1];
+  out->lower_z = b[2];
+  out->upper_x = b[3];
+  out->upper_y = b[4];
+  out->upper_z = b[5];
+}
+
+void EmbreeWorldScene::intersect(const RTCIntersectFunctionNArguments* args) {
+  const auto* self = static_cast<const EmbreeWorldScene*>(args->geometryUserPtr);
+  const auto* context = reinterpret_cast<const StreamContext*>(args->context);
+  RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, args->N);
+  RTCHitN* hits = RTCRayHitN_HitN(args->rayhit, args->N);
+  const int geom = self->static_geoms_[args->primID];
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    const unsigned id = RTCRayN_id(rays, args->N, i);
+    const double distance =
+        self->hitDistance(geom, context->origin, context->directions[id].data());
+    double& nearest = context->nearest[id];
+    if (distance < 0.0 || (nearest >= 0.0 && distance >= nearest)) continue;
+    nearest = distance;
+    // Rounded up, so Embree never culls a box whose exact hit could still be nearer.
+    float& tfar = RTCRayN_tfar(rays, args->N, i);
+    tfar = std::min(tfar, roundedUp(distance));
+    RTCHitN_geomID(hits, args->N, i) = args->geomID;
+    RTCHitN_primID(hits, args->N, i) = args->primID;
+    RTCHitN_instID(hits, args->N, i, 0) = context->embree.instID[0];
+  }
+}
+
+double EmbreeWorldScene::hitDistance(int geom, const double* origin,
+                                     const double* direction) const {
+  switch (model_->geom_type[geom]) {
+    case mjGEOM_MESH:
+      return mj_rayMesh(model_, data_, geom, origin, direction);
+    case mjGEOM_HFIELD:
+      return mj_rayHfield(model_, data_, geom, origin, direction);
+    default:
+      return mju_rayGeom(data_->geom_xpos + 3 * geom, data_->geom_xmat + 9 * geom,
+                         model_->geom_size + 3 * geom, origin, direction, model_->geom_type[geom]);
+  }
+}
+
+double EmbreeWorldScene::alwaysTestedDistance(const double* origin, const double* direction) const {
+  double nearest = -1.0;
+  for (int g : always_tested_) {
+    const double d = hitDistance(g, origin, direction);
+    if (d >= 0.0 && (nearest < 0.0 || d < nearest)) nearest = d;
+  }
+  return nearest;
+}
+
+double EmbreeWorldScene::cast(const Eigen::Vector3d& origin,
+                              const Eigen::Vector3d& direction) const {
+  double out = -1.0;
+  castRange(origin, std::vector<Eigen::Vector3d>{direction}, 0, 1, &out);
+  return out;
+}
+
+void EmbreeWorldScene::castRange(const Eigen::Vector3d& origin,
+                                 const std::vector<Eigen::Vector3d>& directions, size_t begin,
+                                 size_t end, double* out) const {
+  if (end <= begin) return;
+  const size_t n = end - begin;
+  for (size_t k = 0; k < n; ++k) {
+    out[k] = alwaysTestedDistance(origin.data(), directions[begin + k].data());
+  }
+  if (static_geoms_.empty()) return;
+  std::vector<RTCRayHit> stream(n);
+  for (size_t k = 0; k < n; ++k) {
+    const Eigen::Vector3d& v = directions[begin + k];
+    RTCRayHit& r = stream[k];
+    r.ray.org_x = static_cast<float>(origin.x());
+    r.ray.org_y = static_cast<float>(origin.y());
+    r.ray.org_z = static_cast<float>(origin.z());
+    r.ray.dir_x = static_cast<float>(v.x());
+    r.ray.dir_y = static_cast<float>(v.y());
+    r.ray.dir_z = static_cast<float>(v.z());
+    r.ray.tnear = 0.0f;
+    // A plane already hit bounds the search: nothing beyond it can be the first hit.
+    r.ray.tfar = out[k] >= 0.0 ? roundedUp(out[k]) : std::numeric_limits<float>::infinity();
+    r.ray.time = 0.0f;
+    r.ray.mask = 0xFFFFFFFFu;
+    r.ray.id = static_cast<unsigned>(k);
+    r.ray.flags = 0;
+    r.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    r.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  }
+  StreamContext context;
+  rtcInitIntersectContext(&context.embree);
+  // Incoherent (the default): the coherent mode culls a packet by the frustum of its rays,
+  // which misses hits when direction components straddle zero (a level ring looking along
+  // an axis).
+  context.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  context.origin = origin.data();
+  context.directions = directions.data() + begin;
+  context.nearest = out;
+  rtcIntersect1M(scene_, &context.embree, stream.data(), static_cast<unsigned>(n),
+                 sizeof(RTCRayHit));
+}
+
+}  // namespace slamsim::sensors
