@@ -20,10 +20,17 @@ sim::RobotDescription robotWith(const std::string& mjcf) {
   return robot;
 }
 
+// The physics settings before contact pruning and the sparse Jacobian, for same-run ratios.
+sim::PhysicsSettings previousPhysics() {
+  sim::PhysicsSettings physics;
+  physics.prune_contact_pairs = false;
+  physics.jacobian = "auto";
+  return physics;
+}
+
 // Open-loop driving back and forth: pure physics cost per step.
 void physicsSteps(benchmark::State& state, const std::string& world, const std::string& mjcf,
-                  double dt) {
-  sim::PhysicsSettings physics;
+                  double dt, sim::PhysicsSettings physics = {}) {
   physics.dt = dt;
   sim::Scene scene =
       sim::Scene::create(kRoot + "/" + world, robotWith(mjcf), {1.0, 1.2, 0.0}, physics);
@@ -44,6 +51,9 @@ void physicsSteps(benchmark::State& state, const std::string& world, const std::
 void BM_PhysicsLivingRoom(benchmark::State& state) {
   physicsSteps(state, "worlds/living_room/world.xml", "", 0.002);
 }
+void BM_PhysicsLivingRoomPreviousSettings(benchmark::State& state) {
+  physicsSteps(state, "worlds/living_room/world.xml", "", 0.002, previousPhysics());
+}
 void BM_PhysicsFlatFloor(benchmark::State& state) {
   physicsSteps(state, "tests/data/worlds/flat/world.xml", "", 0.002);
 }
@@ -54,7 +64,7 @@ void BM_PhysicsLivingRoomBaseline12Rollers1ms(benchmark::State& state) {
 
 // The whole lockstep loop of `slamsim run` without output: route follower at 100 Hz, drive,
 // physics, ground truth at 50 Hz, over the first 30 s of the default scenario's route.
-void BM_LockstepRouteFollowing(benchmark::State& state) {
+void lockstepRouteFollowing(benchmark::State& state, const sim::PhysicsSettings& physics) {
   sim::RouteSpec route;
   route.waypoints = {{6.8, 1.2}, {6.8, 4.0}, {3.7, 4.0}, {3.7, 7.1}, {0.95, 7.1}};
   const core::Pose2 start{0.95, 1.2, 0.0};
@@ -62,7 +72,7 @@ void BM_LockstepRouteFollowing(benchmark::State& state) {
   double simulated = 0.0;
   for (auto _ : state) {
     sim::Scene scene =
-        sim::Scene::create(kRoot + "/worlds/living_room/world.xml", robotWith(""), start, {});
+        sim::Scene::create(kRoot + "/worlds/living_room/world.xml", robotWith(""), start, physics);
     sim::MecanumDrive drive(scene);
     sim::RouteFollower follower(route, start);
     sim::LockstepScheduler clock(0.002);
@@ -76,11 +86,17 @@ void BM_LockstepRouteFollowing(benchmark::State& state) {
   }
   state.counters["real_time_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
+void BM_LockstepRouteFollowing(benchmark::State& state) { lockstepRouteFollowing(state, {}); }
+void BM_LockstepRouteFollowingPreviousSettings(benchmark::State& state) {
+  lockstepRouteFollowing(state, previousPhysics());
+}
 
 }  // namespace
 
 BENCHMARK(BM_PhysicsLivingRoom)->MinTime(2.0);
+BENCHMARK(BM_PhysicsLivingRoomPreviousSettings)->MinTime(2.0);
 BENCHMARK(BM_PhysicsFlatFloor)->MinTime(2.0);
 BENCHMARK(BM_PhysicsLivingRoomBaseline12Rollers1ms)->MinTime(2.0);
 BENCHMARK(BM_LockstepRouteFollowing)->Unit(benchmark::kSecond)->MinTime(2.0);
+BENCHMARK(BM_LockstepRouteFollowingPreviousSettings)->Unit(benchmark::kSecond)->MinTime(2.0);
 BENCHMARK_MAIN();

@@ -1,5 +1,6 @@
 # slamsim_sim: model composition, lockstep clock, drive, route following, ground truth.
 add_library(slamsim_sim
+  src/ContactPruning.cpp
   src/FloorPlanRasterizer.cpp
   src/LockstepScheduler.cpp
   src/MecanumDrive.cpp

@@ -73,6 +73,7 @@ slamsim_test(harness_report_tests
 if(SLAMSIM_WITH_SIM)
   slamsim_test(sim_tests
     SOURCES
+      sim/ContactPruningTest.cpp
       sim/FloorPlanTest.cpp
       sim/LockstepSchedulerTest.cpp
       sim/MecanumKinematicsTest.cpp

@@ -27,6 +27,8 @@ void readPhysics(const ConfigNode& node, sim::PhysicsSettings& physics) {
                                           {"pyramidal", "elliptic"}) == "elliptic";
   physics.floor_friction =
       node.getDouble("floor_friction", physics.floor_friction, Range::closed(0.0, 10.0));
+  physics.prune_contact_pairs = node.getBool("prune_contact_pairs", physics.prune_contact_pairs);
+  physics.jacobian = node.getString("jacobian", physics.jacobian, {"sparse", "dense", "auto"});
   node.done();
 }
 
@@ -34,6 +36,17 @@ void readRoute(const ConfigNode& node, ScenarioConfig& config) {
   sim::RouteSpec& route = config.route;
   for (const auto& p : node.requirePoints("waypoints")) route.waypoints.emplace_back(p[0], p[1]);
   route.closed = node.getBool("closed", route.closed);
+  if (node.has("checkpoints")) {
+    const long long last = static_cast<long long>(route.waypoints.size()) - 1;
+    for (const ConfigNode& c : node.requireSectionList("checkpoints")) {
+      sim::RouteCheckpoint checkpoint;
+      checkpoint.waypoint =
+          static_cast<int>(c.requireInt("waypoint", Range::closed(0.0, double(last))));
+      checkpoint.dwell = c.getDouble("dwell", checkpoint.dwell, {0.0, 3600.0, true, false});
+      c.done();
+      route.checkpoints.push_back(checkpoint);
+    }
+  }
   route.laps = static_cast<int>(node.getInt("laps", route.laps, {1, 1000}));
   if (route.laps > 1 && !route.closed) node.fail("laps", "more than one lap needs closed: true");
   route.speed = node.getDouble("speed", route.speed, {0.0, 2.0, true, false});
@@ -214,7 +227,9 @@ nlohmann::ordered_json ScenarioConfig::toJson() const {
                   {"solver_iterations", physics.solver_iterations},
                   {"solver", physics.solver},
                   {"tolerance", physics.tolerance},
-                  {"cone", physics.elliptic_cones ? "elliptic" : "pyramidal"}};
+                  {"cone", physics.elliptic_cones ? "elliptic" : "pyramidal"},
+                  {"prune_contact_pairs", physics.prune_contact_pairs},
+                  {"jacobian", physics.jacobian}};
   // Only when set, so scenarios that keep the models' friction echo (and hash) as before.
   if (physics.floor_friction > 0.0) j["physics"]["floor_friction"] = physics.floor_friction;
   j["start"] = {{"x", start.x}, {"y", start.y}, {"yaw", start.yaw}};
@@ -231,6 +246,14 @@ nlohmann::ordered_json ScenarioConfig::toJson() const {
                 {"heading", heading_name},
                 {"control_rate", control_rate}};
   if (route.has_fixed_yaw) j["route"]["fixed_yaw"] = route.fixed_yaw;
+  // Only when set, so routes without checkpoints echo (and hash) as before.
+  if (!route.checkpoints.empty()) {
+    nlohmann::ordered_json checkpoints = nlohmann::ordered_json::array();
+    for (const sim::RouteCheckpoint& c : route.checkpoints) {
+      checkpoints.push_back({{"waypoint", c.waypoint}, {"dwell", c.dwell}});
+    }
+    j["route"]["checkpoints"] = checkpoints;
+  }
   j["ground_truth"] = {{"rate", ground_truth_rate}};
   j["sensors"] = sensors.toJson();
   if (!faults.empty()) j["faults"] = faults.toJson();

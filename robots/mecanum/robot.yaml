@@ -18,3 +18,5 @@ mounts:                    # sites in robot.xml that sensors attach to
   imu: imu
   camera: camera
   prism: prism
+  lidar3d: lidar3d         # spinning 3D lidar on the mast
+  rosette: rosette         # forward-looking rosette lidar on the mast

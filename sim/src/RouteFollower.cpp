@@ -22,8 +22,15 @@ RouteFollower::RouteFollower(const RouteSpec& spec, const core::Pose2& start) : 
   auto append = [this](const Eigen::Vector2d& p) {
     if ((p - path_.back()).norm() > 1e-9) path_.push_back(p);
   };
+  std::vector<std::pair<size_t, double>> stop_vertices;  // path vertex, dwell
   for (int lap = 0; lap < std::max(1, spec.laps); ++lap) {
-    for (const Eigen::Vector2d& w : spec.waypoints) append(w);
+    for (size_t w = 0; w < spec.waypoints.size(); ++w) {
+      append(spec.waypoints[w]);
+      for (const RouteCheckpoint& c : spec.checkpoints) {
+        if (c.waypoint == static_cast<int>(w))
+          stop_vertices.emplace_back(path_.size() - 1, c.dwell);
+      }
+    }
     if (spec.closed) append(origin);
   }
   if (path_.size() < 2) path_.push_back(origin);  // a route that stays put
@@ -31,6 +38,16 @@ RouteFollower::RouteFollower(const RouteSpec& spec, const core::Pose2& start) : 
   for (size_t i = 1; i < path_.size(); ++i)
     arc_.push_back(arc_.back() + (path_[i] - path_[i - 1]).norm());
   hold_yaw_ = spec.has_fixed_yaw ? spec.fixed_yaw : start.yaw;
+  for (const auto& [vertex, dwell] : stop_vertices) {
+    // The goal itself needs no checkpoint: the route ends there.
+    if (vertex == 0 || vertex + 1 >= path_.size()) continue;
+    stops_.push_back(arc_[vertex]);
+    stop_dwell_.push_back(dwell);
+  }
+}
+
+double RouteFollower::nextStop() const {
+  return stops_done_ < stops_.size() ? stops_[stops_done_] : arc_.back();
 }
 
 size_t RouteFollower::segmentAt(double s) const {
@@ -92,23 +109,42 @@ double RouteFollower::cornerSpeedLimit(double s) const {
 }
 
 core::Twist2 RouteFollower::update(const core::Pose2& pose, double dt) {
+  if (dwell_left_ > 0.0) {
+    dwell_left_ -= dt;
+    if (dwell_left_ <= 1e-9) {
+      dwell_left_ = 0.0;
+      ++stops_done_;
+    }
+    velocity_.setZero();
+    yaw_rate_ = 0.0;
+    return {0.0, 0.0, 0.0};
+  }
   const Eigen::Vector2d p(pose.x, pose.y);
   const double s = project(p);
-  const double to_goal = (goal() - p).norm();
-  const bool final_approach = arc_.back() - s <= spec_.lookahead;
+  const double stop_s = nextStop();
+  const bool at_checkpoint = stops_done_ < stops_.size();
+  const Eigen::Vector2d stop_point = at_checkpoint ? pointAt(stop_s) : goal();
+  const double to_stop = (stop_point - p).norm();
+  const bool final_approach = stop_s - s <= spec_.lookahead;
 
   Eigen::Vector2d desired = Eigen::Vector2d::Zero();
   if (!finished_) {
-    const Eigen::Vector2d target = final_approach ? goal() : pointAt(s + spec_.lookahead);
+    const Eigen::Vector2d target = final_approach ? stop_point : pointAt(s + spec_.lookahead);
     const Eigen::Vector2d heading = target - p;
     double speed = std::min({spec_.speed, cornerSpeedLimit(s),
-                             std::sqrt(2.0 * spec_.acceleration * (arc_.back() - s + to_goal))});
-    if (final_approach) speed = std::min(speed, kGoalGain * to_goal);
+                             std::sqrt(2.0 * spec_.acceleration * (stop_s - s + to_stop))});
+    if (final_approach) speed = std::min(speed, kGoalGain * to_stop);
     if (heading.norm() > 1e-9) desired = speed * heading.normalized();
-    if (final_approach && to_goal < spec_.goal_tolerance &&
+    if (final_approach && to_stop < spec_.goal_tolerance &&
         velocity_.norm() < spec_.acceleration * dt * 2.0) {
-      finished_ = true;
       desired.setZero();
+      if (at_checkpoint) {
+        dwell_left_ = stop_dwell_[stops_done_];
+        velocity_.setZero();
+        yaw_rate_ = 0.0;
+        return {0.0, 0.0, 0.0};
+      }
+      finished_ = true;
     }
   }
   const Eigen::Vector2d change = desired - velocity_;

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
+
+#include "sim/ContactPruning.h"
 
 namespace slamsim::sim {
 namespace {
@@ -15,16 +18,15 @@ int requireId(const mjModel* m, mjtObj type, const std::string& name, const char
 
 }  // namespace
 
-std::string composeSceneXml(const std::string& world_xml, const std::string& robot_xml) {
+std::string composeSceneXml(const std::string& world_xml, const std::string& robot_xml,
+                            const std::string& extra) {
   // Both parts are whole MJCF files; <include> merges their sections into one model.
   return "<mujoco model=\"slamsim_scene\">\n"
          "  <include file=\"" +
          world_xml +
          "\"/>\n"
          "  <include file=\"" +
-         robot_xml +
-         "\"/>\n"
-         "</mujoco>\n";
+         robot_xml + "\"/>\n" + extra + "</mujoco>\n";
 }
 
 Scene::Scene(MujocoModel mujoco, RobotDescription robot)
@@ -35,15 +37,27 @@ Scene Scene::create(const std::string& world_xml, const RobotDescription& robot,
   // Each part compiles alone first: MuJoCo reports errors inside an <include> without the
   // file's name or line, so a broken world would otherwise read as a broken scene.
   MujocoModel::fromFile(world_xml);
-  Scene scene(MujocoModel::fromXmlString(composeSceneXml(world_xml, robot.mjcf_path),
-                                         world_xml + " with " + robot.mjcf_path),
-              robot);
+  const std::string what = world_xml + " with " + robot.mjcf_path;
+  MujocoModel composed =
+      MujocoModel::fromXmlString(composeSceneXml(world_xml, robot.mjcf_path), what);
+  if (physics.prune_contact_pairs) {
+    // A second compile with the exclusions the first one shows to be safe.
+    const std::string exclusions = contactExclusionXml(neverTouchingBodyPairs(composed.model()));
+    if (!exclusions.empty()) {
+      composed =
+          MujocoModel::fromXmlString(composeSceneXml(world_xml, robot.mjcf_path, exclusions), what);
+    }
+  }
+  Scene scene(std::move(composed), robot);
   mjModel* m = scene.model();
   m->opt.timestep = physics.dt;
   m->opt.integrator = physics.implicit ? mjINT_IMPLICIT : mjINT_EULER;
   m->opt.iterations = physics.solver_iterations;
   m->opt.tolerance = physics.tolerance;
   m->opt.cone = physics.elliptic_cones ? mjCONE_ELLIPTIC : mjCONE_PYRAMIDAL;
+  m->opt.jacobian = physics.jacobian == "dense"    ? mjJAC_DENSE
+                    : physics.jacobian == "sparse" ? mjJAC_SPARSE
+                                                   : mjJAC_AUTO;
   m->opt.solver = physics.solver == "pgs"  ? mjSOL_PGS
                   : physics.solver == "cg" ? mjSOL_CG
                                            : mjSOL_NEWTON;

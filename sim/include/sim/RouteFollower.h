@@ -12,8 +12,15 @@ enum class HeadingMode {
   kAlongPath,  // face along the path, turning at corners
 };
 
+// A waypoint where the robot comes to rest and waits, as a survey route stops at checkpoints.
+struct RouteCheckpoint {
+  int waypoint = 0;    // index into RouteSpec::waypoints; on every lap
+  double dwell = 3.0;  // s at rest
+};
+
 struct RouteSpec {
   std::vector<Eigen::Vector2d> waypoints;
+  std::vector<RouteCheckpoint> checkpoints;
   bool closed = true;            // return to the start position after the last waypoint
   int laps = 1;                  // times the (closed) circuit is driven
   double speed = 0.4;            // m/s, cruise speed
@@ -29,7 +36,8 @@ struct RouteSpec {
 // Holonomic pure pursuit along a polyline that starts at the robot's start position. Each
 // update projects the pose on the path (progress only moves forward), aims at the point one
 // lookahead further, limits speed so the robot can stop at the goal and slow into sharp
-// corners, and limits acceleration. Near the goal it servos onto the last point.
+// corners, and limits acceleration. Near the goal it servos onto the last point. A checkpoint
+// is approached like the goal; the robot then stands still for its dwell time and goes on.
 class RouteFollower {
  public:
   RouteFollower(const RouteSpec& spec, const core::Pose2& start);
@@ -38,6 +46,8 @@ class RouteFollower {
   core::Twist2 update(const core::Pose2& pose, double dt);
 
   bool finished() const { return finished_; }
+  // Whether the robot is standing at a checkpoint now.
+  bool dwelling() const { return dwell_left_ > 0.0; }
   const std::vector<Eigen::Vector2d>& path() const { return path_; }
   const Eigen::Vector2d& goal() const { return path_.back(); }
   double length() const { return arc_.back(); }
@@ -47,6 +57,8 @@ class RouteFollower {
   size_t segmentAt(double s) const;
   double project(const Eigen::Vector2d& p);
   double cornerSpeedLimit(double s) const;
+  // The arc position the robot must next come to rest at: a checkpoint or the goal.
+  double nextStop() const;
 
   RouteSpec spec_;
   std::vector<Eigen::Vector2d> path_;
@@ -57,6 +69,10 @@ class RouteFollower {
   Eigen::Vector2d velocity_ = Eigen::Vector2d::Zero();  // commanded, world frame
   double yaw_rate_ = 0.0;
   bool finished_ = false;
+  std::vector<double> stops_;  // arc positions of checkpoints, ascending
+  size_t stops_done_ = 0;
+  double dwell_left_ = 0.0;
+  std::vector<double> stop_dwell_;
 };
 
 }  // namespace slamsim::sim

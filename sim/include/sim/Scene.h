@@ -22,6 +22,12 @@ struct PhysicsSettings {
   // (1.0); 0 keeps them. MuJoCo takes the larger of two geoms' coefficients, so every geom
   // gets it: lower values let the wheels slip.
   double floor_friction = 0.0;
+  // Exclude body pairs whose geoms can never touch (ContactPruning.h): the same contacts,
+  // found faster.
+  bool prune_contact_pairs = true;
+  // Constraint Jacobian: MuJoCo's "auto" takes dense below 60 DoFs, but the robot's 46 DoFs
+  // are a shallow tree (36 rollers on 4 hubs) whose Jacobian is mostly zeros.
+  std::string jacobian = "sparse";  // sparse | dense | auto
 };
 
 // Geom group of every robot geom, so sensors' ray casts can leave the robot out.
@@ -68,7 +74,9 @@ class Scene {
   std::array<int, 4> wheel_actuator_{};
 };
 
-// MJCF text that includes the world and the robot files into one model.
-std::string composeSceneXml(const std::string& world_xml, const std::string& robot_xml);
+// MJCF text that includes the world and the robot files into one model, followed by `extra`
+// (MJCF sections, e.g. contact exclusions).
+std::string composeSceneXml(const std::string& world_xml, const std::string& robot_xml,
+                            const std::string& extra = "");
 
 }  // namespace slamsim::sim
