@@ -93,6 +93,7 @@ if(SLAMSIM_WITH_SIM)
       sensors/WheelEncoderSensorTest.cpp
       sensors/RayCasterTest.cpp
       sensors/EmbreeWorldSceneTest.cpp
+      sensors/WorldSurveyTest.cpp
     LIBS slamsim_sensors)
   slamsim_test(harness_tests
     SOURCES
@@ -132,6 +133,9 @@ if(SLAMSIM_WITH_SIM)
                    ${CMAKE_SOURCE_DIR}/scenarios/living_room_loop.yaml)
   add_test(NAME cli.raycaster_backends
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/raycaster_test.sh $<TARGET_FILE:slamsim>
+                   ${CMAKE_SOURCE_DIR}/scenarios)
+  add_test(NAME cli.large_worlds
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/large_worlds_test.sh $<TARGET_FILE:slamsim>
                    ${CMAKE_SOURCE_DIR}/scenarios)
   add_test(NAME cli.recording
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/recording_test.sh $<TARGET_FILE:slamsim>

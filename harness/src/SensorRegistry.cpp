@@ -103,8 +103,8 @@ SensorEntry totalStationEntry() {
       section.fail(name, "world '" + context.world + "' has no survey.yaml for a total station");
     }
     const sensors::Survey parsed = sensors::Survey::load(survey);
-    if (!value.station.empty() && parsed.station(value.station) == nullptr) {
-      node.fail("station", "no station '" + value.station + "' in " + survey);
+    for (const std::string& s : sensors::stationNames(value.station)) {
+      if (parsed.station(s) == nullptr) node.fail("station", "no station '" + s + "' in " + survey);
     }
     if (parsed.stations.empty()) section.fail(name, survey + " lists no station");
     if (enabled) {

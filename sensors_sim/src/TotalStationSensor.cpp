@@ -1,6 +1,7 @@
 #include "sensors_sim/TotalStationSensor.h"
 
 #include <cmath>
+#include <sstream>
 #include <utility>
 
 #include "config/ConfigNode.h"
@@ -36,12 +37,27 @@ TotalStationSensor::TotalStationSensor(const TotalStationConfig& config, const S
       prism_site_(scene.mountSite(config.mount)),
       rays_(std::move(rays)),
       rng_(seed, "total_station") {
-  const Survey::Station* s = config.station.empty()
-                                 ? (survey.stations.empty() ? nullptr : &survey.stations.front())
-                                 : survey.station(config.station);
-  if (s == nullptr)
-    throw sim::SimError("total station: no station '" + config.station + "' in the survey");
-  station_ = *s;
+  for (const std::string& name : stationNames(config.station)) {
+    const Survey::Station* s = survey.station(name);
+    if (s == nullptr) throw sim::SimError("total station: no station '" + name + "' in the survey");
+    stations_.push_back(*s);
+  }
+  if (stations_.empty()) {
+    if (survey.stations.empty()) throw sim::SimError("total station: the survey lists no station");
+    stations_.push_back(survey.stations.front());
+  }
+}
+
+std::vector<std::string> stationNames(const std::string& list) {
+  std::vector<std::string> names;
+  std::string name;
+  std::istringstream in(list);
+  while (std::getline(in, name, ',')) {
+    const size_t first = name.find_first_not_of(" \t");
+    if (first == std::string::npos) continue;
+    names.push_back(name.substr(first, name.find_last_not_of(" \t") - first + 1));
+  }
+  return names;
 }
 
 Eigen::Vector3d TotalStationSensor::prismPosition() const {
@@ -49,17 +65,32 @@ Eigen::Vector3d TotalStationSensor::prismPosition() const {
   return {p[0], p[1], p[2]};
 }
 
-bool TotalStationSensor::measure(const Eigen::Vector3d& target, const std::string& name,
-                                 double time, bool add_noise, core::TotalStationObservation& out) {
-  const Eigen::Vector3d delta = target - station_.position;
+bool TotalStationSensor::sees(const Survey::Station& station, const Eigen::Vector3d& target) const {
+  const Eigen::Vector3d delta = target - station.position;
   const double distance = delta.norm();
   if (distance > config_.max_range || distance < 1e-6) return false;
   // Line of sight: anything hit more than 1 cm before the target blocks it (control points sit
   // on surfaces, so the ray may hit their own surface at the target).
-  const double hit = rays_.cast(station_.position, delta / distance);
-  if (hit >= 0.0 && hit < distance - 0.01) return false;
+  const double hit = rays_.cast(station.position, delta / distance);
+  return hit < 0.0 || hit >= distance - 0.01;
+}
 
-  double hz = wrapTwoPi(station_.zero_azimuth - std::atan2(delta.y(), delta.x()));
+bool TotalStationSensor::measure(const Eigen::Vector3d& target, const std::string& name,
+                                 double time, bool add_noise, core::TotalStationObservation& out) {
+  for (const Survey::Station& station : stations_) {
+    if (!sees(station, target)) continue;
+    observe(station, target, name, time, add_noise, out);
+    return true;
+  }
+  return false;
+}
+
+void TotalStationSensor::observe(const Survey::Station& station, const Eigen::Vector3d& target,
+                                 const std::string& name, double time, bool add_noise,
+                                 core::TotalStationObservation& out) {
+  const Eigen::Vector3d delta = target - station.position;
+  const double distance = delta.norm();
+  double hz = wrapTwoPi(station.zero_azimuth - std::atan2(delta.y(), delta.x()));
   double v = std::atan2(std::hypot(delta.x(), delta.y()), delta.z());  // zenith angle
   double s = distance;
   if (add_noise) {
@@ -70,17 +101,16 @@ bool TotalStationSensor::measure(const Eigen::Vector3d& target, const std::strin
          rng_.gaussian();
   }
   out.time = time;
-  out.station = station_.name;
+  out.station = station.name;
   out.target = name;
   out.horizontal_angle = hz;
   out.vertical_angle = v;
   out.slope_distance = s;
-  const double azimuth = station_.zero_azimuth - hz;
+  const double azimuth = station.zero_azimuth - hz;
   const double horizontal = s * std::sin(v);
   out.position =
-      station_.position + Eigen::Vector3d(horizontal * std::cos(azimuth),
-                                          horizontal * std::sin(azimuth), s * std::cos(v));
-  return true;
+      station.position + Eigen::Vector3d(horizontal * std::cos(azimuth),
+                                         horizontal * std::sin(azimuth), s * std::cos(v));
 }
 
 std::vector<core::TotalStationObservation> TotalStationSensor::update(double time) {

@@ -12,6 +12,7 @@ constexpr double kYawGain = 2.0;             // 1/s, heading error to yaw rate
 constexpr double kGoalGain = 1.5;            // 1/s, final approach position gain
 constexpr double kCornerAngle = 0.35;        // rad; sharper turns get a corner speed limit
 constexpr double kCornerSpeedFactor = 0.35;  // fraction of cruise speed through a right angle
+constexpr double kRestSpeed = 0.002;         // m/s below which the robot counts as standing
 
 }  // namespace
 
@@ -110,7 +111,11 @@ double RouteFollower::cornerSpeedLimit(double s) const {
 
 core::Twist2 RouteFollower::update(const core::Pose2& pose, double dt) {
   if (dwell_left_ > 0.0) {
-    dwell_left_ -= dt;
+    // The dwell counts only while the robot is at rest: a real robot may still slide a few
+    // centimetres after the command stops.
+    const double moved = std::hypot(pose.x - dwell_pose_.x, pose.y - dwell_pose_.y);
+    if (moved <= kRestSpeed * dt) dwell_left_ -= dt;
+    dwell_pose_ = pose;
     if (dwell_left_ <= 1e-9) {
       dwell_left_ = 0.0;
       ++stops_done_;
@@ -140,6 +145,7 @@ core::Twist2 RouteFollower::update(const core::Pose2& pose, double dt) {
       desired.setZero();
       if (at_checkpoint) {
         dwell_left_ = stop_dwell_[stops_done_];
+        dwell_pose_ = pose;
         velocity_.setZero();
         yaw_rate_ = 0.0;
         return {0.0, 0.0, 0.0};

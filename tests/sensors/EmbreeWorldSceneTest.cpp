@@ -189,8 +189,10 @@ TEST(EmbreeWorldSceneTest, EveryLidarBeamInEveryWorldEqualsMjRay) {
     const RayCaster embree(world.model(), world.data());
     const RayCaster mujoco = reference(world);
     slamsim::test::SplitMix64 rng{11};
+    // mj_ray tests every geom: fewer origins in the large worlds keep the test quick.
+    const int wanted = world.model()->ngeom > 300 ? 2 : 8;
     int origins = 0, hits = 0;
-    while (origins < 8) {
+    while (origins < wanted) {
       const int col = static_cast<int>(rng.uniform() * plan.width());
       const int row = static_cast<int>(rng.uniform() * plan.height());
       if (plan.at(col, row) != core::OccupancyRaster::Cell::kFree) continue;

@@ -71,6 +71,28 @@ TEST(TotalStationSensorTest, AngleAndDistanceSigmaMatchConfiguration) {
   EXPECT_NEAR(test::stddev(s), sigma_s, 0.05 * sigma_s);
 }
 
+TEST(TotalStationSensorTest, SeveralSetupsHandTheTargetToTheFirstThatSeesIt) {
+  sim::Scene scene = test::makeScene("occluded_station");
+  Survey survey = surveyOf("occluded_station");
+  // A second setup beside the robot, clear of the box that hides it from TS1.
+  survey.stations.push_back({"TS2", {0.0, 1.5, 0.5}, 0.0});
+  EXPECT_EQ(stationNames(" TS1 ,TS2"), (std::vector<std::string>{"TS1", "TS2"}));
+  TotalStationConfig config = noiseFree();
+  config.survey_control_points = false;
+  config.station = "TS1, TS2";
+  TotalStationSensor ts(config, survey, scene, 1);
+  const std::vector<core::TotalStationObservation> obs = ts.update(0.0);
+  ASSERT_EQ(obs.size(), 1u);
+  EXPECT_EQ(obs[0].station, "TS2");
+  EXPECT_NEAR((obs[0].position - ts.prismPosition()).norm(), 0.0, 1e-9);
+  EXPECT_EQ(ts.lost(), 0);
+  // TS1 alone loses it.
+  config.station = "TS1";
+  TotalStationSensor alone(config, survey, scene, 1);
+  EXPECT_TRUE(alone.update(0.0).empty());
+  EXPECT_EQ(alone.lost(), 1);
+}
+
 TEST(TotalStationSensorTest, ABoxInTheLineOfSightStopsMeasurements) {
   sim::Scene scene = test::makeScene("occluded_station");
   TotalStationSensor ts(noiseFree(), surveyOf("occluded_station"), scene, 1);

@@ -2,6 +2,7 @@
 // MuJoCo from random free cells at the slice height hit the raster's occupied cells at the
 // same range within one cell.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cstdint>
 #include <cstdio>
@@ -17,11 +18,15 @@ namespace {
 
 using test::SplitMix64;
 
-double agreement(const std::string& world, int rays) {
+// Fraction of rays from free cells that meet the plan's first occupied cell within one cell of
+// MuJoCo's first hit, for the plan `stem` sliced at `height`.
+double agreement(const std::string& world, int rays, const std::string& stem = "floorplan",
+                 double height = FloorPlanSettings().height) {
   const MujocoModel model = MujocoModel::fromFile(test::worldXml(world));
   const core::OccupancyRaster raster =
-      core::readMapServer(test::sourceDir() + "/worlds/" + world + "/floorplan.yaml");
-  const FloorPlanSettings settings;  // the slice height the committed plans use
+      core::readMapServer(test::sourceDir() + "/worlds/" + world + "/" + stem + ".yaml");
+  FloorPlanSettings settings;
+  settings.height = height;
   SplitMix64 rng{42};
   int agreed = 0;
   int cast = 0;
@@ -36,7 +41,9 @@ double agreement(const std::string& world, int rays) {
     int geom = -1;
     const double mujoco_range =
         mj_ray(model.model(), model.data(), origin, dir, nullptr, 1, -1, &geom);
-    const double raster_range = raster.castRay(x, y, angle, 100.0);
+    // Rays may cross the whole plan (the flyover is 220 m long).
+    const double raster_range = raster.castRay(
+        x, y, angle, std::hypot(raster.width(), raster.height()) * raster.resolution());
     ++cast;
     if (mujoco_range < 0.0) {
       agreed += raster_range < 0.0;  // both see nothing (outside the building)
@@ -59,6 +66,22 @@ TEST(FloorPlanTest, LivingRoomPlanAgreesWithRayCasts) {
 
 TEST(FloorPlanTest, OfficeCorridorPlanAgreesWithRayCasts) {
   EXPECT_GE(agreement("office_corridor", 5000), 0.99);
+}
+
+// The large worlds list their levels (floor plan and slice height) in levels.yaml.
+TEST(FloorPlanTest, EveryLevelOfTheLargeWorldsAgreesWithRayCasts) {
+  int levels = 0;
+  for (const char* world : {"building_parking", "underground_parking", "flyover"}) {
+    const YAML::Node list =
+        YAML::LoadFile(test::sourceDir() + "/worlds/" + world + "/levels.yaml")["levels"];
+    for (const YAML::Node& level : list) {
+      const std::string stem = level["floorplan"].as<std::string>();
+      EXPECT_GE(agreement(world, 5000, stem, level["height"].as<double>()), 0.99)
+          << world << " " << stem;
+      ++levels;
+    }
+  }
+  EXPECT_EQ(levels, 4);
 }
 
 TEST(FloorPlanTest, RasterizesABoxExactly) {

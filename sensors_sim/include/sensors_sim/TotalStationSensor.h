@@ -15,7 +15,9 @@
 namespace slamsim::sensors {
 
 struct TotalStationConfig {
-  std::string station;          // a station of survey.yaml; default the first
+  // A station of survey.yaml (default the first), or several separated by commas: setups
+  // along the route, each measurement taken from the first listed that sees the target.
+  std::string station;
   std::string mount = "prism";  // the robot's 360-degree prism
   double rate = 10.0;           // tracking rate, Hz
   double latency = 0.0;         // s between measuring and delivering
@@ -46,6 +48,9 @@ struct TotalStationConfig {
   void validate(const config::ConfigNode& node, double max_rate) const;
 };
 
+// The setups named by TotalStationConfig::station ("TS1, TS2" -> {"TS1", "TS2"}; "" -> {}).
+std::vector<std::string> stationNames(const std::string& list);
+
 // A robotic total station at a surveyed setup tracking the robot's prism. Each measurement is
 // the true polar triple plus Gaussian noise (angles in arc-seconds, distance a mm + b ppm);
 // a ray cast from the instrument to the target that hits anything first (the robot's own
@@ -61,7 +66,8 @@ class TotalStationSensor {
   // Call after every physics step: measures when a tracking time has come and returns the
   // observations whose latency has elapsed by `time` (control-point surveys come first).
   std::vector<core::TotalStationObservation> update(double time);
-  // Polar measurement of a world point from the station; false when out of sight or range.
+  // Polar measurement of a world point from the first setup that sees it; false when every
+  // setup has it out of sight or range.
   bool measure(const Eigen::Vector3d& target, const std::string& name, double time, bool add_noise,
                core::TotalStationObservation& out);
   Eigen::Vector3d prismPosition() const;
@@ -70,9 +76,14 @@ class TotalStationSensor {
   std::int64_t lost() const { return lost_; }
 
  private:
+  bool sees(const Survey::Station& station, const Eigen::Vector3d& target) const;
+  void observe(const Survey::Station& station, const Eigen::Vector3d& target,
+               const std::string& name, double time, bool add_noise,
+               core::TotalStationObservation& out);
+
   TotalStationConfig config_;
   Survey survey_;
-  Survey::Station station_;
+  std::vector<Survey::Station> stations_;
   const sim::Scene& scene_;
   int prism_site_;
   RayCaster rays_;

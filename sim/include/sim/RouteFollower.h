@@ -37,7 +37,8 @@ struct RouteSpec {
 // update projects the pose on the path (progress only moves forward), aims at the point one
 // lookahead further, limits speed so the robot can stop at the goal and slow into sharp
 // corners, and limits acceleration. Near the goal it servos onto the last point. A checkpoint
-// is approached like the goal; the robot then stands still for its dwell time and goes on.
+// is approached like the goal; the robot then stands still for its dwell time (counted while
+// it is at rest) and goes on.
 class RouteFollower {
  public:
   RouteFollower(const RouteSpec& spec, const core::Pose2& start);
@@ -71,7 +72,8 @@ class RouteFollower {
   bool finished_ = false;
   std::vector<double> stops_;  // arc positions of checkpoints, ascending
   size_t stops_done_ = 0;
-  double dwell_left_ = 0.0;
+  double dwell_left_ = 0.0;  // s still to stand at the current checkpoint
+  core::Pose2 dwell_pose_;   // pose at the last update while dwelling
   std::vector<double> stop_dwell_;
 };
 
