@@ -1,7 +1,9 @@
 # slam_core: the SLAM side. Never links MuJoCo or includes simulator types.
 add_library(slam_core
+  src/eval/CloudDistance.cpp
   src/eval/LoopClosureLabels.cpp
   src/eval/RelationsMetric.cpp
+  src/eval/Trajectory3dMetrics.cpp
   src/eval/TrajectoryMetrics.cpp
   src/fusion/InertialOdometryEkf2d.cpp
   src/fusion/PoseEkf2d.cpp

@@ -20,6 +20,7 @@ slamsim_test(config_tests
 slamsim_test(slam_core_tests
   SOURCES
     slam_core/BranchAndBoundMatcherTest.cpp
+    slam_core/Trajectory3dMetricsTest.cpp
     slam_core/CarmenLogReaderTest.cpp
     slam_core/CarmenLogWriterTest.cpp
     slam_core/G2oFileTest.cpp
