@@ -147,7 +147,7 @@ if(SLAMSIM_WITH_SIM)
   set_tests_properties(cli.dataset_freiburg PROPERTIES SKIP_RETURN_CODE 77)
   # End-to-end repeats that take 18 minutes under the sanitizers; sanitize.suite leaves them out
   # (their code runs there in the other tests).
-  set_tests_properties(cli.dataset_freiburg cli.outputs_survive cli.determinism
+  set_tests_properties(cli.dataset_freiburg cli.outputs_survive cli.determinism cli.large_worlds
                        PROPERTIES LABELS slow)
   # Studies: bad study files, the sweep end to end (resume, interrupt, killed worker), the
   # reports in a real browser, the Slurm array on a real single-node Slurm.

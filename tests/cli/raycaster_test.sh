@@ -26,8 +26,11 @@ ma.pop("timing"); mb.pop("timing")
 assert ma == mb, "metrics.json differs beyond timing"
 PY
 }
-"$bin" run "$scenarios/all_sensors.yaml" --set duration=6 --set "expect={}" --record-sensors --out "$work/all_embree" >/dev/null
-"$bin" run "$scenarios/all_sensors.yaml" --set duration=6 --set "expect={}" --record-sensors \
+# The camera casts its depth too (color: false), so every ray-cast stream is compared and no
+# OpenGL context is made.
+all=(--set duration=6 --set "expect={}" --set sensors.rgbd.color=false --record-sensors)
+"$bin" run "$scenarios/all_sensors.yaml" "${all[@]}" --out "$work/all_embree" >/dev/null
+"$bin" run "$scenarios/all_sensors.yaml" "${all[@]}" \
   --set sensors.raycaster=mujoco --out "$work/all_mujoco" >/dev/null
 compare_runs "$work/all_embree" "$work/all_mujoco"
 "$bin" run "$scenarios/living_room_slam.yaml" --set duration=40 --set "expect={}" --out "$work/slam_embree" >/dev/null
