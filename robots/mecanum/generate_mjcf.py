@@ -89,14 +89,11 @@ def main():
            '      <camera name="rgbd" pos="0.14 0 0.1" xyaxes="0 -1 0 0 0 1" fovy="45"/>',
            '      <site name="prism" pos="-0.08 0 0.32" size="0.02"/>',
            '      <geom name="prism_mast" type="cylinder" pos="-0.08 0 0.2" size="0.008 0.12" mass="0"/>',
-           # The 3D lidars' mast for the parking scenarios: a spinning lidar on top, a rosette
-           # lidar looking forward below it. Massless and without contacts, so it changes no
-           # motion; the rays leave it out with the rest of the robot.
-           '      <geom name="lidar3d_mast" type="cylinder" pos="0 0 0.36" size="0.012 0.16" mass="0" contype="0"/>',
+           # The 3D lidars' mounts on a mast for the parking scenarios: a spinning lidar on top,
+           # a rosette lidar looking forward below it. Sites only: a geom, even without mass or
+           # contacts, would join every chassis-wall geom pair MuJoCo walks each step.
            '      <site name="lidar3d" pos="0 0 0.56" size="0.02"/>',
-           '      <geom name="lidar3d_body" type="cylinder" pos="0 0 0.54" size="0.05 0.035" mass="0" contype="0"/>',
-           '      <site name="rosette" pos="0.04 0 0.47" size="0.02"/>',
-           '      <geom name="rosette_body" type="box" pos="0.02 0 0.47" size="0.03 0.04 0.03" mass="0" contype="0"/>']
+           '      <site name="rosette" pos="0.04 0 0.47" size="0.02"/>']
     for name, x, y, sign in WHEELS:
         out += wheel(name, x, y, sign)
     out += ['    </body>', '  </worldbody>', '  <actuator>']

@@ -24,11 +24,8 @@
       <camera name="rgbd" pos="0.14 0 0.1" xyaxes="0 -1 0 0 0 1" fovy="45"/>
       <site name="prism" pos="-0.08 0 0.32" size="0.02"/>
       <geom name="prism_mast" type="cylinder" pos="-0.08 0 0.2" size="0.008 0.12" mass="0"/>
-      <geom name="lidar3d_mast" type="cylinder" pos="0 0 0.36" size="0.012 0.16" mass="0" contype="0"/>
       <site name="lidar3d" pos="0 0 0.56" size="0.02"/>
-      <geom name="lidar3d_body" type="cylinder" pos="0 0 0.54" size="0.05 0.035" mass="0" contype="0"/>
       <site name="rosette" pos="0.04 0 0.47" size="0.02"/>
-      <geom name="rosette_body" type="box" pos="0.02 0 0.47" size="0.03 0.04 0.03" mass="0" contype="0"/>
       <body name="fl_hub" pos="0.1 0.145 0">
         <joint name="fl_hub" type="hinge" axis="0 1 0" damping="0.002" armature="0.0005"/>
         <inertial pos="0 0 0" mass="0.12" diaginertia="6e-05 0.0001 6e-05"/>
