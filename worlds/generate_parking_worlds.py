@@ -246,7 +246,7 @@ def building_parking():
 
 
 def underground_parking():
-    """A single level of 84 x 52 m under a ceiling, pillars every 8.4 x 8 m, 96 cars in rows."""
+    """A single level of 84 x 52 m under a ceiling, pillars every 8.4 m along six rows of 15 cars."""
     w = World("underground_parking",
               "Underground parking: one level of 84 x 52 m under a 2.6 m ceiling, pillars on an 8.4 x 8 m\n"
               "     grid, six rows of near-identical cars between them, two ramps up to the street, cone\n"

@@ -1,5 +1,6 @@
 #include "harness/ScenarioConfig.h"
 
+#include "config/ConfigFields.h"
 #include "config/ConfigNode.h"
 #include "harness/SensorRegistry.h"
 #include "sim/StartPoseCheck.h"
@@ -82,12 +83,8 @@ void readSensors(const ConfigNode& node, ScenarioConfig& config,
     }
     registry.find(name).read(node, context, config.sensors);
   }
-  std::vector<std::string> backends;
-  for (const auto& [name, backend] : sensors::rayCasterBackendNames()) backends.push_back(name);
-  const std::string backend = node.getString("raycaster", "embree", backends);
-  for (const auto& [name, value] : sensors::rayCasterBackendNames()) {
-    if (name == backend) config.sensors.raycaster = value;
-  }
+  config::FieldReader(node).choice("raycaster", config.sensors.raycaster,
+                                   sensors::rayCasterBackendNames());
   node.done();
 }
 
@@ -208,9 +205,7 @@ nlohmann::ordered_json SensorsConfig::toJson() const {
   for (const SensorEntry& entry : SensorRegistry::instance().entries()) {
     if (const auto echo = entry.echo(*this)) j[entry.name] = *echo;
   }
-  for (const auto& [name, backend] : sensors::rayCasterBackendNames()) {
-    if (backend == raycaster) j["raycaster"] = name;
-  }
+  config::FieldEcho(j).choice("raycaster", raycaster, sensors::rayCasterBackendNames());
   return j;
 }
 

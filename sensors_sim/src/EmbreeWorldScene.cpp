@@ -192,22 +192,20 @@ double EmbreeWorldScene::alwaysTestedDistance(const double* origin, const double
 double EmbreeWorldScene::cast(const Eigen::Vector3d& origin,
                               const Eigen::Vector3d& direction) const {
   double out = -1.0;
-  castRange(origin, std::vector<Eigen::Vector3d>{direction}, 0, 1, &out);
+  castRange(origin, &direction, 1, &out);
   return out;
 }
 
-void EmbreeWorldScene::castRange(const Eigen::Vector3d& origin,
-                                 const std::vector<Eigen::Vector3d>& directions, size_t begin,
-                                 size_t end, double* out) const {
-  if (end <= begin) return;
-  const size_t n = end - begin;
+void EmbreeWorldScene::castRange(const Eigen::Vector3d& origin, const Eigen::Vector3d* directions,
+                                 size_t n, double* out) const {
+  if (n == 0) return;
   for (size_t k = 0; k < n; ++k) {
-    out[k] = alwaysTestedDistance(origin.data(), directions[begin + k].data());
+    out[k] = alwaysTestedDistance(origin.data(), directions[k].data());
   }
   if (static_geoms_.empty()) return;
   std::vector<RTCRayHit> stream(n);
   for (size_t k = 0; k < n; ++k) {
-    const Eigen::Vector3d& v = directions[begin + k];
+    const Eigen::Vector3d& v = directions[k];
     RTCRayHit& r = stream[k];
     r.ray.org_x = static_cast<float>(origin.x());
     r.ray.org_y = static_cast<float>(origin.y());
@@ -232,7 +230,7 @@ void EmbreeWorldScene::castRange(const Eigen::Vector3d& origin,
   // an axis).
   context.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
   context.origin = origin.data();
-  context.directions = directions.data() + begin;
+  context.directions = directions;
   context.nearest = out;
   rtcIntersect1M(scene_, &context.embree, stream.data(), static_cast<unsigned>(n),
                  sizeof(RTCRayHit));

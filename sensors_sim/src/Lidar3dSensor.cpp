@@ -37,14 +37,7 @@ Lidar3dSensor::Lidar3dSensor(const Lidar3dConfig& config, const sim::Scene& scen
       scene_(scene),
       site_(scene.mountSite(config.mount)),
       rays_(std::move(rays)),
-      rng_(seed, "lidar3d") {
-  if (config_.pattern == Lidar3dConfig::Pattern::kSpinning) {
-    const std::int64_t n = static_cast<std::int64_t>(config_.rings) * config_.azimuth_steps;
-    spinning_directions_.resize(static_cast<size_t>(n));
-    std::uint16_t ring = 0;
-    for (std::int64_t k = 0; k < n; ++k) spinning_directions_[k] = computeDirection(k, &ring);
-  }
-}
+      rng_(seed, "lidar3d") {}
 
 double Lidar3dSensor::pointTime(std::int64_t n) const {
   if (config_.pattern == Lidar3dConfig::Pattern::kSpinning) {
@@ -56,13 +49,6 @@ double Lidar3dSensor::pointTime(std::int64_t n) const {
 }
 
 Eigen::Vector3d Lidar3dSensor::direction(std::int64_t n, std::uint16_t* ring) const {
-  if (spinning_directions_.empty()) return computeDirection(n, ring);
-  *ring = static_cast<std::uint16_t>(n % config_.rings);
-  return spinning_directions_[static_cast<size_t>(
-      n % static_cast<std::int64_t>(spinning_directions_.size()))];
-}
-
-Eigen::Vector3d Lidar3dSensor::computeDirection(std::int64_t n, std::uint16_t* ring) const {
   double azimuth = 0.0;
   double elevation = 0.0;
   if (config_.pattern == Lidar3dConfig::Pattern::kSpinning) {

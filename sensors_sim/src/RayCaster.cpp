@@ -33,7 +33,7 @@ void RayCaster::castRange(const Eigen::Vector3d& origin,
                           const std::vector<Eigen::Vector3d>& directions, size_t begin, size_t end,
                           double* out) const {
   if (embree_) {
-    embree_->castRange(origin, directions, begin, end, out);
+    embree_->castRange(origin, directions.data() + begin, end - begin, out);
     return;
   }
   for (size_t i = begin; i < end; ++i) out[i - begin] = cast(origin, directions[i]);

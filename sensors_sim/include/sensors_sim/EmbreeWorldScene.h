@@ -32,9 +32,9 @@ class EmbreeWorldScene {
   // Distance along `direction` (mj_ray's units: multiples of its length) to the first hit, or
   // -1 for none.
   double cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) const;
-  // out[i] = cast(origin, directions[i]) for i in [begin, end), as one Embree ray stream.
-  void castRange(const Eigen::Vector3d& origin, const std::vector<Eigen::Vector3d>& directions,
-                 size_t begin, size_t end, double* out) const;
+  // out[i] = cast(origin, directions[i]) for i in [0, n), as one Embree ray stream.
+  void castRange(const Eigen::Vector3d& origin, const Eigen::Vector3d* directions, size_t n,
+                 double* out) const;
 
   size_t staticGeomCount() const { return static_geoms_.size(); }
   size_t testedOnEveryRay() const { return always_tested_.size(); }

@@ -79,8 +79,6 @@ class Lidar3dSensor {
   std::optional<core::PointCloud> update(double time);
   // Direction (sensor frame) and time offset within its scan of the n-th point overall.
   Eigen::Vector3d direction(std::int64_t n, std::uint16_t* ring) const;
-  // The same from the formula, without the spinning pattern's table.
-  Eigen::Vector3d computeDirection(std::int64_t n, std::uint16_t* ring) const;
   double pointTime(std::int64_t n) const;  // absolute time
 
  private:
@@ -96,9 +94,6 @@ class Lidar3dSensor {
   std::vector<Eigen::Vector3d> batch_dirs_;   // world frame
   std::vector<std::uint16_t> batch_rings_;
   std::vector<double> batch_ranges_;
-  // The spinning pattern repeats every scan: its rings x azimuth_steps directions, computed
-  // once (the sines and cosines were a tenth of a parking-lot run).
-  std::vector<Eigen::Vector3d> spinning_directions_;
 };
 
 }  // namespace slamsim::sensors
