@@ -1,0 +1,9 @@
+# expect: route.checkpoints[0].dwell: must be in (0, 3600]
+name: bad
+world: living_room
+duration: 5
+start: {x: 1.0, y: 1.2}
+route:
+  waypoints: [[2.0, 1.2], [2.0, 2.0]]
+  closed: false
+  checkpoints: [{waypoint: 0, dwell: 0}]
