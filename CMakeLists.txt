@@ -41,6 +41,7 @@ slamsim_require_package(BZip2 DEBIAN libbz2-dev)
 slamsim_require_package(nanoflann DEBIAN libnanoflann-dev)
 slamsim_require_package(Ceres 2.1 DEBIAN libceres-dev)
 slamsim_require_package(Boost 1.74 DEBIAN libboost-dev)
+slamsim_require_package(PCL 1.13 COMPONENTS common filters DEBIAN libpcl-dev)
 slamsim_require_package(OpenCVImgproc DEBIAN "libopencv-core-dev libopencv-imgproc-dev")
 
 # Where the binaries find robots/, worlds/ and scenarios/ unless SLAMSIM_ROOT says otherwise.

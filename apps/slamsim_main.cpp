@@ -74,11 +74,13 @@ int runCommand(const RunArgs& args) {
                 e.passed ? "ok" : "FAILED");
   }
   std::string slam_files;
+  if (!result.estimate.empty()) slam_files = ",estimate.tum,estimate_online.tum";
   if (result.map) {
-    slam_files = ",estimate.tum,estimate_online.tum,map.pgm,map.yaml,map.png";
+    slam_files += ",map.pgm,map.yaml,map.png";
     if (result.floor_plan) slam_files += ",overlay.png";
-    for (const core::PipelineFile& f : result.slam_files) slam_files += "," + f.name;
   }
+  if (!result.map_cloud.empty()) slam_files += ",map.pcd";
+  for (const core::PipelineFile& f : result.slam_files) slam_files += "," + f.name;
   std::printf("outputs: %s/{gt.tum,run.json,metrics.json,report.html%s%s}\n", args.out.c_str(),
               slam_files.c_str(), args.record_sensors ? ",sensors/" : "");
   if (result.trajectory_errors) {
@@ -92,6 +94,20 @@ int runCommand(const RunArgs& args) {
     std::printf("\n");
     if (result.online_errors) {
       std::printf("slam online poses: ATE RMSE %.4f m\n", result.online_errors->ate_rmse);
+    }
+    if (result.trajectory3d_errors) {
+      const core::Trajectory3dErrors& e = *result.trajectory3d_errors;
+      std::printf(
+          "slam 3D: ATE RMSE %.4f m (aligned %.4f), error rate %.2f %% over %.1f m, "
+          "drift %.3f m per 100 m\n",
+          e.ate_rmse, e.ate_rmse_aligned, 100.0 * e.error_rate, e.distance, e.drift_per_100m);
+    }
+    if (result.map_cloud_distance) {
+      std::printf(
+          "slam 3D map: %zu points, distance to the world's surfaces mean %.3f m, "
+          "95th percentile %.3f m\n",
+          result.map_cloud_distance->points, result.map_cloud_distance->mean,
+          result.map_cloud_distance->p95);
     }
     if (result.loop_closures && result.loop_closures->accepted > 0) {
       std::printf("loop closures: %zu accepted, %zu false (precision %.3f)\n",

@@ -20,6 +20,7 @@ packages=(
   libnanoflann-dev       # k-d trees for scan matching
   libceres-dev           # pose-graph optimisation (Ceres 2.1)
   libembree-dev          # ray casting for the lidars, the total station and depth images
+  libpcl-dev             # 3D lidar preprocessing: voxel grid, statistical outlier removal
   libboost-dev           # Boost.Math: chi-square and normal quantiles for KLD-sampling
   libegl-dev libgl-dev libopengl-dev   # headless OpenGL through EGL for the RGB-D camera
   libegl-mesa0 libgl1-mesa-dri libglx-mesa0   # Mesa's surfaceless EGL and llvmpipe

@@ -6,10 +6,12 @@ add_library(slamsim_sensors
   src/Lidar2dSensor.cpp
   src/Lidar3dSensor.cpp
   src/RayCaster.cpp
+  src/RayVisibleGeoms.cpp
   src/RgbdCamera.cpp
   src/Survey.cpp
   src/TotalStationSensor.cpp
   src/WheelEncoderSensor.cpp
+  src/WorldSurfaceSampler.cpp
   src/noise/ScalarNoise.cpp
 )
 target_include_directories(slamsim_sensors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

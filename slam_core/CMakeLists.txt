@@ -8,6 +8,7 @@ add_library(slam_core
   src/fusion/InertialOdometryEkf2d.cpp
   src/fusion/PoseEkf2d.cpp
   src/geometry/Pose2.cpp
+  src/geometry/Se3.cpp
   src/graph/PoseGraph2d.cpp
   src/geometry/TrajectoryInterpolation.cpp
   src/io/AtomicFile.cpp
@@ -19,6 +20,12 @@ add_library(slam_core
   src/io/PcdFile.cpp
   src/io/PngImage.cpp
   src/io/TumTrajectory.cpp
+  src/lidar3d/AdaptiveThreshold.cpp
+  src/lidar3d/CloudFilters.cpp
+  src/lidar3d/LidarOdometry3d.cpp
+  src/lidar3d/PointToPointIcp3d.cpp
+  src/lidar3d/VoxelCentroidMap.cpp
+  src/lidar3d/VoxelHashMap.cpp
   src/mapping/OccupancyGrid.cpp
   src/mapping/OccupancyRaster.cpp
   src/mapping/ScanArchive.cpp
@@ -30,8 +37,10 @@ add_library(slam_core
   src/pipelines/GmappingPipeline.cpp
   src/pipelines/GraphSlamPipeline.cpp
   src/pipelines/LidarOdometry.cpp
+  src/pipelines/LidarOdometry3dPipeline.cpp
   src/pipelines/LidarOdometryPipeline.cpp
   src/pipelines/PipelineRegistry.cpp
+  src/pipelines/SlamPipeline.cpp
   src/random/SeededRng.cpp
   src/rbpf/KldSampling.cpp
   src/rbpf/LowVarianceResampler.cpp
@@ -48,4 +57,4 @@ add_library(slam_core
 )
 target_include_directories(slam_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(slam_core PUBLIC Eigen3::Eigen slamsim_config PRIVATE PNG::PNG BZip2::BZip2 nanoflann::nanoflann Ceres::ceres Boost::headers
-                      OpenCV::imgproc)
+                      OpenCV::imgproc pcl_filters pcl_common)

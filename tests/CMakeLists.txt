@@ -25,6 +25,7 @@ slamsim_test(slam_core_tests
     slam_core/CarmenLogWriterTest.cpp
     slam_core/G2oFileTest.cpp
     slam_core/GraphSlamPipelineTest.cpp
+    slam_core/LidarOdometry3dTest.cpp
     slam_core/LoopClosureLabelsTest.cpp
     slam_core/OdometryBufferTest.cpp
     slam_core/PipelineRegistryTest.cpp
@@ -54,7 +55,7 @@ slamsim_test(slam_core_tests
     slam_core/RbpfFilterTest.cpp
     slam_core/ParticleSnapshotTest.cpp
     slam_core/GmappingPipelineTest.cpp
-  LIBS slam_core ZLIB::ZLIB)
+  LIBS slam_core ZLIB::ZLIB pcl_filters pcl_common)
 
 slamsim_test(dataset_tests
   SOURCES
@@ -95,6 +96,7 @@ if(SLAMSIM_WITH_SIM)
       sensors/RayCasterTest.cpp
       sensors/EmbreeWorldSceneTest.cpp
       sensors/WorldSurveyTest.cpp
+      sensors/WorldSurfaceSamplerTest.cpp
     LIBS slamsim_sensors)
   slamsim_test(harness_tests
     SOURCES
@@ -137,6 +139,9 @@ if(SLAMSIM_WITH_SIM)
                    ${CMAKE_SOURCE_DIR}/scenarios)
   add_test(NAME cli.large_worlds
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/large_worlds_test.sh $<TARGET_FILE:slamsim>
+                   ${CMAKE_SOURCE_DIR}/scenarios)
+  add_test(NAME cli.lidar_odom_3d
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/lidar_odom_3d_test.sh $<TARGET_FILE:slamsim>
                    ${CMAKE_SOURCE_DIR}/scenarios)
   add_test(NAME cli.recording
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/recording_test.sh $<TARGET_FILE:slamsim>

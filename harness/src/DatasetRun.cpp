@@ -55,10 +55,14 @@ std::shared_ptr<const core::PipelineSettings> readSettings(const core::PipelineE
   return settings;
 }
 
-// A CARMEN log has wheel odometry (inside every laser line) and 2D scans, never an IMU.
+// A CARMEN log has wheel odometry (inside every laser line) and 2D scans, never an IMU or a
+// 3D lidar.
 void checkInputs(const core::PipelineEntry& entry, const std::string& log_path) {
-  if (entry.needs.imu) {
-    throw config::ConfigError("--pipeline " + entry.name + ": needs an IMU, and " + log_path +
+  const std::pair<bool, const char*> missing[] = {{entry.needs.imu, "an IMU"},
+                                                  {entry.needs.lidar3d, "a 3D lidar"}};
+  for (const auto& [needed, what] : missing) {
+    if (!needed) continue;
+    throw config::ConfigError("--pipeline " + entry.name + ": needs " + what + ", and " + log_path +
                               " has none (CARMEN logs carry odometry and laser only)");
   }
 }

@@ -95,6 +95,7 @@ void checkPipelineInputs(const ConfigNode& slam, const ScenarioConfig& config) {
   const SensorsConfig& s = config.sensors;
   const std::pair<bool, const char*> required[] = {
       {needs.lidar2d && !s.lidar2d, "lidar2d"},
+      {needs.lidar3d && !s.lidar3d, "lidar3d"},
       {needs.wheel_odometry && !s.encoders, "encoders"},
       {needs.imu && !s.imu, "imu"}};
   for (const auto& [missing, sensor] : required) {
@@ -115,6 +116,15 @@ void readExpect(const ConfigNode& node, ExpectConfig& expect) {
     expect.map_iou_min = node.getDouble("map_iou_min", 0.0, Range::closed(0.0, 1.0));
   if (node.has("map_precision_min")) {
     expect.map_precision_min = node.getDouble("map_precision_min", 0.0, Range::closed(0.0, 1.0));
+  }
+  if (node.has("ate_3d_rmse_max")) {
+    expect.ate_3d_rmse_max = node.getDouble("ate_3d_rmse_max", 0.0, Range::positive());
+  }
+  if (node.has("error_rate_max")) {
+    expect.error_rate_max = node.getDouble("error_rate_max", 0.0, Range::positive());
+  }
+  if (node.has("map_cloud_mean_max")) {
+    expect.map_cloud_mean_max = node.getDouble("map_cloud_mean_max", 0.0, Range::positive());
   }
   node.done();
 }
@@ -185,10 +195,11 @@ ScenarioConfig loadScenario(const ConfigNode& root, const std::string& source,
   slam.done();
   const ConfigNode expect = root.child("expect");
   readExpect(expect, config.expect);
-  const bool slam_expected =
-      config.expect.ate_rmse_max || config.expect.map_iou_min || config.expect.map_precision_min;
+  const bool slam_expected = config.expect.ate_rmse_max || config.expect.map_iou_min ||
+                             config.expect.map_precision_min || config.expect.ate_3d_rmse_max ||
+                             config.expect.error_rate_max || config.expect.map_cloud_mean_max;
   if (slam_expected && config.slam_pipeline == "none") {
-    root.fail("expect", "SLAM expectations (ate_rmse_max, map_*) need a slam.pipeline");
+    root.fail("expect", "SLAM expectations (ate_*, error_rate_max, map_*) need a slam.pipeline");
   }
   if (config.slam_pipeline != "none") checkPipelineInputs(slam, config);
   config.floorplan_yaml = resources.worldDir(config.world) + "/floorplan.yaml";
@@ -260,6 +271,9 @@ nlohmann::ordered_json ScenarioConfig::toJson() const {
   if (expect.ate_rmse_max) expect_json["ate_rmse_max"] = *expect.ate_rmse_max;
   if (expect.map_iou_min) expect_json["map_iou_min"] = *expect.map_iou_min;
   if (expect.map_precision_min) expect_json["map_precision_min"] = *expect.map_precision_min;
+  if (expect.ate_3d_rmse_max) expect_json["ate_3d_rmse_max"] = *expect.ate_3d_rmse_max;
+  if (expect.error_rate_max) expect_json["error_rate_max"] = *expect.error_rate_max;
+  if (expect.map_cloud_mean_max) expect_json["map_cloud_mean_max"] = *expect.map_cloud_mean_max;
   j["expect"] = expect_json;
   return j;
 }

@@ -14,6 +14,7 @@
 #include "harness/SensorRecorder.h"
 #include "harness/SensorRegistry.h"
 #include "harness/SensorWiring.h"
+#include "sensors_sim/WorldSurfaceSampler.h"
 #include "sim/LockstepScheduler.h"
 #include "sim/MecanumDrive.h"
 #include "sim/Scene.h"
@@ -21,6 +22,7 @@
 #include "slam_core/io/AtomicFile.h"
 #include "slam_core/io/MapImage.h"
 #include "slam_core/io/MapServerFormat.h"
+#include "slam_core/io/PcdFile.h"
 #include "slam_core/io/TumTrajectory.h"
 #include "slam_core/odometry/WheelOdometry.h"
 #include "slam_core/pipelines/PipelineRegistry.h"
@@ -57,6 +59,21 @@ void evaluateExpectations(const ScenarioConfig& config, RunResult& result) {
     result.expectations.push_back({"map_precision_min", v, *config.expect.map_precision_min,
                                    v >= *config.expect.map_precision_min});
   }
+  if (config.expect.ate_3d_rmse_max && result.trajectory3d_errors) {
+    const double v = result.trajectory3d_errors->ate_rmse;
+    result.expectations.push_back({"ate_3d_rmse_max", v, *config.expect.ate_3d_rmse_max,
+                                   v <= *config.expect.ate_3d_rmse_max});
+  }
+  if (config.expect.error_rate_max && result.trajectory3d_errors) {
+    const double v = result.trajectory3d_errors->error_rate;
+    result.expectations.push_back(
+        {"error_rate_max", v, *config.expect.error_rate_max, v <= *config.expect.error_rate_max});
+  }
+  if (config.expect.map_cloud_mean_max && result.map_cloud_distance) {
+    const double v = result.map_cloud_distance->mean;
+    result.expectations.push_back({"map_cloud_mean_max", v, *config.expect.map_cloud_mean_max,
+                                   v <= *config.expect.map_cloud_mean_max});
+  }
   if (config.expect.route_complete) {
     const bool wanted = *config.expect.route_complete;
     result.expectations.push_back({"route_complete", result.route_completed ? 1.0 : 0.0,
@@ -75,6 +92,17 @@ nlohmann::ordered_json errorsJson(const core::TrajectoryErrors& t) {
           {"rpe_per_m", t.rpe_per_m},
           {"rpe_per_s_m", t.rpe_per_s},
           {"rpe_rot_per_s_rad", t.rpe_rot_per_s}};
+}
+
+nlohmann::ordered_json errors3dJson(const core::Trajectory3dErrors& t) {
+  return {{"poses", t.poses},
+          {"ate_rmse_m", t.ate_rmse},
+          {"ate_rmse_aligned_m", t.ate_rmse_aligned},
+          {"ate_max_m", t.ate_max},
+          {"distance_m", t.distance},
+          {"end_error_m", t.end_error},
+          {"error_rate", t.error_rate},
+          {"drift_per_100m_m", t.drift_per_100m}};
 }
 
 }  // namespace
@@ -111,6 +139,15 @@ nlohmann::ordered_json RunResult::metricsJson() const {
                           {"iou", map_agreement->iou},
                           {"estimated_occupied_cells", map_agreement->estimated_occupied},
                           {"true_occupied_cells", map_agreement->true_occupied}};
+    }
+    if (trajectory3d_errors) {
+      j["slam"]["3d"] = errors3dJson(*trajectory3d_errors);
+      if (online3d_errors) j["slam"]["3d"]["online"] = errors3dJson(*online3d_errors);
+    }
+    if (map_cloud_distance) {
+      j["slam"]["map_cloud"] = {{"points", map_cloud_distance->points},
+                                {"mean_distance_m", map_cloud_distance->mean},
+                                {"p95_distance_m", map_cloud_distance->p95}};
     }
     if (loop_closures) {
       j["slam"]["loop_closures"] = {{"accepted", loop_closures->accepted},
@@ -174,6 +211,17 @@ class ScanTruth {
   std::vector<core::Pose2> at_scan_start_;
 };
 
+Eigen::Isometry3d isometry(const core::StampedPose3& pose) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = pose.orientation.toRotationMatrix();
+  out.translation() = pose.position;
+  return out;
+}
+
+// Spacing of the cloud sampled from the world's surfaces that 3D maps are scored against: a
+// map point on a true surface lies at most spacing / sqrt(2) from the nearest sample.
+constexpr double kTruthCloudSpacing = 0.05;
+
 std::vector<core::StampedPose3> toStamped(const std::vector<core::PoseEstimate>& poses) {
   std::vector<core::StampedPose3> out;
   out.reserve(poses.size());
@@ -207,6 +255,8 @@ class ScenarioRun : public SensorWiring {
         core::PipelineRegistry::instance().find(config_.slam_pipeline);
     // The harness shares the start frame: the map's origin is the start pose.
     pipeline_ = entry.create(*config_.slam_settings, config_.start, config_.seed);
+    needs_ = entry.needs;
+    pipeline_->setStart3d(isometry(scene_.basePose(0.0)));
     if (config_.sensors.encoders) {
       pipeline_->addOdometry({0.0, odometry_.pose(), odometry_.velocity()});
     }
@@ -262,8 +312,8 @@ class ScenarioRun : public SensorWiring {
     if (!pipeline_) return;
     pipeline_->finish();
     const std::vector<core::PoseEstimate> final_poses = pipeline_->trajectory();
-    result_.estimate = toStamped(final_poses);
-    result_.estimate_online = toStamped(online_);
+    result_.estimate = pipeline_->trajectory3d();
+    result_.estimate_online = needs_.lidar3d ? online3d_ : toStamped(online_);
     final_pairs_ = truth_.pair(final_poses);
     online_pairs_ = truth_.pair(online_);
     result_.trajectory_errors = core::evaluateTrajectory(final_pairs_);
@@ -272,11 +322,41 @@ class ScenarioRun : public SensorWiring {
     result_.slam_files = pipeline_->files();
     result_.loop_closures =
         core::labelLoopClosures(pipeline_->loopClosures(), truth_.atScanStart());
-    result_.map = pipeline_->map();
+    if (needs_.lidar3d) scoreIn3d();
+    core::OccupancyRaster map = pipeline_->map();
+    if (map.width() == 0) return;  // a pipeline with a 3D map only
+    result_.map = std::move(map);
     if (sim::fileExists(config_.floorplan_yaml)) {
       result_.floor_plan = core::readMapServer(config_.floorplan_yaml);
       result_.map_agreement = core::compareMaps(*result_.map, *result_.floor_plan);
     }
+  }
+
+  // A 3D pipeline's trajectory against the true 3D base poses, and its 3D map against the
+  // world's surfaces, sampled where the map lies.
+  void scoreIn3d() {
+    if (result_.estimate.size() == truth3d_.size() && truth3d_.size() >= 2) {
+      result_.trajectory3d_errors = core::evaluateTrajectory3d(result_.estimate, truth3d_);
+      result_.online3d_errors = core::evaluateTrajectory3d(online3d_, truth3d_);
+    }
+    result_.map_cloud = pipeline_->mapCloud();
+    if (result_.map_cloud.empty()) return;
+    Eigen::AlignedBox3d region;
+    for (const Eigen::Vector3f& p : result_.map_cloud) region.extend(p.cast<double>());
+    const double margin = 1.0;  // m: map points off the true surfaces still find them
+    region.min().array() -= margin;
+    region.max().array() += margin;
+    sensors::SurfaceSampling sampling;
+    sampling.spacing = kTruthCloudSpacing;
+    sampling.region = region;
+    const std::vector<Eigen::Vector3f> truth_cloud =
+        sensors::sampleWorldSurfaces(scene_.model(), scene_.data(), sampling);
+    std::vector<Eigen::Vector3d> map, truth;
+    map.reserve(result_.map_cloud.size());
+    truth.reserve(truth_cloud.size());
+    for (const Eigen::Vector3f& p : result_.map_cloud) map.push_back(p.cast<double>());
+    for (const Eigen::Vector3f& p : truth_cloud) truth.push_back(p.cast<double>());
+    if (!truth.empty()) result_.map_cloud_distance = core::cloudToReferenceDistance(map, truth);
   }
 
   // Each fault's count of affected messages and the error before, during and after it.
@@ -335,7 +415,7 @@ class ScenarioRun : public SensorWiring {
   // The scan's ground truth is that of the step that measured its first beam.
   void scanStarts() override { truth_at_scan_start_ = scene_.basePose2(); }
   void scanCompleted(const core::LidarScan& scan, const core::Pose2& laser_in_base) override {
-    if (!pipeline_) return;
+    if (!pipeline_ || !needs_.lidar2d) return;
     const double end = scan.time + (scan.beam_time.empty() ? 0.0 : scan.beam_time.back());
     truth_.add(scan.time, truth_at_scan_start_);
     truth_.add(end, scene_.basePose2());
@@ -343,6 +423,17 @@ class ScenarioRun : public SensorWiring {
       truth_.addScanStart(truth);  // loop closures name scans by the index the pipeline saw
       online_.push_back(pipeline_->addScan(scan, laser_in_base));
     });
+  }
+  // A 3D scan is scored against the true pose of the step that cast its last rays.
+  void cloudCompleted(const core::PointCloud& cloud,
+                      const Eigen::Isometry3d& sensor_in_base) override {
+    if (!pipeline_ || !needs_.lidar3d) return;
+    const core::StampedPose3 estimate = pipeline_->addCloud(cloud, sensor_in_base);
+    core::StampedPose3 truth = scene_.basePose(estimate.time);
+    truth3d_.push_back(truth);
+    online3d_.push_back(estimate);
+    truth_.add(estimate.time, scene_.basePose2());
+    online_.push_back({estimate.time, core::toPose2(estimate)});
   }
   core::Pose2 truthAtScanStart() const override { return truth_at_scan_start_; }
 
@@ -358,7 +449,10 @@ class ScenarioRun : public SensorWiring {
   std::unique_ptr<SensorRecorder> recorder_;
   std::unique_ptr<sensors::RayCaster> rays_;
   std::unique_ptr<core::SlamPipeline> pipeline_;
+  core::PipelineInputs needs_;
   std::vector<core::PoseEstimate> online_;
+  std::vector<core::StampedPose3> online3d_;
+  std::vector<core::StampedPose3> truth3d_;
   FaultInjector faults_;
   DeliveryQueue delivery_;
   ScanTruth truth_;
@@ -420,6 +514,9 @@ void writeRunOutputs(const std::string& dir, const ScenarioConfig& config,
   if (!result.estimate.empty()) {
     core::writeTum(dir + "/estimate.tum", result.estimate);
     core::writeTum(dir + "/estimate_online.tum", result.estimate_online);
+  }
+  if (!result.map_cloud.empty()) {
+    core::writeFileAtomically(dir + "/map.pcd", core::encodePcdPoints(result.map_cloud));
   }
   for (const core::PipelineFile& f : result.slam_files) {
     core::writeFileAtomically(dir + "/" + f.name, f.content);

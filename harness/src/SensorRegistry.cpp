@@ -55,12 +55,14 @@ void attachLidar2d(const sensors::Lidar2dConfig& c, SensorWiring& run) {
 
 void attachLidar3d(const sensors::Lidar3dConfig& c, SensorWiring& run) {
   auto lidar = std::make_shared<sensors::Lidar3dSensor>(c, run.scene(), run.seed(), run.rays());
-  run.observe("lidar3d", run.physicsRate(), [lidar, &run](double t) {
+  const Eigen::Isometry3d mount = sensors::mountInBase3d(run.scene(), c.mount);
+  run.observe("lidar3d", run.physicsRate(), [lidar, mount, &run](double t) {
     std::optional<core::PointCloud> cloud = lidar->update(t);
     if (!cloud) return;
     run.faults().lidarCloud(*cloud);
     run.count("lidar3d_scans");
     if (run.recorder()) run.recorder()->lidar3d(*cloud);
+    run.cloudCompleted(*cloud, mount);
   });
 }
 

@@ -7,27 +7,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "sensors_sim/RayVisibleGeoms.h"
+
 namespace slamsim::sensors {
 namespace {
-
-// mj_ray's ray_eliminate with flg_static = 1 and no excluded body (MuJoCo 2.2.2).
-bool takesPartInRays(const mjModel* m, int geom, const mjtByte* groups) {
-  const int material = m->geom_matid[geom];
-  if (material < 0 && m->geom_rgba[4 * geom + 3] == 0.0f) return false;
-  if (material >= 0 && m->mat_rgba[4 * material + 3] == 0.0f) return false;
-  const int type = m->geom_type[geom];
-  if (type == mjGEOM_PLANE || type == mjGEOM_HFIELD) return true;
-  const int group = std::clamp(m->geom_group[geom], 0, mjNGROUP - 1);
-  return groups[group] != 0;
-}
-
-// Whether the geom's body can move: it or an ancestor has a joint or is a mocap body.
-bool onMovingBody(const mjModel* m, int geom) {
-  for (int b = m->geom_bodyid[geom]; b > 0; b = m->body_parentid[b]) {
-    if (m->body_jntnum[b] > 0 || m->body_mocapid[b] >= 0) return true;
-  }
-  return false;
-}
 
 // Half extents along the world axes of the geom's tight box. Meshes and height fields use
 // their bounding sphere, which is loose but always contains them.
@@ -85,7 +68,7 @@ EmbreeWorldScene::EmbreeWorldScene(const mjModel* model, const mjData* data,
                                    const mjtByte groups[mjNGROUP])
     : model_(model), data_(data) {
   for (int g = 0; g < model->ngeom; ++g) {
-    if (!takesPartInRays(model, g, groups)) continue;
+    if (!rayVisible(model, g, groups)) continue;
     const bool always = model->geom_type[g] == mjGEOM_PLANE || onMovingBody(model, g);
     (always ? always_tested_ : static_geoms_).push_back(g);
   }

@@ -86,7 +86,8 @@ class DatasetRunTest : public ::testing::Test {
 // in the frame of the first odometry pose, and the shape of the true path.
 TEST_F(DatasetRunTest, EveryPipelineWithoutImuRunsOnTheLog) {
   for (const std::string& name : core::PipelineRegistry::instance().names()) {
-    if (core::PipelineRegistry::instance().find(name).needs.imu) continue;
+    const core::PipelineInputs& needs = core::PipelineRegistry::instance().find(name).needs;
+    if (needs.imu || needs.lidar3d) continue;
     const DatasetResult r = runDataset(options(name));
     ASSERT_EQ(r.scans, kScans) << name;
     ASSERT_EQ(r.estimate.size(), static_cast<size_t>(kScans));
@@ -105,6 +106,15 @@ TEST_F(DatasetRunTest, EveryPipelineWithoutImuRunsOnTheLog) {
       EXPECT_LT(est.distanceTo(truth), tolerance) << name << " scan " << i;
     }
     EXPECT_GT(r.map.width(), 1);
+  }
+}
+
+TEST_F(DatasetRunTest, PipelineThatNeedsA3dLidarIsABadInput) {
+  try {
+    runDataset(options("lidar_odom_3d"));
+    FAIL() << "expected a ConfigError";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("needs a 3D lidar"), std::string::npos) << e.what();
   }
 }
 

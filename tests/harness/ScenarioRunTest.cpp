@@ -135,6 +135,30 @@ TEST(ScenarioRunTest, GmappingImprovedMapsTheLivingRoom) {
   EXPECT_TRUE(has_particle_log);
 }
 
+// lidar_odom_3d with the spinning lidar on the mast, along the first 40 s of the building
+// parking lot's survey route (about 19 m of the lower deck): the accuracy docs/RESULTS.md
+// reports for the whole route, with margin, and every scan scored in 3D.
+TEST(ScenarioRunTest, LidarOdometry3dFollowsTheParkingDeck) {
+  const ScenarioConfig c =
+      loadScenario(test::sourceDir() + "/scenarios/building_parking.yaml",
+                   {"slam.pipeline=lidar_odom_3d", "duration=40", "expect.route_complete=false",
+                    "sensors.total_station.enabled=false"},
+                   kResources);
+  const RunResult r = runScenario(c);
+  ASSERT_TRUE(r.trajectory3d_errors.has_value());
+  ASSERT_TRUE(r.map_cloud_distance.has_value());
+  const std::int64_t scans = r.sensor_counts.at("lidar3d_scans");
+  EXPECT_EQ(r.estimate.size(), static_cast<size_t>(scans));
+  EXPECT_EQ(r.trajectory3d_errors->poses, static_cast<size_t>(scans));
+  EXPECT_GT(r.trajectory3d_errors->distance, 15.0);
+  EXPECT_LE(r.trajectory3d_errors->ate_rmse, 0.08);
+  EXPECT_LE(r.trajectory3d_errors->error_rate, 0.01);
+  EXPECT_LE(r.trajectory_errors->ate_rmse, 0.04);  // its planar part, scored like any pipeline's
+  EXPECT_GT(r.map_cloud.size(), 100000u);
+  EXPECT_LE(r.map_cloud_distance->mean, 0.08);
+  EXPECT_FALSE(r.map.has_value());  // a 3D map only: no occupancy grid
+}
+
 TEST(ScenarioRunTest, ExpectationFailureIsReported) {
   const ScenarioConfig c = loadScenario(test::sourceDir() + "/scenarios/living_room_loop.yaml",
                                         {"duration=5"}, kResources);

@@ -17,12 +17,12 @@ std::shared_ptr<const PipelineSettings> readSettings(const PipelineEntry& entry,
 
 TEST(PipelineRegistryTest, KnowsEveryPipelineByName) {
   const std::vector<std::string> names = PipelineRegistry::instance().names();
-  for (const char* n :
-       {"lidar_odom", "ekf_le", "ekf_lei", "graph", "gmapping", "gmapping_improved"}) {
+  for (const char* n : {"lidar_odom", "ekf_le", "ekf_lei", "graph", "gmapping", "gmapping_improved",
+                        "lidar_odom_3d"}) {
     EXPECT_TRUE(PipelineRegistry::instance().has(n)) << n;
     EXPECT_EQ(PipelineRegistry::instance().find(n).name, n);
   }
-  EXPECT_EQ(names.size(), 6u);
+  EXPECT_EQ(names.size(), 7u);
 }
 
 TEST(PipelineRegistryTest, UnknownNameListsTheKnownOnes) {
@@ -46,7 +46,12 @@ TEST(PipelineRegistryTest, InputsEachPipelineNeeds) {
   EXPECT_FALSE(r.find("ekf_le").needs.imu);
   EXPECT_FALSE(r.find("lidar_odom").needs.wheel_odometry);
   EXPECT_FALSE(r.find("graph").needs.wheel_odometry);
-  for (const std::string& n : r.names()) EXPECT_TRUE(r.find(n).needs.lidar2d) << n;
+  // Every pipeline takes one lidar: the 2D one, or lidar_odom_3d the 3D one.
+  for (const std::string& n : r.names()) {
+    EXPECT_NE(r.find(n).needs.lidar2d, r.find(n).needs.lidar3d) << n;
+  }
+  EXPECT_TRUE(r.find("lidar_odom_3d").needs.lidar3d);
+  EXPECT_FALSE(r.find("lidar_odom_3d").needs.wheel_odometry);
 }
 
 // Every pipeline's settings: read -> echo -> read gives the same echo, with defaults and with
@@ -80,6 +85,7 @@ TEST(PipelineRegistryTest, EveryPipelineRunsFromItsEntry) {
   const Pose2 origin{1.0, 2.0, 0.3};
   for (const std::string& n : PipelineRegistry::instance().names()) {
     const PipelineEntry& entry = PipelineRegistry::instance().find(n);
+    if (!entry.needs.lidar2d) continue;  // lidar_odom_3d: LidarOdometry3dTest
     auto settings = entry.read(config::ConfigNode::loadString("{}", "d"));
     std::unique_ptr<SlamPipeline> p = entry.create(*settings, origin, 0);
     for (int i = 0; i < 5; ++i) {

@@ -50,6 +50,11 @@ struct ExpectConfig {
   std::optional<double> ate_rmse_max;         // m, SLAM estimate vs ground truth (no alignment)
   std::optional<double> map_iou_min;          // estimated map vs the floor plan
   std::optional<double> map_precision_min;
+  // 3D pipelines: the 3D ATE (no alignment), the end-point error per distance travelled, and
+  // the 3D map's mean distance to the cloud sampled from the world's geometry.
+  std::optional<double> ate_3d_rmse_max;
+  std::optional<double> error_rate_max;
+  std::optional<double> map_cloud_mean_max;
 };
 
 // The validated, fully defaulted content of a scenario file after `--set` overrides.

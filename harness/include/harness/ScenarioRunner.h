@@ -10,7 +10,9 @@
 
 #include "harness/FaultReport.h"
 #include "harness/ScenarioConfig.h"
+#include "slam_core/eval/CloudDistance.h"
 #include "slam_core/eval/LoopClosureLabels.h"
+#include "slam_core/eval/Trajectory3dMetrics.h"
 #include "slam_core/eval/TrajectoryMetrics.h"
 #include "slam_core/geometry/StampedPose3.h"
 #include "slam_core/mapping/OccupancyRaster.h"
@@ -47,6 +49,12 @@ struct RunResult {
   std::optional<core::OccupancyRaster> map;
   std::optional<core::OccupancyRaster> floor_plan;  // the world's ground truth, when it has one
   std::optional<core::MapAgreement> map_agreement;
+  // 3D pipelines: errors of the 3D trajectory against the true base pose of the step each 3D
+  // scan completed in, the 3D map, and its distance to a cloud sampled from the world.
+  std::optional<core::Trajectory3dErrors> trajectory3d_errors;
+  std::optional<core::Trajectory3dErrors> online3d_errors;
+  std::vector<Eigen::Vector3f> map_cloud;
+  std::optional<core::CloudDistances> map_cloud_distance;
   std::vector<FaultOutcome> faults;  // one per fault of the scenario, in its order
   double wall_time = 0.0;  // s, measured only for reporting; never feeds back into the run
 

@@ -11,6 +11,7 @@
 #include "slam_core/geometry/Pose2.h"
 #include "slam_core/messages/ImuSample.h"
 #include "slam_core/messages/LidarScan.h"
+#include "slam_core/messages/PointCloud.h"
 #include "slam_core/messages/WheelEncoderSample.h"
 
 namespace slamsim::harness {
@@ -45,6 +46,9 @@ class SensorWiring {
   // A 2D scan's first beam was measured in this step (its ground truth is taken now).
   virtual void scanStarts() = 0;
   virtual void scanCompleted(const core::LidarScan& scan, const core::Pose2& laser_in_base) = 0;
+  // A 3D scan completed in this step, from a lidar at `sensor_in_base`.
+  virtual void cloudCompleted(const core::PointCloud& cloud,
+                              const Eigen::Isometry3d& sensor_in_base) = 0;
   // The true base pose of the step that measured the current scan's first beam.
   virtual core::Pose2 truthAtScanStart() const = 0;
 };

@@ -2,7 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cmath>
 #include <string>
 
@@ -32,6 +32,19 @@ inline core::Pose2 mountInBase(const sim::Scene& scene, const std::string& mount
   const SiteFrame f = SiteFrame::of(scene.data(), scene.mountSite(mount));
   return base.between(
       {f.position.x(), f.position.y(), std::atan2(f.rotation(1, 0), f.rotation(0, 0))});
+}
+
+// A mount site's full pose in the robot base's frame (a 3D lidar's mount).
+inline Eigen::Isometry3d mountInBase3d(const sim::Scene& scene, const std::string& mount) {
+  const core::StampedPose3 base = scene.basePose(0.0);
+  const SiteFrame f = SiteFrame::of(scene.data(), scene.mountSite(mount));
+  Eigen::Isometry3d site = Eigen::Isometry3d::Identity();
+  site.linear() = f.rotation;
+  site.translation() = f.position;
+  Eigen::Isometry3d world_base = Eigen::Isometry3d::Identity();
+  world_base.linear() = base.orientation.toRotationMatrix();
+  world_base.translation() = base.position;
+  return world_base.inverse() * site;
 }
 
 }  // namespace slamsim::sensors

@@ -30,6 +30,23 @@ std::string encodePcd(const PointCloud& cloud) {
   return out;
 }
 
+std::string encodePcdPoints(const std::vector<Eigen::Vector3f>& points) {
+  const size_t n = points.size();
+  std::ostringstream header;
+  header << "# .PCD v0.7 - slamsim 3D map\n"
+         << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " << n
+         << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << n << "\nDATA binary\n";
+  std::string out = header.str();
+  const size_t start = out.size();
+  out.resize(start + n * 12);
+  char* p = &out[start];
+  for (const Eigen::Vector3f& q : points) {
+    std::memcpy(p, q.data(), 12);
+    p += 12;
+  }
+  return out;
+}
+
 PointCloud decodePcd(const std::string& bytes) {
   const size_t data = bytes.find("DATA binary\n");
   const size_t points_at = bytes.find("\nPOINTS ");

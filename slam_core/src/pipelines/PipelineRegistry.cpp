@@ -3,6 +3,7 @@
 #include "slam_core/pipelines/EkfOdometryPipeline.h"
 #include "slam_core/pipelines/GmappingPipeline.h"
 #include "slam_core/pipelines/GraphSlamPipeline.h"
+#include "slam_core/pipelines/LidarOdometry3dPipeline.h"
 #include "slam_core/pipelines/LidarOdometryPipeline.h"
 
 namespace slamsim::core {
@@ -51,6 +52,12 @@ PipelineRegistry makeRegistry() {
           settings.filter.kld.max_particles = settings.filter.particles;
         }
         return std::make_unique<GmappingPipeline>(settings, origin, seed);
+      }));
+  r.add(makePipelineEntry<LidarOdometry3dSettings>(
+      "lidar_odom_3d", "3D scan-to-local-map ICP on a voxel hash map, KISS-ICP style",
+      {false, false, false, true},
+      [](const LidarOdometry3dSettings& s, const Pose2& origin, std::uint64_t) {
+        return std::make_unique<LidarOdometry3dPipeline>(s, origin);
       }));
   return r;
 }

@@ -1,4 +1,4 @@
-# expect: expect: SLAM expectations (ate_rmse_max, map_*) need a slam.pipeline
+# expect: expect: SLAM expectations (ate_*, error_rate_max, map_*) need a slam.pipeline
 name: bad
 world: living_room
 duration: 5

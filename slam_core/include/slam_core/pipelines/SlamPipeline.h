@@ -1,13 +1,16 @@
 #pragma once
 
+#include <Eigen/Geometry>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "slam_core/geometry/Pose2.h"
+#include "slam_core/geometry/StampedPose3.h"
 #include "slam_core/mapping/OccupancyRaster.h"
 #include "slam_core/messages/ImuSample.h"
 #include "slam_core/messages/LidarScan.h"
+#include "slam_core/messages/PointCloud.h"
 
 namespace slamsim::core {
 
@@ -30,6 +33,7 @@ struct PipelineInputs {
   bool wheel_odometry = false;
   bool imu = false;
   bool lidar2d = false;
+  bool lidar3d = false;
 };
 
 // One figure a pipeline reports in metrics.json. Timing counters measure the wall clock, so they
@@ -67,16 +71,29 @@ class SlamPipeline {
   virtual void addOdometry(const OdometryReading& reading) { (void)reading; }
   virtual void addImu(const ImuSample& sample) { (void)sample; }
   // A complete 2D scan taken by a laser at `laser_in_base` on the robot. Returns the online
-  // estimate: what a robot acting on the pipeline would use at this scan.
-  virtual PoseEstimate addScan(const LidarScan& scan, const Pose2& laser_in_base) = 0;
+  // estimate: what a robot acting on the pipeline would use at this scan. Runners give scans
+  // only to pipelines that need lidar2d.
+  virtual PoseEstimate addScan(const LidarScan& scan, const Pose2& laser_in_base);
+  // A complete 3D scan from a lidar at `sensor_in_base`, for pipelines that need lidar3d.
+  // Returns the online estimate in 3D.
+  virtual StampedPose3 addCloud(const PointCloud& cloud, const Eigen::Isometry3d& sensor_in_base);
+  // The base's true 3D pose at the start, for pipelines that estimate in 3D: the map frame's
+  // origin is its planar part (the origin the pipeline was created with) at this height and
+  // attitude. Given before the first message.
+  virtual void setStart3d(const Eigen::Isometry3d& base_at_start) { (void)base_at_start; }
   // After the last message: a back end's final optimisation.
   virtual void finish() {}
 
   // The whole trajectory as the pipeline now believes it: one pose per scan given, in order.
   // A back end may have revised poses since it returned them online.
   virtual std::vector<PoseEstimate> trajectory() const = 0;
-  // The occupancy map rendered from trajectory().
+  // The same in 3D: a pipeline that estimates in the plane gives its poses at z = 0.
+  virtual std::vector<StampedPose3> trajectory3d() const;
+  // The occupancy map rendered from trajectory(); an empty raster when the pipeline makes a
+  // 3D map only.
   virtual OccupancyRaster map() const = 0;
+  // The 3D map's points in the map frame (written as map.pcd); none for a 2D pipeline.
+  virtual std::vector<Eigen::Vector3f> mapCloud() const { return {}; }
   virtual std::vector<PipelineCounter> counters() const { return {}; }
   virtual std::vector<PipelineFile> files() const { return {}; }
   // The loop closures it accepted (none for a front end), for labelling against ground truth.

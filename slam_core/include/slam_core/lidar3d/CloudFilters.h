@@ -1,0 +1,35 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace slamsim::core {
+
+// The total-station research's point-cloud preprocessing: PCL's voxel grid, and PCL's
+// statistical outlier removal rule.
+
+// A point and the instant it was measured at (s, from any reference), so a thinned scan can
+// still be de-skewed again: a voxel's centroid keeps the mean instant of its points.
+struct TimedPoint {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  double time = 0.0;
+};
+std::vector<Eigen::Vector3d> positionsOf(const std::vector<TimedPoint>& points);
+
+// One point per occupied cubic voxel of side `leaf`: the centroid of its points
+// (pcl::VoxelGrid). Output in voxel order, so the same input gives the same output.
+std::vector<Eigen::Vector3d> voxelDownsample(const std::vector<Eigen::Vector3d>& points,
+                                             double leaf);
+std::vector<TimedPoint> voxelDownsample(const std::vector<TimedPoint>& points, double leaf);
+
+// Drops points whose mean distance to their `neighbours` nearest neighbours exceeds the
+// cloud's mean of that distance by more than `std_ratio` standard deviations
+// (pcl::StatisticalOutlierRemoval's rule, searched with nanoflann): isolated returns from
+// dust, glass or mixed pixels.
+// `neighbours` 0 returns the input.
+std::vector<Eigen::Vector3d> removeStatisticalOutliers(const std::vector<Eigen::Vector3d>& points,
+                                                       int neighbours, double std_ratio);
+std::vector<TimedPoint> removeStatisticalOutliers(const std::vector<TimedPoint>& points,
+                                                  int neighbours, double std_ratio);
+
+}  // namespace slamsim::core

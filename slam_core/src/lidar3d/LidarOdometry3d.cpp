@@ -1,0 +1,151 @@
+#include "slam_core/lidar3d/LidarOdometry3d.h"
+
+#include <algorithm>
+
+#include "slam_core/geometry/Se3.h"
+#include "slam_core/lidar3d/CloudFilters.h"
+
+namespace slamsim::core {
+namespace {
+
+std::vector<Eigen::Vector3d> transformed(const std::vector<Eigen::Vector3d>& points,
+                                         const Eigen::Isometry3d& pose) {
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(points.size());
+  for (const Eigen::Vector3d& p : points) out.push_back(pose * p);
+  return out;
+}
+
+}  // namespace
+
+LidarOdometry3d::LidarOdometry3d(const LidarOdometry3dSettings& settings,
+                                 const Eigen::Isometry3d& initial)
+    : settings_(settings),
+      icp_(settings.icp),
+      threshold_(settings.initial_threshold, settings.min_motion, settings.range_max),
+      local_map_(settings.voxel_size, settings.max_points_per_voxel),
+      map_(settings.map_resolution),
+      pose_(initial) {}
+
+std::vector<TimedPoint> LidarOdometry3d::deskewTimed(const PointCloud& cloud,
+                                                     const Eigen::Isometry3d& sensor_in_base,
+                                                     const Twist3& velocity) const {
+  float end = 0.0f;
+  for (const PointCloud::Point& p : cloud.points) end = std::max(end, p.time);
+  const bool moving = !velocity.isZero();
+  const double r_min2 = settings_.range_min * settings_.range_min;
+  const double r_max2 = settings_.range_max * settings_.range_max;
+  std::vector<TimedPoint> out;
+  out.reserve(cloud.points.size());
+  // Points of one firing share a time: the motion is computed once per distinct time.
+  float cached_time = -1.0f;
+  Eigen::Isometry3d sensor_at_end = sensor_in_base;
+  for (const PointCloud::Point& q : cloud.points) {
+    const Eigen::Vector3d p(q.x, q.y, q.z);
+    const double r2 = p.squaredNorm();
+    if (r2 < r_min2 || r2 > r_max2) continue;
+    const double before_end = static_cast<double>(q.time - end);  // <= 0
+    if (moving && q.time != cached_time) {
+      // The sensor at the point's instant, seen from the base at the scan's end.
+      sensor_at_end = se3Exp(velocity * before_end) * sensor_in_base;
+      cached_time = q.time;
+    }
+    out.push_back({sensor_at_end * p, before_end});
+  }
+  return out;
+}
+
+std::vector<Eigen::Vector3d> LidarOdometry3d::deskewedPoints(
+    const PointCloud& cloud, const Eigen::Isometry3d& sensor_in_base,
+    const Twist3& velocity) const {
+  return positionsOf(deskewTimed(cloud, sensor_in_base, velocity));
+}
+
+LidarOdometry3d::Thinned LidarOdometry3d::thin(const std::vector<TimedPoint>& deskewed) const {
+  Thinned t;
+  t.frame = removeStatisticalOutliers(voxelDownsample(deskewed, 0.5 * settings_.voxel_size),
+                                      settings_.outlier_neighbours, settings_.outlier_std_ratio);
+  t.source = voxelDownsample(t.frame, 1.5 * settings_.voxel_size);
+  return t;
+}
+
+// Moves thinned points de-skewed for one velocity to where another puts them: each point by
+// the difference of the two motions over the time between its instant and the scan's end.
+void LidarOdometry3d::redeskew(std::vector<TimedPoint>& points, const Twist3& change) {
+  for (TimedPoint& p : points) p.position = se3Exp(change * p.time) * p.position;
+}
+
+LidarOdometry3d::Registration LidarOdometry3d::process(
+    const PointCloud& cloud, const Eigen::Isometry3d& sensor_in_base,
+    const std::optional<WheelOdometry>& odometry) {
+  float end = 0.0f;
+  for (const PointCloud::Point& p : cloud.points) end = std::max(end, p.time);
+  const double time = cloud.time + end;
+  Registration result;
+  result.time = time;
+  const bool registering = !first_ && !local_map_.empty();
+  const double interval = time - last_time_;
+  // The base's velocity as a twist per second: the wheels', or the last registration's.
+  Twist3 velocity = Twist3::Zero();
+  if (odometry && odometry->velocity) {
+    velocity << odometry->velocity->vx, odometry->velocity->vy, 0.0, 0.0, 0.0,
+        odometry->velocity->wz;
+  } else if (registering && last_interval_ > 0.0) {
+    velocity = se3Log(last_motion_) / last_interval_;
+  }
+  if (!settings_.deskew) velocity.setZero();
+  Thinned thinned = thin(deskewTimed(cloud, sensor_in_base, velocity));
+  const std::optional<Pose2> previous_odometry = last_odometry_;
+  last_odometry_ = odometry ? std::optional<Pose2>(odometry->pose) : std::nullopt;
+  if (registering) {
+    const Eigen::Isometry3d previous = pose_;
+    Eigen::Isometry3d motion = se3Exp(velocity * interval);  // constant velocity (scans may drop)
+    if (odometry && previous_odometry) {
+      // The wheels' planar increment, in the base frame of the last scan.
+      const Pose2 step = previous_odometry->between(odometry->pose);
+      motion = Eigen::Isometry3d::Identity();
+      motion.translation() = Eigen::Vector3d(step.x, step.y, 0.0);
+      motion.linear() = Eigen::AngleAxisd(step.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    }
+    const Eigen::Isometry3d prediction = previous * motion;
+    const double sigma = threshold_.sigma();
+    Eigen::Isometry3d estimate = prediction;
+    const int passes = settings_.deskew ? settings_.deskew_passes : 1;
+    for (int pass = 0; pass < passes; ++pass) {
+      if (pass > 0) {
+        // The motion just found, as this scan's own velocity.
+        const Twist3 found = se3Log(previous.inverse() * estimate) / interval;
+        redeskew(thinned.frame, found - velocity);
+        redeskew(thinned.source, found - velocity);
+        velocity = found;
+      }
+      const PointToPointIcp3dResult icp =
+          icp_.align(positionsOf(thinned.source), local_map_, estimate, 3.0 * sigma, sigma / 3.0);
+      estimate = icp.pose;
+      iterations_ += icp.iterations;
+      result.converged = icp.converged;
+    }
+    if (!result.converged) ++unconverged_;
+    ++registrations_;
+    threshold_.addCorrection(prediction.inverse() * estimate);
+    pose_ = estimate;
+    last_motion_ = previous.inverse() * pose_;
+    last_interval_ = interval;
+  }
+  first_ = false;
+  last_time_ = time;
+  result.pose = pose_;
+  local_map_.add(transformed(positionsOf(thinned.frame), pose_));
+  local_map_.removeFarFrom(pose_.translation(), settings_.range_max);
+  // The whole scan, de-skewed with the motion it was registered with, for the map.
+  map_.add(transformed(deskewedPoints(cloud, sensor_in_base, velocity), pose_));
+  return result;
+}
+
+double LidarOdometry3d::meanIterations() const {
+  return registrations_ == 0
+             ? 0.0
+             : static_cast<double>(iterations_) / static_cast<double>(registrations_);
+}
+
+}  // namespace slamsim::core

@@ -1,0 +1,72 @@
+#include "slam_core/pipelines/LidarOdometry3dPipeline.h"
+
+#include <algorithm>
+
+#include "slam_core/geometry/TrajectoryInterpolation.h"
+
+namespace slamsim::core {
+
+LidarOdometry3dPipeline::LidarOdometry3dPipeline(const LidarOdometry3dSettings& settings,
+                                                 const Pose2& origin)
+    : settings_(settings), start_(Eigen::Isometry3d::Identity()) {
+  start_.translation() = Eigen::Vector3d(origin.x, origin.y, 0.0);
+  start_.linear() = Eigen::AngleAxisd(origin.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+
+void LidarOdometry3dPipeline::setStart3d(const Eigen::Isometry3d& base_at_start) {
+  start_ = base_at_start;
+}
+
+std::optional<LidarOdometry3d::WheelOdometry> LidarOdometry3dPipeline::wheelsAt(
+    const PointCloud& cloud) const {
+  if (!settings_.wheel_odometry) return std::nullopt;
+  float end = 0.0f;
+  for (const PointCloud::Point& p : cloud.points) end = std::max(end, p.time);
+  const double time = cloud.time + end;
+  const std::optional<OdometryReading> reading = odometry_buffer_.atOrBefore(time);
+  if (!reading) return std::nullopt;
+  LidarOdometry3d::WheelOdometry wheels{reading->pose, reading->velocity};
+  // Carried forward at its velocity to the scan's last instant (encoders tick at their own
+  // rate, so the newest reading is up to one period old).
+  if (reading->velocity) {
+    const double dt = time - reading->time;
+    const Twist2& v = *reading->velocity;
+    wheels.pose = reading->pose.compose({v.vx * dt, v.vy * dt, v.wz * dt});
+  }
+  return wheels;
+}
+
+StampedPose3 LidarOdometry3dPipeline::addCloud(const PointCloud& cloud,
+                                               const Eigen::Isometry3d& sensor_in_base) {
+  if (!odometry_) odometry_.emplace(settings_, start_);
+  const LidarOdometry3d::Registration r =
+      odometry_->process(cloud, sensor_in_base, wheelsAt(cloud));
+  StampedPose3 pose;
+  pose.time = r.time;
+  pose.position = r.pose.translation();
+  pose.orientation = Eigen::Quaterniond(r.pose.rotation());
+  trajectory_.push_back(pose);
+  return pose;
+}
+
+std::vector<PoseEstimate> LidarOdometry3dPipeline::trajectory() const {
+  std::vector<PoseEstimate> out;
+  out.reserve(trajectory_.size());
+  for (const StampedPose3& p : trajectory_) out.push_back({p.time, toPose2(p)});
+  return out;
+}
+
+std::vector<Eigen::Vector3f> LidarOdometry3dPipeline::mapCloud() const {
+  return odometry_ ? odometry_->map().centroids() : std::vector<Eigen::Vector3f>{};
+}
+
+std::vector<PipelineCounter> LidarOdometry3dPipeline::counters() const {
+  if (!odometry_) return {};
+  return {{"unconverged_registrations", static_cast<double>(odometry_->unconvergedRegistrations())},
+          {"mean_icp_iterations", odometry_->meanIterations()},
+          {"final_sigma_m", odometry_->sigma()},
+          {"local_map_voxels", static_cast<double>(odometry_->localMap().voxelCount())},
+          {"map_points", static_cast<double>(odometry_->map().size())}};
+}
+
+}  // namespace slamsim::core
