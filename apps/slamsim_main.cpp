@@ -11,13 +11,16 @@
 #include "harness/OutputStaging.h"
 #include "slam_core/io/AtomicFile.h"
 #include "slam_core/io/MapServerFormat.h"
+#include "slam_core/io/PcdFile.h"
 #include "slam_core/pipelines/PipelineRegistry.h"
 #ifdef SLAMSIM_WITH_SIM
 #include "SweepCommand.h"
 #include "harness/ProgressMeter.h"
 #include "harness/ScenarioConfig.h"
 #include "harness/ScenarioRunner.h"
+#include "sensors_sim/WorldSurfaceSampler.h"
 #include "sim/FloorPlanRasterizer.h"
+#include "sim/MujocoModel.h"
 #include "sim/ResourceLocator.h"
 #endif
 
@@ -155,6 +158,32 @@ int floorplanCommand(const std::string& world, std::string out_stem,
               out_stem.c_str(), out_stem.c_str());
   return kExitOk;
 }
+// The world's surfaces as a point cloud (the reference 3D maps are scored against), for a
+// viewer such as CloudCompare: every face the lidars can see, on a grid of `spacing` cells.
+int truthCloudCommand(const std::string& world, const std::string& out, double spacing) {
+  const sim::ResourceLocator resources;
+  const std::string xml = resources.worldXml(world);
+  if (!sim::fileExists(xml)) {
+    throw config::ConfigError("truthcloud: unknown world '" + world + "' (no " + xml + ")");
+  }
+  const sim::MujocoModel model = sim::MujocoModel::fromFile(xml);
+  sensors::SurfaceSampling sampling;
+  sampling.spacing = spacing;
+  sampling.region = sensors::worldSurfaceBounds(model.model(), model.data());
+  std::vector<Eigen::Vector3f> cloud;
+  try {
+    cloud = sensors::sampleWorldSurfaces(model.model(), model.data(), sampling);
+  } catch (const std::invalid_argument& e) {
+    throw sim::SimError(xml + ": " + e.what());
+  }
+  core::writeFileAtomically(out, core::encodePcdPoints(cloud));
+  std::printf(
+      "%s: %zu points, %.3f m apart, in [%.1f, %.1f] x [%.1f, %.1f] x [%.1f, %.1f] m -> %s\n",
+      world.c_str(), cloud.size(), spacing, sampling.region.min().x(), sampling.region.max().x(),
+      sampling.region.min().y(), sampling.region.max().y(), sampling.region.min().z(),
+      sampling.region.max().z(), out.c_str());
+  return kExitOk;
+}
 #endif  // SLAMSIM_WITH_SIM
 
 void printRelations(const char* label, const core::RelationsResult& r) {
@@ -288,6 +317,15 @@ int main(int argc, char** argv) {
   floorplan->add_option("--resolution", settings.resolution, "cell size in m")
       ->check(CLI::PositiveNumber);
   floorplan->add_option("--height", settings.height, "slice height in m");
+  std::string truth_world;
+  std::string truth_out;
+  double truth_spacing = 0.05;
+  CLI::App* truthcloud = app.add_subcommand(
+      "truthcloud", "sample a world's surfaces into a point cloud (PCD), the reference of 3D maps");
+  truthcloud->add_option("world", truth_world, "world name (worlds/<name>/world.xml)")->required();
+  truthcloud->add_option("--out", truth_out, "output PCD file")->required();
+  truthcloud->add_option("--spacing", truth_spacing, "grid cell on each face, m (default 0.05)")
+      ->check(CLI::Range(0.005, 10.0));
 #endif
 
   try {
@@ -309,6 +347,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("list")) return listCommand();
     if (*sweep) return slamsim::app::sweepCommand(sweep_args);
     if (*floorplan) return floorplanCommand(world, out_stem, settings);
+    if (*truthcloud) return truthCloudCommand(truth_world, truth_out, truth_spacing);
 #endif
   } catch (const slamsim::config::ConfigError& e) {
     printError(e.what());

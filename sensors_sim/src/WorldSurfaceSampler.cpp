@@ -255,6 +255,21 @@ void sampleDisc(const Pose& pose, double r, double z, double spacing, Sink& sink
 
 }  // namespace
 
+Eigen::AlignedBox3d worldSurfaceBounds(const mjModel* model, const mjData* data) {
+  mjtByte groups[mjNGROUP];
+  for (int g = 0; g < mjNGROUP; ++g) groups[g] = g == sim::kRobotGeomGroup ? 0 : 1;
+  Eigen::AlignedBox3d bounds;
+  for (int g = 0; g < model->ngeom; ++g) {
+    if (!rayVisible(model, g, groups) || onMovingBody(model, g)) continue;
+    if (model->geom_type[g] == mjGEOM_PLANE) continue;
+    const Pose pose = geomPose(data, g);
+    const Vector3d half = halfExtents(model, pose, g);
+    bounds.extend(pose.centre - half);
+    bounds.extend(pose.centre + half);
+  }
+  return bounds;
+}
+
 std::vector<Eigen::Vector3f> sampleWorldSurfaces(const mjModel* model, const mjData* data,
                                                  const SurfaceSampling& sampling) {
   const double spacing = sampling.spacing;

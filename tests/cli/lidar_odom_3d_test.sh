@@ -42,4 +42,18 @@ print(f"{len(est)} poses, {n} map points, "
       f"3D ATE {m['slam']['3d']['ate_rmse_m']:.4f} m, "
       f"map to surfaces {m['slam']['map_cloud']['mean_distance_m']:.3f} m")
 PY
+# The reference cloud on its own: `slamsim truthcloud WORLD`, and a bad world name.
+"$bin" truthcloud living_room --spacing 0.1 --out "$work/truth.pcd" >/dev/null
+python3 - "$work/truth.pcd" <<'PY'
+import sys
+data = open(sys.argv[1], "rb").read()
+head, body = data.split(b"DATA binary\n", 1)
+n = int([l for l in head.decode().splitlines() if l.startswith("POINTS ")][0].split()[1])
+assert 20000 < n < 100000 and len(body) == 12 * n, n
+PY
+set +e
+"$bin" truthcloud no_such_world --out "$work/none.pcd" 2>"$work/err"
+rc=$?
+set -e
+test "$rc" -eq 2 && grep -q "unknown world 'no_such_world'" "$work/err" && test ! -e "$work/none.pcd"
 echo "lidar_odom_3d: ok"

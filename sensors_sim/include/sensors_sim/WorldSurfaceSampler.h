@@ -48,4 +48,8 @@ struct SurfaceSampling {
 std::vector<Eigen::Vector3f> sampleWorldSurfaces(const mjModel* model, const mjData* data,
                                                  const SurfaceSampling& sampling);
 
+// The box around every geom sampleWorldSurfaces would sample, planes left out (a floor plane
+// is infinite): the world's extent, a region for sampling a whole world.
+Eigen::AlignedBox3d worldSurfaceBounds(const mjModel* model, const mjData* data);
+
 }  // namespace slamsim::sensors
