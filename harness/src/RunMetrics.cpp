@@ -28,6 +28,9 @@ std::vector<std::string> fullRunMetricPaths() {
   full.online_errors = core::TrajectoryErrors{};
   full.map_agreement = core::MapAgreement{};
   full.loop_closures = core::LoopClosureLabels{};
+  full.trajectory3d_errors = core::Trajectory3dErrors{};
+  full.online3d_errors = core::Trajectory3dErrors{};
+  full.map_cloud_distance = core::CloudDistances{};
   std::vector<std::string> paths;
   for (const auto& [path, value] : flattenMetrics(full.metricsJson())) paths.push_back(path);
   std::sort(paths.begin(), paths.end());

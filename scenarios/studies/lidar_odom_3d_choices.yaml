@@ -1,7 +1,8 @@
 # Where lidar_odom_3d departs from KISS-ICP, one choice at a time, on the first 60 s of the
 # building parking lot's survey route (the robot starts from rest and crosses the lower deck,
 # about 29 m): the defaults, KISS-ICP's car thresholds, no wheel odometry (constant velocity),
-# point to point everywhere, one de-skew pass, no de-skew. docs/SLAM.md "lidar_odom_3d".
+# both (KISS-ICP as it is, but for point to plane), point to point everywhere, one de-skew
+# pass, no de-skew. docs/SLAM.md "lidar_odom_3d".
 name: lidar_odom_3d_choices
 description: lidar_odom_3d's departures from KISS-ICP, one at a time, building_parking 60 s
 scenario: building_parking
@@ -15,6 +16,7 @@ vary:
       - {pipeline: lidar_odom_3d}
       - {pipeline: lidar_odom_3d, initial_threshold: 2.0, min_motion: 0.1}
       - {pipeline: lidar_odom_3d, wheel_odometry: false}
+      - {pipeline: lidar_odom_3d, wheel_odometry: false, initial_threshold: 2.0, min_motion: 0.1}
       - {pipeline: lidar_odom_3d, point_to_plane: false}
       - {pipeline: lidar_odom_3d, deskew_passes: 1}
       - {pipeline: lidar_odom_3d, deskew: false}

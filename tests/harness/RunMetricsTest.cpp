@@ -61,6 +61,7 @@ TEST(RunMetricsTest, KnownMetricsOfAScenarioRun) {
   for (const char* path :
        {"slam.ate_rmse_m", "slam.map.iou", "slam.loop_closures.false", "route.end_error_m",
         "route.completion_time_s", "slam.online.ate_rmse_m", "slam.rpe_rot_per_s_rad",
+        "slam.3d.error_rate", "slam.3d.online.drift_per_100m_m", "slam.map_cloud.p95_distance_m",
         // Names that depend on the scenario: pipeline counters and fault windows.
         "slam.pipeline.anything", "faults.x.y"}) {
     EXPECT_TRUE(isKnownMetric(path)) << path;
