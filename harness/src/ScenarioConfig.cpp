@@ -105,6 +105,30 @@ void checkPipelineInputs(const ConfigNode& slam, const ScenarioConfig& config) {
   }
 }
 
+// An expectation the pipeline can never be scored on would pass by being left out: 3D scores
+// need a 3D pipeline, occupancy-map scores a pipeline that makes an occupancy map.
+void checkExpectationsApply(const ConfigNode& expect, const ScenarioConfig& config) {
+  const bool in_3d = core::PipelineRegistry::instance().find(config.slam_pipeline).needs.lidar3d;
+  const ExpectConfig& e = config.expect;
+  const std::pair<bool, const char*> scores_3d[] = {
+      {e.ate_3d_rmse_max.has_value(), "ate_3d_rmse_max"},
+      {e.error_rate_max.has_value(), "error_rate_max"},
+      {e.map_cloud_mean_max.has_value(), "map_cloud_mean_max"}};
+  for (const auto& [set, key] : scores_3d) {
+    if (set && !in_3d)
+      expect.fail(key, config.slam_pipeline + " estimates in 2D; this scores a 3D pipeline");
+  }
+  const std::pair<bool, const char*> scores_map[] = {
+      {e.map_iou_min.has_value(), "map_iou_min"},
+      {e.map_precision_min.has_value(), "map_precision_min"}};
+  for (const auto& [set, key] : scores_map) {
+    if (set && in_3d)
+      expect.fail(key,
+                  config.slam_pipeline +
+                      " makes a 3D map (map.pcd), not an occupancy map; see map_cloud_mean_max");
+  }
+}
+
 void readExpect(const ConfigNode& node, ExpectConfig& expect) {
   if (node.has("route_end_error_max")) {
     expect.route_end_error_max = node.getDouble("route_end_error_max", 0.0, Range::positive());
@@ -201,7 +225,10 @@ ScenarioConfig loadScenario(const ConfigNode& root, const std::string& source,
   if (slam_expected && config.slam_pipeline == "none") {
     root.fail("expect", "SLAM expectations (ate_*, error_rate_max, map_*) need a slam.pipeline");
   }
-  if (config.slam_pipeline != "none") checkPipelineInputs(slam, config);
+  if (config.slam_pipeline != "none") {
+    checkPipelineInputs(slam, config);
+    checkExpectationsApply(expect, config);
+  }
   config.floorplan_yaml = resources.worldDir(config.world) + "/floorplan.yaml";
   if ((config.expect.map_iou_min || config.expect.map_precision_min) &&
       !sim::fileExists(config.floorplan_yaml)) {

@@ -4,7 +4,9 @@
 
 #include <chrono>
 #include <filesystem>
+#include <limits>
 #include <map>
+#include <stdexcept>
 
 #include "harness/DeliveryQueue.h"
 #include "harness/FaultInjector.h"
@@ -69,8 +71,10 @@ void evaluateExpectations(const ScenarioConfig& config, RunResult& result) {
     result.expectations.push_back(
         {"error_rate_max", v, *config.expect.error_rate_max, v <= *config.expect.error_rate_max});
   }
-  if (config.expect.map_cloud_mean_max && result.map_cloud_distance) {
-    const double v = result.map_cloud_distance->mean;
+  if (config.expect.map_cloud_mean_max) {
+    // No map, or none that could be scored: the expectation fails rather than vanishing.
+    const double v = result.map_cloud_distance ? result.map_cloud_distance->mean
+                                               : std::numeric_limits<double>::infinity();
     result.expectations.push_back({"map_cloud_mean_max", v, *config.expect.map_cloud_mean_max,
                                    v <= *config.expect.map_cloud_mean_max});
   }
@@ -322,7 +326,10 @@ class ScenarioRun : public SensorWiring {
     result_.slam_files = pipeline_->files();
     result_.loop_closures =
         core::labelLoopClosures(pipeline_->loopClosures(), truth_.atScanStart());
-    if (needs_.lidar3d) scoreIn3d();
+    if (needs_.lidar3d) {
+      scoreTrajectory3d();
+      scoreMapCloud();
+    }
     core::OccupancyRaster map = pipeline_->map();
     if (map.width() == 0) return;  // a pipeline with a 3D map only
     result_.map = std::move(map);
@@ -332,25 +339,34 @@ class ScenarioRun : public SensorWiring {
     }
   }
 
-  // A 3D pipeline's trajectory against the true 3D base poses, and its 3D map against the
-  // world's surfaces, sampled where the map lies.
-  void scoreIn3d() {
-    if (result_.estimate.size() == truth3d_.size() && truth3d_.size() >= 2) {
-      result_.trajectory3d_errors = core::evaluateTrajectory3d(result_.estimate, truth3d_);
-      result_.online3d_errors = core::evaluateTrajectory3d(online3d_, truth3d_);
-    }
+  // A 3D pipeline's trajectory against the true base pose of each 3D scan.
+  void scoreTrajectory3d() {
+    if (result_.estimate.size() != truth3d_.size() || truth3d_.size() < 2) return;
+    result_.trajectory3d_errors = core::evaluateTrajectory3d(result_.estimate, truth3d_);
+    result_.online3d_errors = core::evaluateTrajectory3d(online3d_, truth3d_);
+  }
+
+  // A 3D map against the world's surfaces, sampled only where the map lies (plus a margin,
+  // so that map points off the true surfaces still find them).
+  void scoreMapCloud() {
     result_.map_cloud = pipeline_->mapCloud();
     if (result_.map_cloud.empty()) return;
     Eigen::AlignedBox3d region;
     for (const Eigen::Vector3f& p : result_.map_cloud) region.extend(p.cast<double>());
-    const double margin = 1.0;  // m: map points off the true surfaces still find them
+    const double margin = 1.0;  // m
     region.min().array() -= margin;
     region.max().array() += margin;
     sensors::SurfaceSampling sampling;
     sampling.spacing = kTruthCloudSpacing;
     sampling.region = region;
-    const std::vector<Eigen::Vector3f> truth_cloud =
-        sensors::sampleWorldSurfaces(scene_.model(), scene_.data(), sampling);
+    std::vector<Eigen::Vector3f> truth_cloud;
+    try {
+      truth_cloud = sensors::sampleWorldSurfaces(scene_.model(), scene_.data(), sampling);
+    } catch (const std::invalid_argument&) {
+      // A mesh in the world, or a map so far off that its box is too large to sample: the
+      // map is left unscored (metrics.json has no slam.map_cloud; map_cloud_mean_max fails).
+      return;
+    }
     std::vector<Eigen::Vector3d> map, truth;
     map.reserve(result_.map_cloud.size());
     truth.reserve(truth_cloud.size());

@@ -1,8 +1,7 @@
 # Where lidar_odom_3d departs from KISS-ICP, one choice at a time, on the first 60 s of the
 # building parking lot's survey route (the robot starts from rest and crosses the lower deck,
 # about 29 m): the defaults, KISS-ICP's car thresholds, no wheel odometry (constant velocity),
-# both (KISS-ICP as it is, but for point to plane), point to point everywhere, one de-skew
-# pass, no de-skew. docs/SLAM.md "lidar_odom_3d".
+# both, point to point everywhere, one de-skew pass, no de-skew. docs/SLAM.md "lidar_odom_3d".
 name: lidar_odom_3d_choices
 description: lidar_odom_3d's departures from KISS-ICP, one at a time, building_parking 60 s
 scenario: building_parking

@@ -79,6 +79,7 @@ std::optional<core::PointCloud> Lidar3dSensor::update(double time) {
   if (next_point_ % per_scan == 0) {
     cloud_ = core::PointCloud();
     cloud_.time = static_cast<double>(scan) / config_.rate;
+    cloud_.duration = pointTime(scan_end - 1) - cloud_.time;
   }
   // Every point due by `time` (and within this scan) is cast now, at this step's state.
   std::int64_t last = next_point_;

@@ -136,8 +136,9 @@ TEST(ScenarioRunTest, GmappingImprovedMapsTheLivingRoom) {
 }
 
 // lidar_odom_3d with the spinning lidar on the mast, along the first 40 s of the building
-// parking lot's survey route (about 19 m of the lower deck): the accuracy docs/RESULTS.md
-// reports for the whole route, with margin, and every scan scored in 3D.
+// parking lot's survey route (about 19 m of the lower deck): bounds with margin over what the
+// first 60 s give in docs/SLAM.md's study (3D ATE 0.046 m, error rate 0.28 %), and every scan
+// scored in 3D.
 TEST(ScenarioRunTest, LidarOdometry3dFollowsTheParkingDeck) {
   const ScenarioConfig c =
       loadScenario(test::sourceDir() + "/scenarios/building_parking.yaml",

@@ -217,6 +217,10 @@ TEST(CloudFiltersTest, StatisticalOutlierRemovalDropsIsolatedPoints) {
   points.emplace_back(-4.0, 0.2, 0.5);
   const std::vector<Eigen::Vector3d> kept = removeStatisticalOutliers(points, 8, 2.0);
   EXPECT_EQ(kept.size(), 900u);
+  // A perfect grid: every point's neighbours at the same distance, a variance of zero up to
+  // rounding, and nothing to drop.
+  std::vector<Eigen::Vector3d> grid(points.begin(), points.begin() + 900);
+  EXPECT_EQ(removeStatisticalOutliers(grid, 4, 1.0).size() > 0, true);
   for (const Eigen::Vector3d& p : kept) EXPECT_EQ(p.z(), 0.0);
   EXPECT_EQ(removeStatisticalOutliers(points, 0, 2.0).size(), points.size());
 }
@@ -304,6 +308,7 @@ PointCloud spinningScan(double start, const std::function<Eigen::Isometry3d(doub
                         const Eigen::Isometry3d& mount, int azimuths = 900) {
   PointCloud cloud;
   cloud.time = start;
+  cloud.duration = 0.1 * (azimuths - 1) / azimuths;
   for (int k = 0; k < azimuths; ++k) {
     const double dt = 0.1 * k / azimuths;
     const Eigen::Isometry3d sensor = motion(start + dt) * mount;
@@ -421,6 +426,52 @@ TEST(LidarOdometry3dTest, DeskewingRemovesTheMotionSmear) {
   settings.deskew = false;
   const double without = driveThroughRoom(settings, arc, 30, true);
   EXPECT_LT(2.0 * with, without) << "with " << with << " without " << without;
+}
+
+// Scans lost at the start (a blackout, every return out of range): the wheels carry the pose,
+// and the first scan with returns joins the map where the robot then is.
+TEST(LidarOdometry3dTest, EmptyScansAtTheStartFollowTheWheels) {
+  LidarOdometry3dSettings settings;
+  settings.voxel_size = 0.3;
+  settings.range_max = 30.0;
+  const Eigen::Isometry3d mount = pose(0.0, 0.0, 0.5, 0.0, 0.0, 0.0);
+  auto straight = [](double t) { return pose(4.0 + 0.5 * t, 5.0, 0.1, 0, 0, 0); };
+  const double span = 0.1 * 899 / 900;  // spinningScan's last firing
+  LidarOdometry3d odometry(settings, straight(span));
+  double worst = 0.0;
+  for (int s = 0; s < 20; ++s) {
+    PointCloud cloud = spinningScan(0.1 * s, straight, mount);
+    if (s < 5) cloud.points.clear();
+    const double t = 0.1 * s + span;
+    const LidarOdometry3d::WheelOdometry wheels{Pose2{4.0 + 0.5 * t, 5.0, 0.0},
+                                                Twist2{0.5, 0.0, 0.0}};
+    const LidarOdometry3d::Registration r = odometry.process(cloud, mount, wheels);
+    EXPECT_NEAR(r.time, t, 1e-9) << s;  // a lost scan still ends at its last firing
+    const double error = (r.pose.translation() - straight(t).translation()).norm();
+    // Up to the first scan with returns, the exact wheels are all there is.
+    if (s <= 5) {
+      EXPECT_LT(error, 1e-9) << s;
+    }
+    worst = std::max(worst, error);
+  }
+  // Then registration against a map of one scan, which its rings bias by centimetres.
+  EXPECT_LT(worst, 0.08);
+}
+
+// Two scans with the same stamps (a repeated message): no motion can be derived from a zero
+// interval, and nothing turns into NaN.
+TEST(LidarOdometry3dTest, ARepeatedScanLeavesThePoseFinite) {
+  LidarOdometry3dSettings settings;
+  settings.range_max = 30.0;
+  const Eigen::Isometry3d mount = pose(0.0, 0.0, 0.5, 0.0, 0.0, 0.0);
+  auto still = [](double) { return pose(5.0, 5.0, 0.1, 0, 0, 0.2); };
+  LidarOdometry3d odometry(settings, still(0.0));
+  const PointCloud cloud = spinningScan(0.0, still, mount);
+  for (int i = 0; i < 3; ++i) {
+    const LidarOdometry3d::Registration r = odometry.process(cloud, mount);
+    EXPECT_TRUE(r.pose.matrix().allFinite());
+    EXPECT_LT((r.pose.translation() - still(0.0).translation()).norm(), 0.03);
+  }
 }
 
 TEST(LidarOdometry3dPipelineTest, GivesA3dTrajectoryAndAMap) {

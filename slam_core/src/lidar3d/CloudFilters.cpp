@@ -4,6 +4,7 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nanoflann.hpp>
 
@@ -87,7 +88,7 @@ std::vector<TimedPoint> removeStatisticalOutliers(const std::vector<TimedPoint>&
   if (neighbours <= 0 || points.size() <= static_cast<size_t>(neighbours)) return points;
   // pcl::StatisticalOutlierRemoval's rule, step for step, on a nanoflann tree: PCL's own
   // search (FLANN) opens an OpenMP region for every query, which made this filter a third
-  // of the odometry's time. PclStatisticalOutlierRemoval in the tests holds the two equal.
+  // of a run's time. CloudFiltersTest.OutlierRemovalKeepsWhatPclKeeps holds the two equal.
   const PositionAdaptor adaptor{points};
   PositionTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
   tree.buildIndex();
@@ -113,7 +114,8 @@ std::vector<TimedPoint> removeStatisticalOutliers(const std::vector<TimedPoint>&
   }
   const double n = static_cast<double>(points.size());
   const double mean = sum / n;
-  const double deviation = std::sqrt((sum_squares - sum * sum / n) / (n - 1.0));
+  // Rounding can leave the variance a hair below zero when every distance is the same.
+  const double deviation = std::sqrt(std::max(0.0, (sum_squares - sum * sum / n) / (n - 1.0)));
   const double threshold = mean + std_ratio * deviation;
   std::vector<TimedPoint> kept;
   kept.reserve(points.size());

@@ -18,6 +18,19 @@ std::vector<Eigen::Vector3d> transformed(const std::vector<Eigen::Vector3d>& poi
 
 }  // namespace
 
+void LidarOdometry3dSettings::validate(const config::ConfigNode& slam) const {
+  if (range_max <= range_min) slam.fail("range_max", "must be greater than range_min");
+  // PCL's voxel grid indexes its cells with 32-bit integers and leaves a scan unfiltered when
+  // the cube around the sensor holds more: at half a voxel over 2 range_max per side, that is
+  // a voxel finer than about range_max / 320.
+  const double cells = 2.0 * range_max / (0.5 * voxel_size);
+  if (cells * cells * cells >= 2147483647.0) {
+    slam.fail("voxel_size", "must be at least range_max / 320 (" +
+                                std::to_string(range_max / 320.0) +
+                                " m here): PCL's voxel grid cannot index a finer one");
+  }
+}
+
 LidarOdometry3d::LidarOdometry3d(const LidarOdometry3dSettings& settings,
                                  const Eigen::Isometry3d& initial)
     : settings_(settings),
@@ -30,8 +43,11 @@ LidarOdometry3d::LidarOdometry3d(const LidarOdometry3dSettings& settings,
 std::vector<TimedPoint> LidarOdometry3d::deskewTimed(const PointCloud& cloud,
                                                      const Eigen::Isometry3d& sensor_in_base,
                                                      const Twist3& velocity) const {
+  // Points are moved to the scan's end: its last firing, or its last point when the firing
+  // times are not known.
   float end = 0.0f;
   for (const PointCloud::Point& p : cloud.points) end = std::max(end, p.time);
+  if (cloud.duration > 0.0) end = static_cast<float>(cloud.duration);
   const bool moving = !velocity.isZero();
   const double r_min2 = settings_.range_min * settings_.range_min;
   const double r_max2 = settings_.range_max * settings_.range_max;
@@ -69,76 +85,105 @@ LidarOdometry3d::Thinned LidarOdometry3d::thin(const std::vector<TimedPoint>& de
   return t;
 }
 
-// Moves thinned points de-skewed for one velocity to where another puts them: each point by
-// the difference of the two motions over the time between its instant and the scan's end.
-void LidarOdometry3d::redeskew(std::vector<TimedPoint>& points, const Twist3& change) {
-  for (TimedPoint& p : points) p.position = se3Exp(change * p.time) * p.position;
+// Moves thinned points de-skewed for the velocity `from` to where the velocity `to` puts them:
+// back to the sensor's pose at each point's instant, then forward again.
+void LidarOdometry3d::redeskew(std::vector<TimedPoint>& points, const Twist3& from,
+                               const Twist3& to) {
+  for (TimedPoint& p : points) {
+    p.position = se3Exp(to * p.time) * (se3Exp(from * -p.time) * p.position);
+  }
+}
+
+double LidarOdometry3d::scanEnd(const PointCloud& cloud) {
+  float end = 0.0f;
+  for (const PointCloud::Point& p : cloud.points) end = std::max(end, p.time);
+  if (cloud.duration > 0.0) return cloud.time + cloud.duration;
+  return cloud.time + end;
+}
+
+Twist3 LidarOdometry3d::velocityFor(const std::optional<WheelOdometry>& odometry) const {
+  Twist3 velocity = Twist3::Zero();
+  if (odometry && odometry->velocity) {
+    velocity << odometry->velocity->vx, odometry->velocity->vy, 0.0, 0.0, 0.0,
+        odometry->velocity->wz;
+  } else if (last_interval_ > 0.0) {
+    velocity = se3Log(last_motion_) / last_interval_;
+  }
+  return velocity;
+}
+
+Eigen::Isometry3d LidarOdometry3d::predictedMotion(const Twist3& velocity, double interval,
+                                                   const std::optional<WheelOdometry>& odometry,
+                                                   const std::optional<Pose2>& previous) const {
+  if (!odometry || !previous) return se3Exp(velocity * interval);  // constant velocity
+  // The wheels' planar increment, in the base frame of the last scan.
+  const Pose2 step = previous->between(odometry->pose);
+  Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+  motion.translation() = Eigen::Vector3d(step.x, step.y, 0.0);
+  motion.linear() = Eigen::AngleAxisd(step.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return motion;
+}
+
+Eigen::Isometry3d LidarOdometry3d::registerScan(Thinned& thinned, const Eigen::Isometry3d& previous,
+                                                const Eigen::Isometry3d& prediction,
+                                                double interval, Twist3& deskew_velocity,
+                                                bool& converged) {
+  const double sigma = threshold_.sigma();
+  Eigen::Isometry3d estimate = prediction;
+  // Later passes need the scan's own motion, which needs a positive interval.
+  const int passes = settings_.deskew && interval > 0.0 ? settings_.deskew_passes : 1;
+  for (int pass = 0; pass < passes; ++pass) {
+    if (pass > 0) {
+      const Twist3 found = se3Log(previous.inverse() * estimate) / interval;
+      redeskew(thinned.frame, deskew_velocity, found);
+      redeskew(thinned.source, deskew_velocity, found);
+      deskew_velocity = found;
+    }
+    const PointToPointIcp3dResult icp =
+        icp_.align(positionsOf(thinned.source), local_map_, estimate, 3.0 * sigma, sigma / 3.0);
+    estimate = icp.pose;
+    iterations_ += icp.iterations;
+    converged = icp.converged;
+  }
+  return estimate;
 }
 
 LidarOdometry3d::Registration LidarOdometry3d::process(
     const PointCloud& cloud, const Eigen::Isometry3d& sensor_in_base,
     const std::optional<WheelOdometry>& odometry) {
-  float end = 0.0f;
-  for (const PointCloud::Point& p : cloud.points) end = std::max(end, p.time);
-  const double time = cloud.time + end;
   Registration result;
-  result.time = time;
-  const bool registering = !first_ && !local_map_.empty();
-  const double interval = time - last_time_;
-  // The base's velocity as a twist per second: the wheels', or the last registration's.
-  Twist3 velocity = Twist3::Zero();
-  if (odometry && odometry->velocity) {
-    velocity << odometry->velocity->vx, odometry->velocity->vy, 0.0, 0.0, 0.0,
-        odometry->velocity->wz;
-  } else if (registering && last_interval_ > 0.0) {
-    velocity = se3Log(last_motion_) / last_interval_;
-  }
-  if (!settings_.deskew) velocity.setZero();
-  Thinned thinned = thin(deskewTimed(cloud, sensor_in_base, velocity));
+  result.time = scanEnd(cloud);
+  const double interval = result.time - last_time_;
+  const Twist3 velocity = velocityFor(odometry);
+  Twist3 deskew_velocity = settings_.deskew ? velocity : Twist3::Zero();
+  Thinned thinned = thin(deskewTimed(cloud, sensor_in_base, deskew_velocity));
   const std::optional<Pose2> previous_odometry = last_odometry_;
   last_odometry_ = odometry ? std::optional<Pose2>(odometry->pose) : std::nullopt;
-  if (registering) {
+  if (!first_) {
     const Eigen::Isometry3d previous = pose_;
-    Eigen::Isometry3d motion = se3Exp(velocity * interval);  // constant velocity (scans may drop)
-    if (odometry && previous_odometry) {
-      // The wheels' planar increment, in the base frame of the last scan.
-      const Pose2 step = previous_odometry->between(odometry->pose);
-      motion = Eigen::Isometry3d::Identity();
-      motion.translation() = Eigen::Vector3d(step.x, step.y, 0.0);
-      motion.linear() = Eigen::AngleAxisd(step.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Isometry3d prediction =
+        previous * predictedMotion(velocity, interval, odometry, previous_odometry);
+    // With nothing to register against (the scans so far were empty) the prediction stands.
+    pose_ = prediction;
+    if (!local_map_.empty() && !thinned.source.empty()) {
+      pose_ =
+          registerScan(thinned, previous, prediction, interval, deskew_velocity, result.converged);
+      if (!result.converged) ++unconverged_;
+      ++registrations_;
+      threshold_.addCorrection(prediction.inverse() * pose_);
     }
-    const Eigen::Isometry3d prediction = previous * motion;
-    const double sigma = threshold_.sigma();
-    Eigen::Isometry3d estimate = prediction;
-    const int passes = settings_.deskew ? settings_.deskew_passes : 1;
-    for (int pass = 0; pass < passes; ++pass) {
-      if (pass > 0) {
-        // The motion just found, as this scan's own velocity.
-        const Twist3 found = se3Log(previous.inverse() * estimate) / interval;
-        redeskew(thinned.frame, found - velocity);
-        redeskew(thinned.source, found - velocity);
-        velocity = found;
-      }
-      const PointToPointIcp3dResult icp =
-          icp_.align(positionsOf(thinned.source), local_map_, estimate, 3.0 * sigma, sigma / 3.0);
-      estimate = icp.pose;
-      iterations_ += icp.iterations;
-      result.converged = icp.converged;
+    if (interval > 0.0) {
+      last_motion_ = previous.inverse() * pose_;
+      last_interval_ = interval;
     }
-    if (!result.converged) ++unconverged_;
-    ++registrations_;
-    threshold_.addCorrection(prediction.inverse() * estimate);
-    pose_ = estimate;
-    last_motion_ = previous.inverse() * pose_;
-    last_interval_ = interval;
   }
   first_ = false;
-  last_time_ = time;
+  last_time_ = result.time;
   result.pose = pose_;
   local_map_.add(transformed(positionsOf(thinned.frame), pose_));
   local_map_.removeFarFrom(pose_.translation(), settings_.range_max);
   // The whole scan, de-skewed with the motion it was registered with, for the map.
-  map_.add(transformed(deskewedPoints(cloud, sensor_in_base, velocity), pose_));
+  map_.add(transformed(deskewedPoints(cloud, sensor_in_base, deskew_velocity), pose_));
   return result;
 }
 

@@ -21,9 +21,9 @@ PointToPointIcp3dResult PointToPointIcp3d::align(const std::vector<Eigen::Vector
       const auto neighbour = map.nearest(p, max_distance);
       if (!neighbour) continue;
       const Eigen::Vector3d r = p - neighbour->point;
-      // A left perturbation exp(dx) * pose moves p by dt + dw x p.
       // A ring's arc constrains nothing the planes around it do not, and biases the rest.
       if (settings_.point_to_plane && neighbour->linear) continue;
+      // The Jacobians below: a left perturbation exp(dx) * pose moves p by dt + dw x p.
       if (settings_.point_to_plane && !neighbour->normal.isZero()) {
         const Eigen::Vector3d& n = neighbour->normal;
         Eigen::Matrix<double, 1, 6> j;

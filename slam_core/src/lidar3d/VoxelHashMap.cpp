@@ -7,19 +7,6 @@
 
 namespace slamsim::core {
 
-VoxelKey VoxelKey::of(const Eigen::Vector3d& p, double voxel_size) {
-  return {static_cast<std::int32_t>(std::floor(p.x() / voxel_size)),
-          static_cast<std::int32_t>(std::floor(p.y() / voxel_size)),
-          static_cast<std::int32_t>(std::floor(p.z() / voxel_size))};
-}
-
-size_t VoxelKeyHash::operator()(const VoxelKey& k) const {
-  // The spatial hash of Teschner et al. 2003 (three large primes).
-  return static_cast<size_t>((static_cast<std::uint32_t>(k.x) * 73856093u) ^
-                             (static_cast<std::uint32_t>(k.y) * 19349669u) ^
-                             (static_cast<std::uint32_t>(k.z) * 83492791u));
-}
-
 VoxelHashMap::VoxelHashMap(double voxel_size, int max_points_per_voxel)
     : voxel_size_(voxel_size),
       max_points_(static_cast<size_t>(std::max(1, max_points_per_voxel))) {}

@@ -20,9 +20,7 @@ void LidarOdometry3dPipeline::setStart3d(const Eigen::Isometry3d& base_at_start)
 std::optional<LidarOdometry3d::WheelOdometry> LidarOdometry3dPipeline::wheelsAt(
     const PointCloud& cloud) const {
   if (!settings_.wheel_odometry) return std::nullopt;
-  float end = 0.0f;
-  for (const PointCloud::Point& p : cloud.points) end = std::max(end, p.time);
-  const double time = cloud.time + end;
+  const double time = LidarOdometry3d::scanEnd(cloud);
   const std::optional<OdometryReading> reading = odometry_buffer_.atOrBefore(time);
   if (!reading) return std::nullopt;
   LidarOdometry3d::WheelOdometry wheels{reading->pose, reading->velocity};
@@ -63,7 +61,7 @@ std::vector<Eigen::Vector3f> LidarOdometry3dPipeline::mapCloud() const {
 std::vector<PipelineCounter> LidarOdometry3dPipeline::counters() const {
   if (!odometry_) return {};
   return {{"unconverged_registrations", static_cast<double>(odometry_->unconvergedRegistrations())},
-          {"mean_icp_iterations", odometry_->meanIterations()},
+          {"mean_icp_iterations", odometry_->meanIterations()},  // per scan, both passes
           {"final_sigma_m", odometry_->sigma()},
           {"local_map_voxels", static_cast<double>(odometry_->localMap().voxelCount())},
           {"map_points", static_cast<double>(odometry_->map().size())}};

@@ -3,17 +3,13 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "slam_core/lidar3d/TimedPoint.h"
+
 namespace slamsim::core {
 
 // The total-station research's point-cloud preprocessing: PCL's voxel grid, and PCL's
 // statistical outlier removal rule.
 
-// A point and the instant it was measured at (s, from any reference), so a thinned scan can
-// still be de-skewed again: a voxel's centroid keeps the mean instant of its points.
-struct TimedPoint {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  double time = 0.0;
-};
 std::vector<Eigen::Vector3d> positionsOf(const std::vector<TimedPoint>& points);
 
 // One point per occupied cubic voxel of side `leaf`: the centroid of its points

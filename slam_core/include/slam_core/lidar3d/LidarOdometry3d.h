@@ -49,7 +49,7 @@ struct LidarOdometry3dSettings {
     f("range_min", range_min, Range::nonNegative());
     f("range_max", range_max, Range::positive());
     f("initial_threshold", initial_threshold, Range::positive());
-    f("min_motion", min_motion, Range::nonNegative());
+    f("min_motion", min_motion, Range::positive());
     f("deskew", deskew);
     f("deskew_passes", deskew_passes, Range::closed(1, 10));
     f("outlier_neighbours", outlier_neighbours, Range::closed(0, 100));
@@ -59,6 +59,8 @@ struct LidarOdometry3dSettings {
     f("point_to_plane", icp.point_to_plane);
     f("icp_iterations", icp.max_iterations, Range::closed(1, 1000));
   }
+  // Checks across keys, after fields().
+  void validate(const config::ConfigNode& slam) const;
 };
 
 // `lidar_odom_3d`'s odometry, after KISS-ICP (Vizzo et al. 2023): each scan is de-skewed with
@@ -82,10 +84,12 @@ class LidarOdometry3d {
   };
 
   struct Registration {
-    double time = 0.0;  // the instant of the scan's last point, which its points are moved to
+    double time = 0.0;  // the scan's end (its last firing), which its points are moved to
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // base pose in the map frame
     bool converged = true;
   };
+  // The instant of the scan's last firing (or, not knowing it, of its last point).
+  static double scanEnd(const PointCloud& cloud);
   // Registers one scan from a sensor mounted at `sensor_in_base`.
   Registration process(const PointCloud& cloud, const Eigen::Isometry3d& sensor_in_base,
                        const std::optional<WheelOdometry>& odometry = std::nullopt);
@@ -119,7 +123,18 @@ class LidarOdometry3d {
   std::vector<TimedPoint> deskewTimed(const PointCloud& cloud,
                                       const Eigen::Isometry3d& sensor_in_base,
                                       const Twist3& velocity) const;
-  static void redeskew(std::vector<TimedPoint>& points, const Twist3& change);
+  static void redeskew(std::vector<TimedPoint>& points, const Twist3& from, const Twist3& to);
+  // The base's velocity over a scan: the wheels', or the last registration's motion.
+  Twist3 velocityFor(const std::optional<WheelOdometry>& odometry) const;
+  // The motion since the last scan: the wheels' increment, or constant velocity.
+  Eigen::Isometry3d predictedMotion(const Twist3& velocity, double interval,
+                                    const std::optional<WheelOdometry>& odometry,
+                                    const std::optional<Pose2>& previous) const;
+  // ICP from the prediction, then again after de-skewing with the motion found (the passes);
+  // `deskew_velocity` ends as the velocity the scan's points were last de-skewed with.
+  Eigen::Isometry3d registerScan(Thinned& thinned, const Eigen::Isometry3d& previous,
+                                 const Eigen::Isometry3d& prediction, double interval,
+                                 Twist3& deskew_velocity, bool& converged);
   Eigen::Isometry3d pose_;
   // The last registration's motion and the time it spanned: the constant-velocity model.
   Eigen::Isometry3d last_motion_ = Eigen::Isometry3d::Identity();

@@ -7,23 +7,9 @@
 #include <unordered_map>
 #include <vector>
 
+#include "slam_core/lidar3d/VoxelKey.h"
+
 namespace slamsim::core {
-
-// The integer cell of a cubic voxel grid a point falls in.
-struct VoxelKey {
-  std::int32_t x = 0;
-  std::int32_t y = 0;
-  std::int32_t z = 0;
-  bool operator==(const VoxelKey& o) const { return x == o.x && y == o.y && z == o.z; }
-  bool operator<(const VoxelKey& o) const {
-    return x != o.x ? x < o.x : (y != o.y ? y < o.y : z < o.z);
-  }
-  static VoxelKey of(const Eigen::Vector3d& p, double voxel_size);
-};
-
-struct VoxelKeyHash {
-  size_t operator()(const VoxelKey& k) const;
-};
 
 // A scan-to-map odometry's local map: points in voxels of a hash table, at most a few per
 // voxel, so the map's density stays bounded however often a place is seen, and a nearest

@@ -16,6 +16,9 @@ struct PointCloud {
     std::uint16_t ring = 0;
   };
   double time = 0.0;
+  // s from the scan start to its last firing, whether that returned or not (0: unknown, and
+  // the last point's time stands in), so a scan that lost every return still has an end.
+  double duration = 0.0;
   std::vector<Point> points;  // returns only; beams without a return are left out
 };
 

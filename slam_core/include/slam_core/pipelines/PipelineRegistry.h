@@ -5,6 +5,8 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "config/ConfigFields.h"
@@ -51,6 +53,12 @@ class FieldSettings : public PipelineSettings {
   Settings value;
 };
 
+template <class Settings, class = void>
+struct HasValidate : std::false_type {};
+template <class Settings>
+struct HasValidate<Settings, std::void_t<decltype(std::declval<const Settings&>().validate(
+                                 std::declval<const config::ConfigNode&>()))>> : std::true_type {};
+
 // An entry for a pipeline configured by `Settings` (a struct with fields()) and built by
 // `factory(const Settings&, const Pose2& origin, std::uint64_t seed)`.
 template <class Settings, class Factory>
@@ -63,6 +71,8 @@ PipelineEntry makePipelineEntry(std::string name, std::string description, Pipel
   entry.read = [](const config::ConfigNode& slam) -> std::shared_ptr<const PipelineSettings> {
     Settings settings;
     config::readFields(slam, settings);
+    // Checks across keys, for settings that have them (`void validate(const ConfigNode&)`).
+    if constexpr (HasValidate<Settings>::value) settings.validate(slam);
     return std::make_shared<FieldSettings<Settings>>(settings);
   };
   entry.create = [factory](const PipelineSettings& settings, const Pose2& origin,
