@@ -215,13 +215,6 @@ class ScanTruth {
   std::vector<core::Pose2> at_scan_start_;
 };
 
-Eigen::Isometry3d isometry(const core::StampedPose3& pose) {
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.linear() = pose.orientation.toRotationMatrix();
-  out.translation() = pose.position;
-  return out;
-}
-
 // Spacing of the cloud sampled from the world's surfaces that 3D maps are scored against: a
 // map point on a true surface lies at most spacing / sqrt(2) from the nearest sample.
 constexpr double kTruthCloudSpacing = 0.05;
@@ -260,7 +253,7 @@ class ScenarioRun : public SensorWiring {
     // The harness shares the start frame: the map's origin is the start pose.
     pipeline_ = entry.create(*config_.slam_settings, config_.start, config_.seed);
     needs_ = entry.needs;
-    pipeline_->setStart3d(isometry(scene_.basePose(0.0)));
+    pipeline_->setStart3d(core::toIsometry(scene_.basePose(0.0)));
     if (config_.sensors.encoders) {
       pipeline_->addOdometry({0.0, odometry_.pose(), odometry_.velocity()});
     }

@@ -12,37 +12,6 @@
 namespace slamsim::sensors {
 namespace {
 
-// Half extents along the world axes of the geom's tight box. Meshes and height fields use
-// their bounding sphere, which is loose but always contains them.
-Eigen::Vector3d halfExtents(const mjModel* m, const mjData* d, int geom) {
-  const double* s = m->geom_size + 3 * geom;
-  const double* r = d->geom_xmat + 9 * geom;  // row-major: world = R * local
-  Eigen::Vector3d h;
-  for (int i = 0; i < 3; ++i) {
-    const double ax = std::abs(r[3 * i + 2]);  // the geom's z axis along world axis i
-    switch (m->geom_type[geom]) {
-      case mjGEOM_SPHERE:
-        h[i] = s[0];
-        break;
-      case mjGEOM_BOX:
-        h[i] = std::abs(r[3 * i]) * s[0] + std::abs(r[3 * i + 1]) * s[1] + ax * s[2];
-        break;
-      case mjGEOM_CYLINDER:
-        h[i] = s[0] * std::sqrt(std::max(0.0, 1.0 - ax * ax)) + ax * s[1];
-        break;
-      case mjGEOM_CAPSULE:
-        h[i] = s[0] + ax * s[1];
-        break;
-      case mjGEOM_ELLIPSOID:
-        h[i] = std::hypot(r[3 * i] * s[0], r[3 * i + 1] * s[1], r[3 * i + 2] * s[2]);
-        break;
-      default:
-        h[i] = m->geom_rbound[geom];
-    }
-  }
-  return h;
-}
-
 float roundedDown(double v) {
   float f = static_cast<float>(v);
   return f > v ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
@@ -81,7 +50,7 @@ EmbreeWorldScene::EmbreeWorldScene(const mjModel* model, const mjData* data,
 
   for (int g : static_geoms_) {
     const Eigen::Vector3d c = Eigen::Map<const Eigen::Vector3d>(data->geom_xpos + 3 * g);
-    const Eigen::Vector3d h = halfExtents(model, data, g);
+    const Eigen::Vector3d h = worldHalfExtents(model, data, g);
     std::array<float, 6> box{};
     for (int i = 0; i < 3; ++i) {
       // The pad covers single-precision rays: Embree only ever culls boxes, so a box a little

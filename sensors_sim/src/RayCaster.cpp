@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "sensors_sim/EmbreeWorldScene.h"
+#include "sensors_sim/RayVisibleGeoms.h"
 #include "sim/Scene.h"
 
 namespace slamsim::sensors {
@@ -17,7 +18,7 @@ const std::vector<std::pair<std::string, RayCasterBackend>>& rayCasterBackendNam
 RayCaster::RayCaster(const mjModel* model, const mjData* data, int threads,
                      RayCasterBackend backend)
     : model_(model), data_(data), threads_(std::max(1, threads)), backend_(backend) {
-  for (int g = 0; g < mjNGROUP; ++g) groups_[g] = g == sim::kRobotGeomGroup ? 0 : 1;
+  rayCasterGroups(groups_);
   if (backend == RayCasterBackend::kEmbree) {
     embree_ = std::make_shared<const EmbreeWorldScene>(model, data, groups_);
   }

@@ -131,33 +131,6 @@ Pose geomPose(const mjData* d, int geom) {
   return p;
 }
 
-// Half extents along the world axes of the geom's tight box (meshes and height fields: their
-// bounding sphere). Planes are handled apart.
-Vector3d halfExtents(const mjModel* m, const Pose& pose, int geom) {
-  const double* s = m->geom_size + 3 * geom;
-  const Eigen::Matrix3d a = pose.rotation.cwiseAbs();
-  switch (m->geom_type[geom]) {
-    case mjGEOM_SPHERE:
-      return Vector3d::Constant(s[0]);
-    case mjGEOM_BOX:
-      return a * Vector3d(s[0], s[1], s[2]);
-    case mjGEOM_CYLINDER: {
-      Vector3d h;
-      for (int i = 0; i < 3; ++i) {
-        const double z = a(i, 2);
-        h[i] = s[0] * std::sqrt(std::max(0.0, 1.0 - z * z)) + z * s[1];
-      }
-      return h;
-    }
-    case mjGEOM_CAPSULE:
-      return Vector3d::Constant(s[0]) + s[1] * a.col(2);
-    case mjGEOM_ELLIPSOID:
-      return (pose.rotation * Eigen::Vector3d(s[0], s[1], s[2]).asDiagonal()).rowwise().norm();
-    default:
-      return Vector3d::Constant(m->geom_rbound[geom]);
-  }
-}
-
 std::string geomLabel(const mjModel* m, int geom) {
   const char* name = mj_id2name(m, mjOBJ_GEOM, geom);
   return name != nullptr && name[0] != '\0'
@@ -257,13 +230,13 @@ void sampleDisc(const Pose& pose, double r, double z, double spacing, Sink& sink
 
 Eigen::AlignedBox3d worldSurfaceBounds(const mjModel* model, const mjData* data) {
   mjtByte groups[mjNGROUP];
-  for (int g = 0; g < mjNGROUP; ++g) groups[g] = g == sim::kRobotGeomGroup ? 0 : 1;
+  rayCasterGroups(groups);
   Eigen::AlignedBox3d bounds;
   for (int g = 0; g < model->ngeom; ++g) {
     if (!rayVisible(model, g, groups) || onMovingBody(model, g)) continue;
     if (model->geom_type[g] == mjGEOM_PLANE) continue;
     const Pose pose = geomPose(data, g);
-    const Vector3d half = halfExtents(model, pose, g);
+    const Vector3d half = worldHalfExtents(model, data, g);
     bounds.extend(pose.centre - half);
     bounds.extend(pose.centre + half);
   }
@@ -277,9 +250,8 @@ std::vector<Eigen::Vector3f> sampleWorldSurfaces(const mjModel* model, const mjD
     throw std::invalid_argument("sampleWorldSurfaces: spacing must be positive and finite, not " +
                                 std::to_string(spacing));
   }
-  // The RayCaster's groups: everything but the robot's own geoms.
   mjtByte groups[mjNGROUP];
-  for (int g = 0; g < mjNGROUP; ++g) groups[g] = g == sim::kRobotGeomGroup ? 0 : 1;
+  rayCasterGroups(groups);
 
   std::vector<Eigen::Vector3f> out;
   Sink sink(sampling.region, out);
@@ -296,7 +268,7 @@ std::vector<Eigen::Vector3f> sampleWorldSurfaces(const mjModel* model, const mjD
       samplePlane(pose, size, spacing, sink);
       continue;
     }
-    if (!sink.meets(pose.centre, halfExtents(model, pose, g))) continue;
+    if (!sink.meets(pose.centre, worldHalfExtents(model, data, g))) continue;
     switch (type) {
       case mjGEOM_BOX:
         sampleBox(pose, size, spacing, sink);

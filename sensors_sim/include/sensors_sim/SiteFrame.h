@@ -36,15 +36,11 @@ inline core::Pose2 mountInBase(const sim::Scene& scene, const std::string& mount
 
 // A mount site's full pose in the robot base's frame (a 3D lidar's mount).
 inline Eigen::Isometry3d mountInBase3d(const sim::Scene& scene, const std::string& mount) {
-  const core::StampedPose3 base = scene.basePose(0.0);
   const SiteFrame f = SiteFrame::of(scene.data(), scene.mountSite(mount));
   Eigen::Isometry3d site = Eigen::Isometry3d::Identity();
   site.linear() = f.rotation;
   site.translation() = f.position;
-  Eigen::Isometry3d world_base = Eigen::Isometry3d::Identity();
-  world_base.linear() = base.orientation.toRotationMatrix();
-  world_base.translation() = base.position;
-  return world_base.inverse() * site;
+  return core::toIsometry(scene.basePose(0.0)).inverse() * site;
 }
 
 }  // namespace slamsim::sensors

@@ -45,9 +45,7 @@ std::vector<TimedPoint> LidarOdometry3d::deskewTimed(const PointCloud& cloud,
                                                      const Twist3& velocity) const {
   // Points are moved to the scan's end: its last firing, or its last point when the firing
   // times are not known.
-  float end = 0.0f;
-  for (const PointCloud::Point& p : cloud.points) end = std::max(end, p.time);
-  if (cloud.duration > 0.0) end = static_cast<float>(cloud.duration);
+  const float end = static_cast<float>(scanSpan(cloud));
   const bool moving = !velocity.isZero();
   const double r_min2 = settings_.range_min * settings_.range_min;
   const double r_max2 = settings_.range_max * settings_.range_max;
@@ -94,11 +92,11 @@ void LidarOdometry3d::redeskew(std::vector<TimedPoint>& points, const Twist3& fr
   }
 }
 
-double LidarOdometry3d::scanEnd(const PointCloud& cloud) {
+double LidarOdometry3d::scanSpan(const PointCloud& cloud) {
+  if (cloud.duration > 0.0) return cloud.duration;
   float end = 0.0f;
   for (const PointCloud::Point& p : cloud.points) end = std::max(end, p.time);
-  if (cloud.duration > 0.0) return cloud.time + cloud.duration;
-  return cloud.time + end;
+  return end;
 }
 
 Twist3 LidarOdometry3d::velocityFor(const std::optional<WheelOdometry>& odometry) const {

@@ -11,4 +11,13 @@ struct StampedPose3 {
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
 };
 
+// The pose as a rigid transform (frame -> parent), as given: the orientation is not
+// normalised again.
+inline Eigen::Isometry3d toIsometry(const StampedPose3& pose) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = pose.orientation.toRotationMatrix();
+  out.translation() = pose.position;
+  return out;
+}
+
 }  // namespace slamsim::core

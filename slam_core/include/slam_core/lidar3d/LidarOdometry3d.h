@@ -89,7 +89,9 @@ class LidarOdometry3d {
     bool converged = true;
   };
   // The instant of the scan's last firing (or, not knowing it, of its last point).
-  static double scanEnd(const PointCloud& cloud);
+  static double scanEnd(const PointCloud& cloud) { return cloud.time + scanSpan(cloud); }
+  // The same, after the scan's start.
+  static double scanSpan(const PointCloud& cloud);
   // Registers one scan from a sensor mounted at `sensor_in_base`.
   Registration process(const PointCloud& cloud, const Eigen::Isometry3d& sensor_in_base,
                        const std::optional<WheelOdometry>& odometry = std::nullopt);
