@@ -14,7 +14,9 @@
 #include "slam_core/io/PcdFile.h"
 #include "slam_core/pipelines/PipelineRegistry.h"
 #ifdef SLAMSIM_WITH_SIM
+#include "RunSummary.h"
 #include "SweepCommand.h"
+#include "ViewCommand.h"
 #include "harness/ProgressMeter.h"
 #include "harness/ScenarioConfig.h"
 #include "harness/ScenarioRunner.h"
@@ -66,58 +68,7 @@ int runCommand(const RunArgs& args) {
   harness::writeRunOutputs(staging.path(), config, result);
   staging.commit();
 
-  std::printf("%s: %.1f s simulated in %.2f s wall (%.1fx real time), seed %llu\n",
-              config.name.c_str(), result.sim_duration, result.wall_time,
-              result.wall_time > 0 ? result.sim_duration / result.wall_time : 0.0,
-              static_cast<unsigned long long>(config.seed));
-  std::printf("route: %.2f m, %s, end error %.3f m\n", result.route_length,
-              result.route_completed ? "completed" : "NOT completed", result.route_end_error);
-  for (const auto& e : result.expectations) {
-    std::printf("expect %-22s value %.4f threshold %.4f  %s\n", e.key.c_str(), e.value, e.threshold,
-                e.passed ? "ok" : "FAILED");
-  }
-  std::string slam_files;
-  if (!result.estimate.empty()) slam_files = ",estimate.tum,estimate_online.tum";
-  if (result.map) {
-    slam_files += ",map.pgm,map.yaml,map.png";
-    if (result.floor_plan) slam_files += ",overlay.png";
-  }
-  if (!result.map_cloud.empty()) slam_files += ",map.pcd";
-  for (const core::PipelineFile& f : result.slam_files) slam_files += "," + f.name;
-  std::printf("outputs: %s/{gt.tum,run.json,metrics.json,report.html%s%s}\n", args.out.c_str(),
-              slam_files.c_str(), args.record_sensors ? ",sensors/" : "");
-  if (result.trajectory_errors) {
-    std::printf("slam %s: ATE RMSE %.4f m (aligned %.4f), RPE %.4f m/m",
-                config.slam_pipeline.c_str(), result.trajectory_errors->ate_rmse,
-                result.trajectory_errors->ate_rmse_aligned, result.trajectory_errors->rpe_per_m);
-    if (result.map_agreement) {
-      std::printf(", map precision %.3f recall %.3f IoU %.3f", result.map_agreement->precision,
-                  result.map_agreement->recall, result.map_agreement->iou);
-    }
-    std::printf("\n");
-    if (result.online_errors) {
-      std::printf("slam online poses: ATE RMSE %.4f m\n", result.online_errors->ate_rmse);
-    }
-    if (result.trajectory3d_errors) {
-      const core::Trajectory3dErrors& e = *result.trajectory3d_errors;
-      std::printf(
-          "slam 3D: ATE RMSE %.4f m (aligned %.4f), error rate %.2f %% over %.1f m, "
-          "drift %.3f m per 100 m\n",
-          e.ate_rmse, e.ate_rmse_aligned, 100.0 * e.error_rate, e.distance, e.drift_per_100m);
-    }
-    if (result.map_cloud_distance) {
-      std::printf(
-          "slam 3D map: %zu points, distance to the world's surfaces mean %.3f m, "
-          "95th percentile %.3f m\n",
-          result.map_cloud_distance->points, result.map_cloud_distance->mean,
-          result.map_cloud_distance->p95);
-    }
-    if (result.loop_closures && result.loop_closures->accepted > 0) {
-      std::printf("loop closures: %zu accepted, %zu false (precision %.3f)\n",
-                  result.loop_closures->accepted, result.loop_closures->false_closures,
-                  result.loop_closures->precision);
-    }
-  }
+  slamsim::app::printRunSummary(config, result, args.out, args.record_sensors);
   return result.allExpectationsPassed() ? kExitOk : kExitExpectationFailed;
 }
 
@@ -279,6 +230,33 @@ int main(int argc, char** argv) {
 #ifdef SLAMSIM_WITH_SIM
   app.add_subcommand("list", "list scenarios, worlds and robots");
 
+  slamsim::app::ViewArgs view_args;
+  CLI::App* view = app.add_subcommand(
+      "view",
+      "run a scenario in a window: overlays, teleop, and a hand-driven session saved "
+      "as a scenario (docs/SANDBOX.md)");
+  view->add_option("scenario", view_args.scenario, "scenario YAML file or shipped name")
+      ->required();
+  view->add_option("--set", view_args.overrides, "override a key: key.path=value (repeatable)");
+  view->add_option("--seed", view_args.seed, "override the scenario's seed")
+      ->check(CLI::NonNegativeNumber);
+  view->add_option("--script", view_args.script,
+                   "timed key events to play (TIME press|release|tap KEY, screenshot FILE, quit)");
+  view->add_option("--save-session", view_args.save_session,
+                   "write the session as a scenario that slamsim run replays");
+  view->add_option("--out", view_args.out, "write the session's run outputs here, like run");
+  view->add_flag("--force", view_args.force, "replace an existing --out or --save-session");
+  view->add_option("--speed", view_args.speed,
+                   "simulated seconds per wall second (default 1), or max");
+  view->add_option("--width", view_args.width, "window width (px)")->check(CLI::Range(320, 8192));
+  view->add_option("--height", view_args.height, "window height (px)")
+      ->check(CLI::Range(240, 8192));
+  view->add_flag("--paused", view_args.paused, "start paused (Space runs)");
+  view->add_flag("--free-camera", view_args.free_camera,
+                 "start with the free camera instead of following the robot");
+  view->add_option("--screenshot-dir", view_args.screenshot_dir,
+                   "where the screenshot key saves slamsim_NNN.png (default .)");
+
   slamsim::app::SweepArgs sweep_args;
   CLI::App* sweep = app.add_subcommand(
       "sweep",
@@ -345,6 +323,7 @@ int main(int argc, char** argv) {
 #ifdef SLAMSIM_WITH_SIM
     if (*run) return runCommand(run_args);
     if (app.got_subcommand("list")) return listCommand();
+    if (*view) return slamsim::app::viewCommand(view_args);
     if (*sweep) return slamsim::app::sweepCommand(sweep_args);
     if (*floorplan) return floorplanCommand(world, out_stem, settings);
     if (*truthcloud) return truthCloudCommand(truth_world, truth_out, truth_spacing);

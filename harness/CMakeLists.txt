@@ -29,7 +29,9 @@ if(SLAMSIM_WITH_SIM)
     src/FaultInjector.cpp
     src/FaultPlan.cpp
     src/FaultReport.cpp
+    src/LiveRun.cpp
     src/RunMetrics.cpp
+    src/ScanTruth.cpp
     src/ScenarioConfig.cpp
     src/ScenarioRunner.cpp
     src/SensorRecorder.cpp

@@ -11,6 +11,7 @@ add_library(slamsim_sim
   src/RouteFollower.cpp
   src/Scene.cpp
   src/StartPoseCheck.cpp
+  src/TwistSchedule.cpp
 )
 target_include_directories(slamsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(slamsim_sim PUBLIC slam_core mujoco::mujoco)

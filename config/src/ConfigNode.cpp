@@ -350,18 +350,30 @@ std::string ConfigNode::requireString(const std::string& key,
 }
 
 std::vector<std::array<double, 2>> ConfigNode::requirePoints(const std::string& key) const {
-  const YAML::Node v = value(key);
-  if (!v.IsDefined() || v.IsNull()) fail(key, "missing required key");
-  if (!v.IsSequence()) fail(key, "expected a list of [x, y] points");
-  if (v.size() == 0) fail(key, "must list at least one [x, y] point");
   std::vector<std::array<double, 2>> points;
-  for (size_t i = 0; i < v.size(); ++i) {
-    const std::string item = key + "[" + std::to_string(i) + "]";
-    if (!v[i].IsSequence() || v[i].size() != 2) fail(item, "expected a point [x, y]");
-    points.push_back(
-        {toDouble(item, v[i][0], Range::any()), toDouble(item, v[i][1], Range::any())});
+  for (const std::vector<double>& row : requireRows(key, "[x, y]", 2)) {
+    points.push_back({row[0], row[1]});
   }
   return points;
+}
+
+std::vector<std::vector<double>> ConfigNode::requireRows(const std::string& key,
+                                                         const std::string& form,
+                                                         size_t width) const {
+  const YAML::Node v = value(key);
+  if (!v.IsDefined() || v.IsNull()) fail(key, "missing required key");
+  const std::string noun = width == 2 ? "point" : "row";
+  if (!v.IsSequence()) fail(key, "expected a list of " + form + " " + noun + "s");
+  if (v.size() == 0) fail(key, "must list at least one " + form + " " + noun);
+  std::vector<std::vector<double>> rows;
+  for (size_t i = 0; i < v.size(); ++i) {
+    const std::string item = key + "[" + std::to_string(i) + "]";
+    if (!v[i].IsSequence() || v[i].size() != width) fail(item, "expected a " + noun + " " + form);
+    std::vector<double> row;
+    for (size_t c = 0; c < width; ++c) row.push_back(toDouble(item, v[i][c], Range::any()));
+    rows.push_back(std::move(row));
+  }
+  return rows;
 }
 
 std::vector<double> ConfigNode::getNumbers(const std::string& key,

@@ -1,5 +1,8 @@
 #include "harness/ScenarioConfig.h"
 
+#include <cmath>
+#include <cstdio>
+
 #include "config/ConfigFields.h"
 #include "config/ConfigNode.h"
 #include "harness/SensorRegistry.h"
@@ -68,6 +71,40 @@ void readRoute(const ConfigNode& node, ScenarioConfig& config) {
   }
   config.control_rate =
       node.getDouble("control_rate", config.control_rate, {0.0, 1.0 / config.physics.dt, true});
+  node.done();
+}
+
+std::string formatNumber(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+// `drive:`, a scenario driven by recorded commands instead of a route.
+void readDrive(const ConfigNode& node, ScenarioConfig& config) {
+  const std::vector<std::vector<double>> rows = node.requireRows("commands", "[t, vx, vy, wz]", 4);
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const std::vector<double>& r = rows[i];
+    const std::string item = "commands[" + std::to_string(i) + "]";
+    if (r[0] < 0.0 || r[0] > config.duration) {
+      node.fail(item, "time " + formatNumber(r[0]) + " s lies outside the run (0 to duration)");
+    }
+    if (i > 0 && !(r[0] > config.drive[i - 1].time)) {
+      node.fail(item, "time " + formatNumber(r[0]) + " s is not later than the command before");
+    }
+    if (std::abs(r[1]) > kMaxDriveSpeed || std::abs(r[2]) > kMaxDriveSpeed) {
+      node.fail(item, "speeds must lie within +-" + formatNumber(kMaxDriveSpeed) + " m/s");
+    }
+    if (std::abs(r[3]) > kMaxDriveYawRate) {
+      node.fail(item, "yaw rate must lie within +-" + formatNumber(kMaxDriveYawRate) + " rad/s");
+    }
+    config.drive.push_back({r[0], {r[1], r[2], r[3]}});
+  }
+  // With a route, the route's control_rate holds for both.
+  if (config.route.waypoints.empty()) {
+    config.control_rate =
+        node.getDouble("control_rate", config.control_rate, {0.0, 1.0 / config.physics.dt, true});
+  }
   node.done();
 }
 
@@ -202,7 +239,9 @@ ScenarioConfig loadScenario(const ConfigNode& root, const std::string& source,
                             sim::RobotDescription::load(config.robot_yaml), config.start);
   if (!start_problem.empty()) start.fail("x", start_problem);
 
-  readRoute(root.requireChild("route"), config);
+  // A route, drive commands, or both: the route is followed until the commands start.
+  if (root.has("route") || !root.has("drive")) readRoute(root.requireChild("route"), config);
+  if (root.has("drive")) readDrive(root.child("drive"), config);
   const ConfigNode gt = root.child("ground_truth");
   config.ground_truth_rate =
       gt.getDouble("rate", config.ground_truth_rate, {0.0, 1.0 / config.physics.dt, true, false});
@@ -219,6 +258,11 @@ ScenarioConfig loadScenario(const ConfigNode& root, const std::string& source,
   slam.done();
   const ConfigNode expect = root.child("expect");
   readExpect(expect, config.expect);
+  if (config.route.waypoints.empty() &&
+      (config.expect.route_complete || config.expect.route_end_error_max)) {
+    expect.fail(config.expect.route_complete ? "route_complete" : "route_end_error_max",
+                "needs a route; this scenario is driven by drive.commands");
+  }
   const bool slam_expected = config.expect.ate_rmse_max || config.expect.map_iou_min ||
                              config.expect.map_precision_min || config.expect.ate_3d_rmse_max ||
                              config.expect.error_rate_max || config.expect.map_cloud_mean_max;
@@ -266,26 +310,36 @@ nlohmann::ordered_json ScenarioConfig::toJson() const {
   // Only when set, so scenarios that keep the models' friction echo (and hash) as before.
   if (physics.floor_friction > 0.0) j["physics"]["floor_friction"] = physics.floor_friction;
   j["start"] = {{"x", start.x}, {"y", start.y}, {"yaw", start.yaw}};
-  nlohmann::ordered_json waypoints = nlohmann::ordered_json::array();
-  for (const auto& w : route.waypoints) waypoints.push_back({w.x(), w.y()});
-  j["route"] = {{"waypoints", waypoints},
-                {"closed", route.closed},
-                {"laps", route.laps},
-                {"speed", route.speed},
-                {"acceleration", route.acceleration},
-                {"yaw_rate", route.yaw_rate},
-                {"lookahead", route.lookahead},
-                {"goal_tolerance", route.goal_tolerance},
-                {"heading", heading_name},
-                {"control_rate", control_rate}};
-  if (route.has_fixed_yaw) j["route"]["fixed_yaw"] = route.fixed_yaw;
-  // Only when set, so routes without checkpoints echo (and hash) as before.
-  if (!route.checkpoints.empty()) {
-    nlohmann::ordered_json checkpoints = nlohmann::ordered_json::array();
-    for (const sim::RouteCheckpoint& c : route.checkpoints) {
-      checkpoints.push_back({{"waypoint", c.waypoint}, {"dwell", c.dwell}});
+  if (!route.waypoints.empty()) {
+    nlohmann::ordered_json waypoints = nlohmann::ordered_json::array();
+    for (const auto& w : route.waypoints) waypoints.push_back({w.x(), w.y()});
+    j["route"] = {{"waypoints", waypoints},
+                  {"closed", route.closed},
+                  {"laps", route.laps},
+                  {"speed", route.speed},
+                  {"acceleration", route.acceleration},
+                  {"yaw_rate", route.yaw_rate},
+                  {"lookahead", route.lookahead},
+                  {"goal_tolerance", route.goal_tolerance},
+                  {"heading", heading_name},
+                  {"control_rate", control_rate}};
+    if (route.has_fixed_yaw) j["route"]["fixed_yaw"] = route.fixed_yaw;
+    // Only when set, so routes without checkpoints echo (and hash) as before.
+    if (!route.checkpoints.empty()) {
+      nlohmann::ordered_json checkpoints = nlohmann::ordered_json::array();
+      for (const sim::RouteCheckpoint& c : route.checkpoints) {
+        checkpoints.push_back({{"waypoint", c.waypoint}, {"dwell", c.dwell}});
+      }
+      j["route"]["checkpoints"] = checkpoints;
     }
-    j["route"]["checkpoints"] = checkpoints;
+  }
+  if (!drive.empty()) {
+    nlohmann::ordered_json commands = nlohmann::ordered_json::array();
+    for (const sim::TimedTwist& c : drive) {
+      commands.push_back({c.time, c.twist.vx, c.twist.vy, c.twist.wz});
+    }
+    j["drive"] = {{"commands", commands}};
+    if (route.waypoints.empty()) j["drive"]["control_rate"] = control_rate;
   }
   j["ground_truth"] = {{"rate", ground_truth_rate}};
   j["sensors"] = sensors.toJson();

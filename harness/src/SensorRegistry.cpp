@@ -91,6 +91,7 @@ SensorEntry totalStationEntry() {
         if (!run.faults().totalStation(o, survey->station(o.station)->position)) continue;
         run.count(o.target == "prism" ? "total_station_prism" : "total_station_control_points");
         if (run.recorder()) run.recorder()->totalStation(o);
+        if (o.target == "prism") run.totalStation(o, survey->station(o.station)->position);
       }
     });
     run.atEnd([station, &run] { run.setCount("total_station_prism_lost", station->lost()); });

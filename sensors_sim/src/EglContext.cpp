@@ -98,6 +98,14 @@ EglContext::EglContext() {
   if (vendor != nullptr) description_ += std::string(", ") + vendor;
 }
 
+void EglContext::makeCurrent() {
+  if (eglGetCurrentContext() == context_) return;
+  if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
+    throw sim::SimError("rgbd: cannot make the headless OpenGL context current (" + eglErrorText() +
+                        ")");
+  }
+}
+
 EglContext::~EglContext() {
   if (display_ != nullptr) {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);

@@ -103,6 +103,7 @@ void RgbdCamera::render(double) {
     castDepth();
     return;
   }
+  egl_->makeCurrent();  // a viewer's window may have taken the thread's context
   const mjModel* m = scene_.model();
   mjv_updateScene(m, scene_.data(), &voption_, nullptr, &vcamera_, mjCAT_ALL, &vscene_);
   const mjrRect viewport = {0, 0, config_.width, config_.height};

@@ -84,6 +84,10 @@ class ConfigNode {
                             const std::vector<std::string>& allowed = {}) const;
   // A non-empty list of [x, y] pairs of finite numbers.
   std::vector<std::array<double, 2>> requirePoints(const std::string& key) const;
+  // A non-empty list of rows of `width` finite numbers; `form` names them in errors
+  // ("[t, vx, vy, wz]").
+  std::vector<std::vector<double>> requireRows(const std::string& key, const std::string& form,
+                                               size_t width) const;
   // A fixed-length list of finite numbers.
   std::vector<double> getNumbers(const std::string& key, const std::vector<double>& fallback,
                                  size_t count, Range range = Range::any()) const;
@@ -99,6 +103,8 @@ class ConfigNode {
   [[noreturn]] void fail(const std::string& key, const std::string& problem) const;
   const std::string& path() const { return path_; }
   const std::string& file() const { return source_->file; }
+  // The parsed YAML, overrides applied: for tools that write a changed copy of a file.
+  YAML::Node tree() const { return YAML::Clone(node_); }
 
  private:
   ConfigNode(YAML::Node node, std::string path, std::shared_ptr<const ConfigSource> source);

@@ -18,6 +18,7 @@
 #include "sim/ResourceLocator.h"
 #include "sim/RouteFollower.h"
 #include "sim/Scene.h"
+#include "sim/TwistSchedule.h"
 #include "slam_core/geometry/Pose2.h"
 #include "slam_core/pipelines/PipelineRegistry.h"
 
@@ -71,7 +72,10 @@ struct ScenarioConfig {
   double duration = 0.0;
   sim::PhysicsSettings physics;
   core::Pose2 start;
-  sim::RouteSpec route;
+  sim::RouteSpec route;  // no waypoints in a scenario driven by commands alone
+  // `drive.commands`: body twists held from their times, as a hand-driven session recorded
+  // them; with a route too, the route is followed until the first command.
+  std::vector<sim::TimedTwist> drive;
   std::string heading_name;  // as written, for run.json
   double control_rate = 100.0;
   double ground_truth_rate = 50.0;
@@ -84,6 +88,10 @@ struct ScenarioConfig {
 
   nlohmann::ordered_json toJson() const;
 };
+
+// Bounds of a drive command: twice the robot's top speed, and a turn a robot cannot reach.
+constexpr double kMaxDriveSpeed = 2.0;     // m/s
+constexpr double kMaxDriveYawRate = 10.0;  // rad/s
 
 // Largest `seed` a scenario accepts (integers up to it are exact as doubles).
 constexpr double kMaxScenarioSeed = 9.0e15;

@@ -36,6 +36,7 @@ struct RunResult {
   bool route_completed = false;
   double route_completion_time = -1.0;  // s, negative when not reached
   double route_end_error = 0.0;         // m, final position vs route goal
+  std::int64_t drive_commands = 0;      // the scenario's drive.commands
   std::vector<ExpectationResult> expectations;
   std::map<std::string, std::int64_t> sensor_counts;
   // SLAM (when slam.pipeline is set): one estimate per 2D scan, its errors and its map.
@@ -69,10 +70,14 @@ using ProgressCallback = std::function<void(double, double, double)>;
 struct RunOptions {
   ProgressCallback progress;
   std::string record_dir;  // when set, sensor streams are recorded there (SensorRecorder)
+  bool live_view = false;  // keep the latest measurements for a window (LiveRun::measurements)
 };
 
 // Runs simulation, sensors and the SLAM pipeline in lockstep for the scenario's duration.
 RunResult runScenario(const ScenarioConfig& config, const RunOptions& options = {});
+
+// Checks the scenario's expectations against a finished run's figures (RunResult::expectations).
+void evaluateExpectations(const ScenarioConfig& config, RunResult& result);
 
 // Writes gt.tum, run.json and metrics.json into `dir` (each file atomically), and with SLAM
 // estimate.tum, estimate_online.tum, map.pgm/map.yaml (ROS map_server), map.png, overlay.png

@@ -13,6 +13,7 @@
 #include "slam_core/messages/ImuSample.h"
 #include "slam_core/messages/LidarScan.h"
 #include "slam_core/messages/PointCloud.h"
+#include "slam_core/messages/TotalStationObservation.h"
 #include "slam_core/messages/WheelEncoderSample.h"
 
 namespace slamsim::harness {
@@ -50,6 +51,9 @@ class SensorWiring {
   // A 3D scan completed in this step, from a lidar at `sensor_in_base`.
   virtual void cloudCompleted(const core::PointCloud& cloud,
                               const Eigen::Isometry3d& sensor_in_base) = 0;
+  // The total station sighted the robot's prism from a station at `station_position`.
+  virtual void totalStation(const core::TotalStationObservation& o,
+                            const Eigen::Vector3d& station_position) = 0;
   // The true base pose of the step that measured the current scan's first beam.
   virtual core::Pose2 truthAtScanStart() const = 0;
 };

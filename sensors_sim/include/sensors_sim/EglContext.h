@@ -16,6 +16,9 @@ class EglContext {
   EglContext& operator=(const EglContext&) = delete;
 
   const std::string& description() const { return description_; }
+  // Makes the context current again on the calling thread, after another (a viewer's window)
+  // was made current. Throws sim::SimError when EGL refuses.
+  void makeCurrent();
 
  private:
   void* display_ = nullptr;

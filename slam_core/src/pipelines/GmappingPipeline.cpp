@@ -49,6 +49,13 @@ bool GmappingPipeline::due(double time, const Pose2& odometry) {
           time - last_processed_time_ >= settings_.temporal_update);
 }
 
+std::vector<Pose2> GmappingPipeline::particlePoses() const {
+  std::vector<Pose2> poses;
+  poses.reserve(filter_.particles().size());
+  for (const RbpfParticle& p : filter_.particles()) poses.push_back(p.pose);
+  return poses;
+}
+
 PoseEstimate GmappingPipeline::addScan(const LidarScan& scan, const Pose2& laser_in_base) {
   // The odometry of the scan's first beam, the instant its points are de-skewed to.
   const std::optional<OdometryReading> reading = odometry_.atOrBefore(scan.time);

@@ -131,6 +131,7 @@ class GmappingPipeline : public SlamPipeline {
   OccupancyRaster map() const override;
   std::vector<PipelineCounter> counters() const override;
   std::vector<PipelineFile> files() const override;
+  std::vector<Pose2> particlePoses() const override;
 
  private:
   bool due(double time, const Pose2& odometry);

@@ -98,6 +98,8 @@ class SlamPipeline {
   virtual std::vector<PipelineFile> files() const { return {}; }
   // The loop closures it accepted (none for a front end), for labelling against ground truth.
   virtual std::vector<LoopClosure> loopClosures() const { return {}; }
+  // A particle filter's particles now, for a live view; none for other pipelines.
+  virtual std::vector<Pose2> particlePoses() const { return {}; }
 };
 
 }  // namespace slamsim::core
