@@ -23,6 +23,8 @@ packages=(
   libpcl-dev             # 3D lidar preprocessing: voxel grid, statistical outlier removal
   libboost-dev           # Boost.Math: chi-square and normal quantiles for KLD-sampling
   libegl-dev libgl-dev libopengl-dev   # headless OpenGL through EGL for the RGB-D camera
+  libglfw3-dev           # slamsim view: the window, keyboard, mouse and gamepad
+  xvfb xauth             # tests run slamsim view on a virtual display (xvfb-run)
   libegl-mesa0 libgl1-mesa-dri libglx-mesa0   # Mesa's surfaceless EGL and llvmpipe
   chromium               # tests load report.html in a real browser (headless)
   slurm-wlm munge        # tests run a sweep as a job array on a single-node Slurm

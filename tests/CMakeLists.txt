@@ -83,6 +83,7 @@ if(SLAMSIM_WITH_SIM)
       sim/RobotDescriptionTest.cpp
       sim/SceneTest.cpp
       sim/StartPoseCheckTest.cpp
+      sim/TwistScheduleTest.cpp
     LIBS slamsim_sim)
   slamsim_test(sensors_tests
     SOURCES
@@ -104,6 +105,7 @@ if(SLAMSIM_WITH_SIM)
       harness/FaultInjectorTest.cpp
       harness/FaultPlanTest.cpp
       harness/FaultReportTest.cpp
+      harness/LiveRunTest.cpp
       harness/RunMetricsTest.cpp
       harness/ScenarioConfigTest.cpp
       harness/ScenarioRunTest.cpp
@@ -111,6 +113,13 @@ if(SLAMSIM_WITH_SIM)
       harness/SensorRecorderTest.cpp
       harness/SweepResultsTest.cpp
     LIBS slamsim_harness)
+  slamsim_test(viewer_tests
+    SOURCES
+      viewer/OverlaySceneTest.cpp
+      viewer/SessionScenarioTest.cpp
+      viewer/TeleopInputTest.cpp
+      viewer/ViewerScriptTest.cpp
+    LIBS slamsim_viewer glfw)
   # End-to-end checks of the slamsim binary (exit codes, messages, outputs).
   add_test(NAME cli.bad_scenarios
            COMMAND ${CMAKE_COMMAND} -E env SLAMSIM=$<TARGET_FILE:slamsim>

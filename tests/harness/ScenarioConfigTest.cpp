@@ -104,5 +104,74 @@ TEST(ScenarioConfigTest, RaycasterDefaultsToEmbreeAndEchoesTheChoice) {
   EXPECT_EQ(mujoco.toJson()["sensors"]["raycaster"], "mujoco");
 }
 
+// A scenario driven by recorded commands alone (a saved viewer session).
+const char* kDriven = R"(
+name: driven
+world: living_room
+duration: 2
+start: {x: 0.95, y: 1.2}
+drive:
+  commands: [[0, 0.2, 0, 0], [1.25, 0, -0.3, 0.5]]
+)";
+
+ScenarioConfig loadText(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  return loadScenario(config::ConfigNode::loadString(text, "driven.yaml", overrides), "driven.yaml",
+                      kResources);
+}
+
+std::string errorOf(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    loadText(text, overrides);
+  } catch (const config::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ScenarioConfigTest, DriveCommandsAreReadAndEchoedInPlaceOfARoute) {
+  const ScenarioConfig c = loadText(kDriven);
+  EXPECT_TRUE(c.route.waypoints.empty());
+  ASSERT_EQ(c.drive.size(), 2u);
+  EXPECT_EQ(c.drive[1].time, 1.25);
+  EXPECT_EQ(c.drive[1].twist.vy, -0.3);
+  EXPECT_EQ(c.drive[1].twist.wz, 0.5);
+  const nlohmann::ordered_json j = c.toJson();
+  EXPECT_FALSE(j.contains("route"));
+  EXPECT_EQ(j["drive"]["commands"][1][0], 1.25);
+  EXPECT_EQ(j["drive"]["control_rate"], 100.0);
+}
+
+TEST(ScenarioConfigTest, DriveCommandsAfterARouteKeepTheRoute) {
+  const ScenarioConfig c =
+      loadScenario(scenarioPath(), {"drive.commands=[[3, 0, 0, 0]]"}, kResources);
+  EXPECT_FALSE(c.route.waypoints.empty());
+  ASSERT_EQ(c.drive.size(), 1u);
+  EXPECT_TRUE(c.toJson().contains("route"));
+  EXPECT_FALSE(c.toJson()["drive"].contains("control_rate"));  // the route's holds
+}
+
+TEST(ScenarioConfigTest, BadDriveCommandsNameTheirRow) {
+  EXPECT_NE(errorOf(kDriven, {"drive.commands=[[0, 0, 0]]"})
+                .find("drive.commands[0]: expected a row [t, vx, vy, wz]"),
+            std::string::npos);
+  EXPECT_NE(errorOf(kDriven, {"drive.commands=[[0, 0, 0, 0], [3, 0, 0, 0]]"})
+                .find("commands[1]: time 3 s lies outside the run"),
+            std::string::npos);
+  EXPECT_NE(errorOf(kDriven, {"drive.commands=[[1, 0, 0, 0], [1, 0, 0, 0]]"})
+                .find("not later than the command before"),
+            std::string::npos);
+  EXPECT_NE(errorOf(kDriven, {"drive.commands=[[0, 2.5, 0, 0]]"}).find("speeds must lie within"),
+            std::string::npos);
+  EXPECT_NE(errorOf(kDriven, {"drive.commands=[[0, 0, 0, 11]]"}).find("yaw rate must lie"),
+            std::string::npos);
+  EXPECT_NE(errorOf(kDriven, {"drive.commands=[]"}).find("at least one"), std::string::npos);
+  EXPECT_NE(errorOf(kDriven, {"expect.route_complete=true"}).find("needs a route"),
+            std::string::npos);
+  // A scenario with neither a route nor commands still asks for its route.
+  EXPECT_NE(errorOf("name: x\nworld: living_room\nduration: 1\nstart: {x: 0.95, y: 1.2}\n")
+                .find("route: missing required section"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace slamsim::harness

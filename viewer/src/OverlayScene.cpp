@@ -85,7 +85,8 @@ void addLidar2d(const harness::LiveMeasurements& live, GeomSink& sink) {
     const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
     const Eigen::Vector3d hit =
         live.laser_in_world * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.0);
-    sink.line(origin, hit, overlay_colour::kLidarBeam, 1.0);
+    // Every fourth beam: all of them merge into a glow around the lidar.
+    if (i % 4 == 0) sink.line(origin, hit, overlay_colour::kLidarBeam, 1.0);
     sink.box(hit, 0.02, overlay_colour::kLidarHit);
   }
 }
@@ -181,7 +182,7 @@ void addOverlays(const harness::LiveRun& run, const PipelineSnapshot& pipeline,
                                 : run.groundTruth().front().position.z() + kTrajectoryHeight;
   if (enabled.estimate) {
     addEstimate(pipeline.trajectory.empty() ? run.onlineEstimates() : pipeline.trajectory,
-                estimate_z + 0.01, sink);
+                estimate_z + 0.03, sink);
   }
   if (enabled.loop_closures) addLoopClosures(pipeline, sink);
   if (enabled.total_station) addSightLine(live, run.time(), sink);

@@ -10,9 +10,10 @@ namespace slamsim::viewer {
 
 namespace {
 
-// Thresholds are written with three decimals, rounded away from the measured value.
-double roundedUp(double v) { return std::ceil(v * 1000.0) / 1000.0; }
-double roundedDown(double v) { return std::floor(v * 1000.0) / 1000.0; }
+// Thresholds are written with three decimals, rounded away from the measured value (a value
+// already on a millimetre, give or take its binary rounding, stays).
+double roundedUp(double v) { return std::ceil(v * 1000.0 - 1e-6) / 1000.0; }
+double roundedDown(double v) { return std::floor(v * 1000.0 + 1e-6) / 1000.0; }
 
 YAML::Node sessionExpectations(const harness::RunResult& result) {
   YAML::Node expect(YAML::NodeType::Map);

@@ -92,8 +92,10 @@ ViewerScript ViewerScript::parse(const std::string& text, const std::string& nam
       throw std::invalid_argument(where + "the time must be a finite number >= 0");
     }
     if (!script.events_.empty() && event.time < script.events_.back().time) {
+      std::ostringstream previous;
+      previous << script.events_.back().time;
       throw std::invalid_argument(where + "events must not go back in time (" + time_text +
-                                  " s after " + std::to_string(script.events_.back().time) + " s)");
+                                  " s after " + previous.str() + " s)");
     }
     if (!(words >> action)) throw std::invalid_argument(where + "an action must follow the time");
     words >> argument;

@@ -284,7 +284,7 @@ FrameText ViewerSession::frameText() const {
   FrameText text;
   std::string speed = speed_ > 0.0 ? "x" + number("%g", speed_) : "as fast as it goes";
   speed += paused_ ? ", paused" : run_->atEnd() ? ", at the end" : "";
-  speed += number(" (%.2fx real time)", measured_rtf_);
+  if (measured_rtf_ > 0.0) speed += number(" (%.2fx real time)", measured_rtf_);
   std::string error = "-";
   const std::vector<core::PoseEstimate>& online = run_->onlineEstimates();
   const std::vector<core::StampedPose3>& truth = run_->groundTruth();

@@ -25,7 +25,7 @@ ViewerWindow::ViewerWindow(const mjModel* model, int width, int height, const st
     throw std::runtime_error("cannot open a window (GLFW: " + glfwProblem() +
                              "); run it on a display, or under xvfb-run");
   }
-  glfwWindowHint(GLFW_SAMPLES, 4);
+  glfwWindowHint(GLFW_SAMPLES, 0);  // llvmpipe draws multisampled frames several times slower
   window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (!window_) {
     const std::string why = glfwProblem();
@@ -59,6 +59,7 @@ void ViewerWindow::attach(const mjModel* model) {
   }
   model_ = model;
   mjv_makeScene(model, &scene_, model->ngeom + extra_geoms_);
+
   mjr_makeContext(model, &context_, mjFONTSCALE_100);
   mjr_setBuffer(mjFB_WINDOW, &context_);
   attached_ = true;

@@ -37,7 +37,7 @@ PipelineSnapshot snapshotPipeline(const core::SlamPipeline& pipeline, double tim
 // Colours of the overlays, also what tests look for in a screenshot.
 namespace overlay_colour {
 constexpr float kLidarHit[4] = {1.0f, 0.05f, 0.05f, 1.0f};
-constexpr float kLidarBeam[4] = {1.0f, 0.3f, 0.3f, 0.35f};
+constexpr float kLidarBeam[4] = {1.0f, 0.4f, 0.4f, 0.12f};
 constexpr float kTruth[4] = {0.1f, 0.9f, 0.1f, 1.0f};
 constexpr float kEstimate[4] = {1.0f, 0.6f, 0.0f, 1.0f};
 constexpr float kParticle[4] = {0.9f, 0.1f, 0.9f, 1.0f};
