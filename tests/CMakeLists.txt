@@ -152,6 +152,10 @@ if(SLAMSIM_WITH_SIM)
   add_test(NAME cli.lidar_odom_3d
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/lidar_odom_3d_test.sh $<TARGET_FILE:slamsim>
                    ${CMAKE_SOURCE_DIR}/scenarios)
+  add_test(NAME cli.viewer
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/viewer_test.sh $<TARGET_FILE:slamsim>
+                   ${CMAKE_SOURCE_DIR}/scenarios)
+  set_tests_properties(cli.viewer PROPERTIES SKIP_RETURN_CODE 77)
   add_test(NAME cli.recording
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/recording_test.sh $<TARGET_FILE:slamsim>
                    ${CMAKE_SOURCE_DIR}/scenarios/all_sensors.yaml)
@@ -160,9 +164,9 @@ if(SLAMSIM_WITH_SIM)
                    ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli.dataset_freiburg PROPERTIES SKIP_RETURN_CODE 77)
   # End-to-end repeats that take 18 minutes under the sanitizers; sanitize.suite leaves them out
-  # (their code runs there in the other tests).
+  # (their code runs there in the other tests: the 3D odometry in ScenarioRunTest).
   set_tests_properties(cli.dataset_freiburg cli.outputs_survive cli.determinism cli.large_worlds
-                       PROPERTIES LABELS slow)
+                       cli.lidar_odom_3d PROPERTIES LABELS slow)
   # Studies: bad study files, the sweep end to end (resume, interrupt, killed worker), the
   # reports in a real browser, the Slurm array on a real single-node Slurm.
   add_test(NAME cli.bad_studies

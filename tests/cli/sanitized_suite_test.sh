@@ -5,10 +5,11 @@
 # fails the test that triggered it. The tree lists every test but those that build other trees
 # (fuzz.short, build.without_sim, this one) and the style check. Left out here, unless --all:
 # the end-to-end repeats labelled `slow` (both Freiburg logs in full, every scenario hashed
-# twice, the determinism triple run, the 30-run sweep test and the Slurm sweep), which take 18
-# minutes or more under the sanitizers while their code runs in the other tests. The tests that
-# render through EGL run without leak checking: Mesa's driver leaves 112 bytes allocated in a
-# module it unloads, which LeakSanitizer cannot attribute (and so cannot suppress).
+# twice, the determinism triple run, the 3D odometry's command-line checks, the 30-run sweep test
+# and the Slurm sweep), which take 18 minutes or more under the sanitizers while their code runs
+# in the other tests. The tests that render through EGL (the RGB-D camera, the viewer's window)
+# run without leak checking: Mesa's driver leaves 112 bytes allocated in a module it unloads,
+# which LeakSanitizer cannot attribute (and so cannot suppress).
 set -eu
 build_dir=$1
 skip=(-LE slow)
@@ -16,7 +17,7 @@ if [ "${2:-}" = --all ]; then skip=(); fi
 supp=$(cd "$(dirname "$0")" && pwd)/sanitizer_suppressions
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp"
-renders='RgbdCamera|cli.recording'
+renders='RgbdCamera|cli.recording|cli.viewer'
 ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:check_initialization_order=1" \
   ctest --test-dir "$build_dir" -j2 --output-on-failure "${skip[@]}" -E "$renders"
 ASAN_OPTIONS="detect_leaks=0:strict_string_checks=1:check_initialization_order=1" \

@@ -15,7 +15,7 @@ constexpr double kLoopClosureHeight = 0.25;  // m
 // Trajectories are drawn with segments at least this long, so hours of poses stay cheap.
 constexpr double kMinSegment = 0.05;  // m
 // At most this many points of a 3D scan are drawn (each is a geom).
-constexpr size_t kMaxCloudPoints = 6000;
+constexpr size_t kMaxCloudPoints = 4000;
 
 class GeomSink {
  public:
@@ -103,7 +103,7 @@ void addLidar3d(const harness::LiveMeasurements& live, GeomSink& sink) {
         live.lidar3d_in_world * Eigen::Vector3d(points[i].x, points[i].y, points[i].z);
     const float h = static_cast<float>(std::clamp((p.z() - base_z + 1.5) / 4.0, 0.0, 1.0));
     const float rgba[4] = {h, 0.3f, 1.0f - h, 1.0f};
-    sink.box(p, 0.025, rgba);
+    sink.box(p, 0.012, rgba);
   }
 }
 

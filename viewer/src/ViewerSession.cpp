@@ -189,8 +189,8 @@ void ViewerSession::handleKey(int key, bool pressed) {
   }
 }
 
-// Script events due now; at the run's end, all that are left (a "quit" after the end ends the
-// session there).
+// Script events due now, in their order; at the run's end, all that are left (a "quit" after
+// the end ends the session there).
 void ViewerSession::applyScriptEvents() {
   const double now = run_->atEnd() ? std::numeric_limits<double>::infinity() : run_->time();
   for (const ScriptEvent& e : script_.due(now)) {
@@ -206,7 +206,10 @@ void ViewerSession::applyScriptEvents() {
         handleKey(e.key, false);
         break;
       case ScriptEvent::Kind::kScreenshot:
-        pending_screenshots_.push_back(e.file);
+        // Drawn now, so that it shows what the events before it did and not those after.
+        updateTeleop();
+        drawFrame();
+        screenshot(e.file);
         break;
       case ScriptEvent::Kind::kQuit:
         quit_ = true;

@@ -26,6 +26,9 @@ ViewerWindow::ViewerWindow(const mjModel* model, int width, int height, const st
                              "); run it on a display, or under xvfb-run");
   }
   glfwWindowHint(GLFW_SAMPLES, 0);  // llvmpipe draws multisampled frames several times slower
+  // EGL rather than GLX: the RGB-D camera renders through EGL on the same thread, and GLX
+  // refuses to make its context current once an EGL context was.
+  glfwWindowHint(GLFW_CONTEXT_CREATION_API, GLFW_EGL_CONTEXT_API);
   window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (!window_) {
     const std::string why = glfwProblem();
@@ -73,9 +76,9 @@ ViewerWindow::~ViewerWindow() {
   glfwTerminate();
 }
 
-void ViewerWindow::makeCurrent() {
-  if (glfwGetCurrentContext() != window_) glfwMakeContextCurrent(window_);
-}
+// Always made current again: the RGB-D camera switches contexts through EGL behind GLFW's
+// back, so GLFW's own idea of the current context may be stale.
+void ViewerWindow::makeCurrent() { glfwMakeContextCurrent(window_); }
 
 std::vector<KeyEvent> ViewerWindow::pollKeys() {
   glfwPollEvents();
