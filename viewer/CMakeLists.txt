@@ -10,4 +10,4 @@ add_library(slamsim_viewer
 )
 target_include_directories(slamsim_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(slamsim_viewer PUBLIC slamsim_harness slamsim_config mujoco::mujoco
-                      PRIVATE glfw yaml-cpp)
+                      PRIVATE glfw OpenGL::EGL OpenGL::OpenGL yaml-cpp)

@@ -36,12 +36,12 @@ std::string number(const char* format, double v) {
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
 const char* kHelpKeys =
-    "W S / Up Down\nA D\nQ E / Left Right\nX\nSpace\n.\n+ -\n0\nBackspace\nC\nP / F12\n"
+    "W S / Up Down\nA D\nQ E / Left Right\nX\nSpace\n.\n+ -\n0\nBackspace\nC\nL\nP / F12\n"
     "1 2 3 4\n5 6 7 8\nH / F1\nEsc\nMouse\n";
 const char* kHelpActions =
     "drive forward / back\nstrafe left / right\nturn left / right\nstop (hand drive)\n"
     "pause\nsingle step (one control period)\nspeed x2 / /2\nas fast as it goes / real time\n"
-    "reset the run\nfollow the robot / free camera\nscreenshot\n"
+    "reset the run\nfollow the robot / free camera\nshadows\nscreenshot\n"
     "2D scan, 3D scan, truth, estimate\nmap panel, particles, loop closures, sight line\n"
     "this help\nquit\nleft orbit, right pan, wheel zoom (shift: horizontal)\n";
 
@@ -67,9 +67,9 @@ void ViewerSession::startRun() {
 
 SessionEnd ViewerSession::run() {
   startRun();
-  window_ =
-      std::make_unique<ViewerWindow>(run_->liveScene().model(), options_.width, options_.height,
-                                     "slamsim view: " + config_.name, kOverlayGeoms);
+  window_ = std::make_unique<ViewerWindow>(run_->liveScene().model(), options_.width,
+                                           options_.height, "slamsim view: " + config_.name,
+                                           kOverlayGeoms, config_.sensors.rgbd.has_value());
   if (options_.follow) window_->follow(run_->liveScene().baseBody());
   Clock::time_point last = Clock::now();
   Clock::time_point rtf_since = last;

@@ -1,6 +1,10 @@
 #include "viewer/ViewerWindow.h"
 
+#include <EGL/egl.h>
+#include <GL/gl.h>
 #include <GLFW/glfw3.h>
+#define GLFW_EXPOSE_NATIVE_EGL
+#include <GLFW/glfw3native.h>
 
 #include <stdexcept>
 
@@ -19,16 +23,17 @@ std::string glfwProblem() {
 }  // namespace
 
 ViewerWindow::ViewerWindow(const mjModel* model, int width, int height, const std::string& title,
-                           int extra_geoms)
-    : model_(model) {
+                           int extra_geoms, bool beside_egl)
+    : model_(model), egl_(beside_egl) {
   if (!glfwInit()) {
     throw std::runtime_error("cannot open a window (GLFW: " + glfwProblem() +
                              "); run it on a display, or under xvfb-run");
   }
   glfwWindowHint(GLFW_SAMPLES, 0);  // llvmpipe draws multisampled frames several times slower
-  // EGL rather than GLX: the RGB-D camera renders through EGL on the same thread, and GLX
-  // refuses to make its context current once an EGL context was.
-  glfwWindowHint(GLFW_CONTEXT_CREATION_API, GLFW_EGL_CONTEXT_API);
+  // GLX draws and presents twice as fast as EGL on llvmpipe, but refuses to make its context
+  // current once an EGL context was: with the RGB-D camera rendering through EGL on the same
+  // thread, the window takes an EGL context too.
+  if (egl_) glfwWindowHint(GLFW_CONTEXT_CREATION_API, GLFW_EGL_CONTEXT_API);
   window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (!window_) {
     const std::string why = glfwProblem();
@@ -37,6 +42,11 @@ ViewerWindow::ViewerWindow(const mjModel* model, int width, int height, const st
   }
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(0);  // the session paces itself; vsync would cap "as fast as it goes"
+  // Shadows cost 35 of 50 ms a frame on a software renderer: off there, a key away.
+  const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  renderer_ = renderer ? renderer : "unknown";
+  shadows_ = renderer_.find("llvmpipe") == std::string::npos &&
+             renderer_.find("softpipe") == std::string::npos;
   glfwSetWindowUserPointer(window_, this);
   glfwSetKeyCallback(window_, &ViewerWindow::onKey);
   glfwSetMouseButtonCallback(window_, &ViewerWindow::onMouseButton);
@@ -62,6 +72,7 @@ void ViewerWindow::attach(const mjModel* model) {
   }
   model_ = model;
   mjv_makeScene(model, &scene_, model->ngeom + extra_geoms_);
+  scene_.flags[mjRND_SHADOW] = shadows_ ? 1 : 0;
 
   mjr_makeContext(model, &context_, mjFONTSCALE_100);
   mjr_setBuffer(mjFB_WINDOW, &context_);
@@ -76,9 +87,14 @@ ViewerWindow::~ViewerWindow() {
   glfwTerminate();
 }
 
-// Always made current again: the RGB-D camera switches contexts through EGL behind GLFW's
-// back, so GLFW's own idea of the current context may be stale.
-void ViewerWindow::makeCurrent() { glfwMakeContextCurrent(window_); }
+// Beside EGL, asked of EGL rather than of GLFW: the RGB-D camera switches contexts behind
+// GLFW's back, so GLFW's own idea of the current context may be stale. Making a context current
+// again when it already is costs a frame's worth of time on llvmpipe.
+void ViewerWindow::makeCurrent() {
+  const bool current = egl_ ? eglGetCurrentContext() == glfwGetEGLContext(window_)
+                            : glfwGetCurrentContext() == window_;
+  if (!current) glfwMakeContextCurrent(window_);
+}
 
 std::vector<KeyEvent> ViewerWindow::pollKeys() {
   glfwPollEvents();
@@ -95,6 +111,11 @@ std::optional<GamepadAxes> ViewerWindow::gamepad() const {
   if (!glfwGetGamepadState(GLFW_JOYSTICK_1, &state)) return std::nullopt;
   return GamepadAxes{state.axes[GLFW_GAMEPAD_AXIS_LEFT_X], state.axes[GLFW_GAMEPAD_AXIS_LEFT_Y],
                      state.axes[GLFW_GAMEPAD_AXIS_RIGHT_X]};
+}
+
+void ViewerWindow::toggleShadows() {
+  shadows_ = !shadows_;
+  scene_.flags[mjRND_SHADOW] = shadows_ ? 1 : 0;
 }
 
 void ViewerWindow::follow(int body) {

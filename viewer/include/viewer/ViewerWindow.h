@@ -33,8 +33,9 @@ struct FrameText {
 class ViewerWindow {
  public:
   // Throws std::runtime_error with GLFW's reason when no window can be opened (no display).
+  // `beside_egl`: another context of this thread is EGL's (the RGB-D camera's).
   ViewerWindow(const mjModel* model, int width, int height, const std::string& title,
-               int extra_geoms);
+               int extra_geoms, bool beside_egl);
   ~ViewerWindow();
   ViewerWindow(const ViewerWindow&) = delete;
   ViewerWindow& operator=(const ViewerWindow&) = delete;
@@ -52,6 +53,9 @@ class ViewerWindow {
   void follow(int body);
   void freeCamera();
   bool following() const { return camera_.type == mjCAMERA_TRACKING; }
+  void toggleShadows();
+  // The OpenGL renderer's name (llvmpipe on a machine without GPU).
+  const std::string& renderer() const { return renderer_; }
 
   // Fills the visual scene from the simulation (model geoms) for overlays to be appended.
   mjvScene& beginFrame(const mjModel* model, mjData* data);
@@ -74,6 +78,9 @@ class ViewerWindow {
   mjrContext context_;
   mjvCamera camera_;
   mjvOption option_;
+  bool egl_;
+  bool shadows_ = true;
+  std::string renderer_;
   int extra_geoms_ = 0;
   bool attached_ = false;
   std::deque<KeyEvent> keys_;

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The viewer's frame rate on this machine, and what it costs a headless run.
+#   bash bench/viewer_speed.sh [BASELINE_SLAMSIM]
+# 1. Frames per second of `slamsim view` under Xvfb (llvmpipe, 1280 x 720), real-time speed,
+#    20 s of living_room_slam (2D lidar overlay, map panel) and 10 s of underground_parking
+#    (spinning 3D lidar overlay too): the window's own count of frames over their drawing time.
+# 2. `slamsim run` of living_room_slam (150 s), median of 3 wall times, against the same run of
+#    BASELINE_SLAMSIM (e.g. a build from before the viewer) when one is given, alternating.
+set -eu
+root=$(cd "$(dirname "$0")/.." && pwd)
+slamsim=${SLAMSIM:-$root/build/bin/slamsim}
+baseline=${1:-}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+echo "999 quit" > "$work/quit.txt"
+for spec in "living_room_slam duration=20" "underground_parking duration=10"; do
+  set -- $spec
+  xvfb-run -a -s "-screen 0 1280x720x24" "$slamsim" view "$root/scenarios/$1.yaml" \
+    --set "$2" --set 'expect={}' --script "$work/quit.txt" --speed 1 > "$work/view.log" 2>&1
+  echo "$1 ($2), real time: $(grep '^viewer:' "$work/view.log")"
+done
+median_wall() {  # BINARY
+  for i in 1 2 3; do
+    rm -rf "$work/run"
+    /usr/bin/time -f "%e" "$1" run "$root/scenarios/living_room_slam.yaml" --out "$work/run" \
+      2>&1 >/dev/null | tail -1
+  done | sort -n | sed -n 2p
+}
+if [ -n "$baseline" ]; then
+  new=(); old=()
+  for round in 1 2 3; do
+    new+=("$(median_wall "$slamsim")")
+    old+=("$(median_wall "$baseline")")
+  done
+  n=$(printf '%s\n' "${new[@]}" | sort -n | sed -n 2p)
+  o=$(printf '%s\n' "${old[@]}" | sort -n | sed -n 2p)
+  echo "slamsim run living_room_slam: $n s wall, baseline $o s (ratio $(python3 -c "print(f'{$n/$o:.3f}')"))"
+fi
