@@ -32,6 +32,8 @@ if(SLAMSIM_WITH_SIM)
     src/LiveRun.cpp
     src/RunMetrics.cpp
     src/ScanTruth.cpp
+    src/SlamFeed.cpp
+    src/SlamInputLog.cpp
     src/ScenarioConfig.cpp
     src/ScenarioRunner.cpp
     src/SensorRecorder.cpp

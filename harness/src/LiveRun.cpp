@@ -22,13 +22,6 @@ namespace {
 // map point on a true surface lies at most spacing / sqrt(2) from the nearest sample.
 constexpr double kTruthCloudSpacing = 0.05;
 
-std::vector<core::StampedPose3> toStamped(const std::vector<core::PoseEstimate>& poses) {
-  std::vector<core::StampedPose3> out;
-  out.reserve(poses.size());
-  for (const core::PoseEstimate& p : poses) out.push_back(core::toPose3(p.pose, p.time));
-  return out;
-}
-
 bool sameTwist(const core::Twist2& a, const core::Twist2& b) {
   return a.vx == b.vx && a.vy == b.vy && a.wz == b.wz;
 }
@@ -65,15 +58,24 @@ double LiveRun::wallTime() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
 }
 
+// The pipeline (if any) behind the SLAM feed, which is recorded when the run records.
 void LiveRun::createPipeline() {
-  if (config_.slam_pipeline == "none") return;
-  const core::PipelineEntry& entry = core::PipelineRegistry::instance().find(config_.slam_pipeline);
-  // The harness shares the start frame: the map's origin is the start pose.
-  pipeline_ = entry.create(*config_.slam_settings, config_.start, config_.seed);
-  needs_ = entry.needs;
-  pipeline_->setStart3d(core::toIsometry(scene_.basePose(0.0)));
+  std::unique_ptr<core::SlamPipeline> pipeline;
+  core::PipelineInputs needs;
+  if (config_.slam_pipeline != "none") {
+    const core::PipelineEntry& entry =
+        core::PipelineRegistry::instance().find(config_.slam_pipeline);
+    // The harness shares the start frame: the map's origin is the start pose.
+    pipeline = entry.create(*config_.slam_settings, config_.start, config_.seed);
+    needs = entry.needs;
+  }
+  if (recorder_) {
+    input_log_ = std::make_unique<SlamInputLogWriter>(options_.record_dir + "/slam_inputs.bin");
+  }
+  feed_ = std::make_unique<SlamFeed>(std::move(pipeline), needs, input_log_.get());
+  feed_->start3d(core::toIsometry(scene_.basePose(0.0)));
   if (config_.sensors.encoders) {
-    pipeline_->addOdometry({0.0, odometry_.pose(), odometry_.velocity()});
+    feed_->odometry({0.0, odometry_.pose(), odometry_.velocity()});
   }
 }
 
@@ -130,82 +132,25 @@ RunResult LiveRun::finish() {
   finished_ = true;
   for (const auto& fn : at_end_) fn();
   if (recorder_) recorder_->close();
-  finishSlam();
+  if (input_log_) input_log_->close();
+  feed_->finish(result_, config_.floorplan_yaml, [this](const Eigen::AlignedBox3d& region) {
+    sensors::SurfaceSampling sampling;
+    sampling.spacing = kTruthCloudSpacing;
+    sampling.region = region;
+    return sensors::sampleWorldSurfaces(scene_.model(), scene_.data(), sampling);
+  });
   assessFaults();
   scoreRoute();
   result_.wall_time = wallTime();
   return std::move(result_);
 }
 
-// The pipeline's final answers, scored against the ground truth of the same instants.
-void LiveRun::finishSlam() {
-  if (!pipeline_) return;
-  pipeline_->finish();
-  const std::vector<core::PoseEstimate> final_poses = pipeline_->trajectory();
-  result_.estimate = pipeline_->trajectory3d();
-  result_.estimate_online = needs_.lidar3d ? online3d_ : toStamped(online_);
-  final_pairs_ = truth_.pair(final_poses);
-  online_pairs_ = truth_.pair(online_);
-  result_.trajectory_errors = core::evaluateTrajectory(final_pairs_);
-  result_.online_errors = core::evaluateTrajectory(online_pairs_);
-  result_.slam_counters = pipeline_->counters();
-  result_.slam_files = pipeline_->files();
-  result_.loop_closures = core::labelLoopClosures(pipeline_->loopClosures(), truth_.atScanStart());
-  if (needs_.lidar3d) {
-    scoreTrajectory3d();
-    scoreMapCloud();
-  }
-  core::OccupancyRaster map = pipeline_->map();
-  if (map.width() == 0) return;  // a pipeline with a 3D map only
-  result_.map = std::move(map);
-  if (sim::fileExists(config_.floorplan_yaml)) {
-    result_.floor_plan = core::readMapServer(config_.floorplan_yaml);
-    result_.map_agreement = core::compareMaps(*result_.map, *result_.floor_plan);
-  }
-}
-
-// A 3D pipeline's trajectory against the true base pose of each 3D scan.
-void LiveRun::scoreTrajectory3d() {
-  if (result_.estimate.size() != truth3d_.size() || truth3d_.size() < 2) return;
-  result_.trajectory3d_errors = core::evaluateTrajectory3d(result_.estimate, truth3d_);
-  result_.online3d_errors = core::evaluateTrajectory3d(online3d_, truth3d_);
-}
-
-// A 3D map against the world's surfaces, sampled only where the map lies (plus a margin, so
-// that map points off the true surfaces still find them).
-void LiveRun::scoreMapCloud() {
-  result_.map_cloud = pipeline_->mapCloud();
-  if (result_.map_cloud.empty()) return;
-  Eigen::AlignedBox3d region;
-  for (const Eigen::Vector3f& p : result_.map_cloud) region.extend(p.cast<double>());
-  const double margin = 1.0;  // m
-  region.min().array() -= margin;
-  region.max().array() += margin;
-  sensors::SurfaceSampling sampling;
-  sampling.spacing = kTruthCloudSpacing;
-  sampling.region = region;
-  std::vector<Eigen::Vector3f> truth_cloud;
-  try {
-    truth_cloud = sensors::sampleWorldSurfaces(scene_.model(), scene_.data(), sampling);
-  } catch (const std::invalid_argument&) {
-    // A mesh in the world, or a map so far off that its box is too large to sample: the map
-    // is left unscored (metrics.json has no slam.map_cloud; map_cloud_mean_max fails).
-    return;
-  }
-  std::vector<Eigen::Vector3d> map, truth;
-  map.reserve(result_.map_cloud.size());
-  truth.reserve(truth_cloud.size());
-  for (const Eigen::Vector3f& p : result_.map_cloud) map.push_back(p.cast<double>());
-  for (const Eigen::Vector3f& p : truth_cloud) truth.push_back(p.cast<double>());
-  if (!truth.empty()) result_.map_cloud_distance = core::cloudToReferenceDistance(map, truth);
-}
-
 // Each fault's count of affected messages and the error before, during and after it.
 void LiveRun::assessFaults() {
-  const bool slam = pipeline_ != nullptr;
-  result_.faults =
-      harness::assessFaults(config_.faults, faults_.affected(), slam ? &final_pairs_ : nullptr,
-                            slam ? &online_pairs_ : nullptr);
+  const bool slam = feed_->pipeline() != nullptr;
+  result_.faults = harness::assessFaults(config_.faults, faults_.affected(),
+                                         slam ? &feed_->finalPairs() : nullptr,
+                                         slam ? &feed_->onlinePairs() : nullptr);
 }
 
 void LiveRun::scoreRoute() {
@@ -229,20 +174,20 @@ const sensors::RayCaster& LiveRun::rays() {
   return *rays_;
 }
 
+// Every message goes through the transport faults to the SLAM feed, pipeline or not, so that a
+// recording holds what any pipeline could have been handed.
 void LiveRun::wheelEncoders(double time, const core::WheelEncoderSample& sample) {
   odometry_.update(sample);
   if (recorder_) recorder_->odometry(time, odometry_.pose(), odometry_.velocity());
-  if (!pipeline_) return;
   const core::OdometryReading reading{sample.time, odometry_.pose(), odometry_.velocity()};
-  deliver(FaultStream::kEncoders, time, [this, reading] { pipeline_->addOdometry(reading); });
+  deliver(FaultStream::kEncoders, time, [this, reading] { feed_->odometry(reading); });
 }
 
 void LiveRun::imu(const core::ImuSample& sample) {
-  if (!pipeline_) return;
-  deliver(FaultStream::kImu, sample.time, [this, sample] { pipeline_->addImu(sample); });
+  deliver(FaultStream::kImu, sample.time, [this, sample] { feed_->imu(sample); });
 }
 
-// The scan's ground truth is that of the step that measured its first beam.
+// The scan's ground truth is that of the steps that measured its first and its last beam.
 void LiveRun::scanCompleted(const core::LidarScan& scan, const core::Pose2& laser_in_base) {
   if (options_.live_view && config_.sensors.lidar2d) {
     const sensors::SiteFrame site =
@@ -251,30 +196,20 @@ void LiveRun::scanCompleted(const core::LidarScan& scan, const core::Pose2& lase
     live_.laser_in_world.linear() = site.rotation;
     live_.laser_in_world.translation() = site.position;
   }
-  if (!pipeline_ || !needs_.lidar2d) return;
   const double end = scan.time + (scan.beam_time.empty() ? 0.0 : scan.beam_time.back());
-  truth_.add(scan.time, truth_at_scan_start_);
-  truth_.add(end, scene_.basePose2());
+  feed_->scanTruth(scan.time, truth_at_scan_start_, end, scene_.basePose2());
   deliver(FaultStream::kLidar2d, end, [this, scan, laser_in_base, truth = truth_at_scan_start_] {
-    truth_.addScanStart(truth);  // loop closures name scans by the index the pipeline saw
-    online_.push_back(pipeline_->addScan(scan, laser_in_base));
+    feed_->scan(scan, laser_in_base, truth);
   });
 }
 
-// A 3D scan is scored against the true pose of the step that cast its last rays.
 void LiveRun::cloudCompleted(const core::PointCloud& cloud,
                              const Eigen::Isometry3d& sensor_in_base) {
   if (options_.live_view) {
     live_.cloud = cloud;
     live_.lidar3d_in_world = core::toIsometry(scene_.basePose(0.0)) * sensor_in_base;
   }
-  if (!pipeline_ || !needs_.lidar3d) return;
-  const core::StampedPose3 estimate = pipeline_->addCloud(cloud, sensor_in_base);
-  core::StampedPose3 truth = scene_.basePose(estimate.time);
-  truth3d_.push_back(truth);
-  online3d_.push_back(estimate);
-  truth_.add(estimate.time, scene_.basePose2());
-  online_.push_back({estimate.time, core::toPose2(estimate)});
+  feed_->cloud(cloud, sensor_in_base, scene_.basePose(clock_.time()), scene_.basePose2());
 }
 
 void LiveRun::totalStation(const core::TotalStationObservation& o,

@@ -10,11 +10,12 @@
 
 #include "harness/DeliveryQueue.h"
 #include "harness/FaultInjector.h"
-#include "harness/ScanTruth.h"
 #include "harness/ScenarioConfig.h"
 #include "harness/ScenarioRunner.h"
 #include "harness/SensorRecorder.h"
 #include "harness/SensorWiring.h"
+#include "harness/SlamFeed.h"
+#include "harness/SlamInputLog.h"
 #include "sensors_sim/RayCaster.h"
 #include "sim/LockstepScheduler.h"
 #include "sim/MecanumDrive.h"
@@ -70,10 +71,10 @@ class LiveRun : public SensorWiring {
 
   // The run as it stands, for a view.
   const sim::Scene& liveScene() const { return scene_; }
-  const core::SlamPipeline* pipeline() const { return pipeline_.get(); }
+  const core::SlamPipeline* pipeline() const { return feed_->pipeline(); }
   const std::vector<core::StampedPose3>& groundTruth() const { return result_.ground_truth; }
   // Each pose as the pipeline gave it so far (2D, also for 3D pipelines).
-  const std::vector<core::PoseEstimate>& onlineEstimates() const { return online_; }
+  const std::vector<core::PoseEstimate>& onlineEstimates() const { return feed_->online(); }
   const LiveMeasurements& measurements() const { return live_; }
   const sim::RouteFollower* routeFollower() const { return follower_.get(); }
 
@@ -110,9 +111,6 @@ class LiveRun : public SensorWiring {
   void addDrive();
   core::Twist2 driveTwist(double time, double control_period);
   void addObservers();
-  void finishSlam();
-  void scoreTrajectory3d();
-  void scoreMapCloud();
   void assessFaults();
   void scoreRoute();
   // Hands a message sent at `now` to the pipeline when the transport faults let it arrive.
@@ -133,16 +131,10 @@ class LiveRun : public SensorWiring {
   core::WheelOdometry odometry_;
   std::unique_ptr<SensorRecorder> recorder_;
   std::unique_ptr<sensors::RayCaster> rays_;
-  std::unique_ptr<core::SlamPipeline> pipeline_;
-  core::PipelineInputs needs_;
-  std::vector<core::PoseEstimate> online_;
-  std::vector<core::StampedPose3> online3d_;
-  std::vector<core::StampedPose3> truth3d_;
+  std::unique_ptr<SlamInputLogWriter> input_log_;  // sensors/slam_inputs.bin when recording
+  std::unique_ptr<SlamFeed> feed_;
   FaultInjector faults_;
   DeliveryQueue delivery_;
-  ScanTruth truth_;
-  std::vector<core::PosePair> final_pairs_;
-  std::vector<core::PosePair> online_pairs_;
   RunResult result_;
   core::Pose2 truth_at_scan_start_;
   std::vector<std::function<void()>> at_end_;

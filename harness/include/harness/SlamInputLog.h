@@ -1,0 +1,63 @@
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "harness/SlamInputSink.h"
+
+namespace slamsim::harness {
+
+// sensors/slam_inputs.bin: every call a run made to its SLAM side (SlamInputSink), in order,
+// with every number exactly as it was (doubles and floats as stored in memory, little-endian),
+// so that `slamsim replay` hands a pipeline the very same messages as the live run. One header
+// line "slamsim slam inputs 1\n", then records: a tag byte and the fields (docs/RECORDING.md).
+class SlamInputLogWriter : public SlamInputSink {
+ public:
+  // Throws core::IoError when the file cannot be created.
+  explicit SlamInputLogWriter(const std::string& path);
+  ~SlamInputLogWriter() override;
+  SlamInputLogWriter(const SlamInputLogWriter&) = delete;
+  SlamInputLogWriter& operator=(const SlamInputLogWriter&) = delete;
+
+  void start3d(const Eigen::Isometry3d& base_at_start) override;
+  void odometry(const core::OdometryReading& reading) override;
+  void imu(const core::ImuSample& sample) override;
+  void scanTruth(double start, const core::Pose2& at_start, double end,
+                 const core::Pose2& at_end) override;
+  void scan(const core::LidarScan& scan, const core::Pose2& laser_in_base,
+            const core::Pose2& truth_at_start) override;
+  void cloud(const core::PointCloud& cloud, const Eigen::Isometry3d& sensor_in_base,
+             const core::StampedPose3& truth, const core::Pose2& truth2d) override;
+
+  // Flushes and closes; throws core::IoError when a write failed.
+  void close();
+
+ private:
+  void put(const void* data, size_t bytes);
+  template <typename T>
+  void put(const T& value) {
+    put(&value, sizeof value);
+  }
+  void putPose(const core::Pose2& p);
+  void putIsometry(const Eigen::Isometry3d& t);
+
+  std::string path_;
+  std::FILE* file_ = nullptr;
+  bool failed_ = false;
+};
+
+// What a recording holds, counted while it is read.
+struct SlamInputCounts {
+  std::int64_t odometry = 0, imu = 0, scans = 0, clouds = 0;
+};
+
+// Feeds every record of `path` to `sink`, in order. Throws core::IoError naming the file and
+// the record when it is not such a log, or a record is cut short or malformed.
+SlamInputCounts readSlamInputLog(const std::string& path, SlamInputSink& sink);
+
+// Counts the records of `path` without feeding them anywhere (what a replay can offer).
+SlamInputCounts countSlamInputLog(const std::string& path);
+
+}  // namespace slamsim::harness

@@ -1,0 +1,132 @@
+#include "harness/SlamFeed.h"
+
+#include <stdexcept>
+
+#include "sim/ResourceLocator.h"
+#include "slam_core/geometry/TrajectoryInterpolation.h"
+#include "slam_core/io/MapServerFormat.h"
+
+namespace slamsim::harness {
+
+namespace {
+
+std::vector<core::StampedPose3> toStamped(const std::vector<core::PoseEstimate>& poses) {
+  std::vector<core::StampedPose3> out;
+  out.reserve(poses.size());
+  for (const core::PoseEstimate& p : poses) out.push_back(core::toPose3(p.pose, p.time));
+  return out;
+}
+
+}  // namespace
+
+SlamFeed::SlamFeed(std::unique_ptr<core::SlamPipeline> pipeline, const core::PipelineInputs& needs,
+                   SlamInputSink* log)
+    : pipeline_(std::move(pipeline)), needs_(needs), log_(log) {}
+
+void SlamFeed::start3d(const Eigen::Isometry3d& base_at_start) {
+  if (log_) log_->start3d(base_at_start);
+  if (pipeline_) pipeline_->setStart3d(base_at_start);
+}
+
+void SlamFeed::odometry(const core::OdometryReading& reading) {
+  if (log_) log_->odometry(reading);
+  if (pipeline_) pipeline_->addOdometry(reading);
+}
+
+void SlamFeed::imu(const core::ImuSample& sample) {
+  if (log_) log_->imu(sample);
+  if (pipeline_) pipeline_->addImu(sample);
+}
+
+void SlamFeed::scanTruth(double start, const core::Pose2& at_start, double end,
+                         const core::Pose2& at_end) {
+  if (log_) log_->scanTruth(start, at_start, end, at_end);
+  if (!pipeline_ || !needs_.lidar2d) return;
+  truth_.add(start, at_start);
+  truth_.add(end, at_end);
+}
+
+void SlamFeed::scan(const core::LidarScan& scan, const core::Pose2& laser_in_base,
+                    const core::Pose2& truth_at_start) {
+  if (log_) log_->scan(scan, laser_in_base, truth_at_start);
+  if (!pipeline_ || !needs_.lidar2d) return;
+  truth_.addScanStart(truth_at_start);  // loop closures name scans by the index the pipeline saw
+  online_.push_back(pipeline_->addScan(scan, laser_in_base));
+}
+
+// A 3D scan is scored against the true pose of the step that cast its last rays, stamped with
+// the time the pipeline gave its estimate.
+void SlamFeed::cloud(const core::PointCloud& cloud, const Eigen::Isometry3d& sensor_in_base,
+                     const core::StampedPose3& truth, const core::Pose2& truth2d) {
+  if (log_) log_->cloud(cloud, sensor_in_base, truth, truth2d);
+  if (!pipeline_ || !needs_.lidar3d) return;
+  const core::StampedPose3 estimate = pipeline_->addCloud(cloud, sensor_in_base);
+  core::StampedPose3 stamped = truth;
+  stamped.time = estimate.time;
+  truth3d_.push_back(stamped);
+  online3d_.push_back(estimate);
+  truth_.add(estimate.time, truth2d);
+  online_.push_back({estimate.time, core::toPose2(estimate)});
+}
+
+void SlamFeed::finish(RunResult& result, const std::string& floorplan_yaml,
+                      const SurfaceSampler& sample) {
+  if (!pipeline_) return;
+  pipeline_->finish();
+  const std::vector<core::PoseEstimate> final_poses = pipeline_->trajectory();
+  result.estimate = pipeline_->trajectory3d();
+  result.estimate_online = needs_.lidar3d ? online3d_ : toStamped(online_);
+  final_pairs_ = truth_.pair(final_poses);
+  online_pairs_ = truth_.pair(online_);
+  result.trajectory_errors = core::evaluateTrajectory(final_pairs_);
+  result.online_errors = core::evaluateTrajectory(online_pairs_);
+  result.slam_counters = pipeline_->counters();
+  result.slam_files = pipeline_->files();
+  result.loop_closures = core::labelLoopClosures(pipeline_->loopClosures(), truth_.atScanStart());
+  if (needs_.lidar3d) {
+    scoreTrajectory3d(result);
+    scoreMapCloud(result, sample);
+  }
+  core::OccupancyRaster map = pipeline_->map();
+  if (map.width() == 0) return;  // a pipeline with a 3D map only
+  result.map = std::move(map);
+  if (sim::fileExists(floorplan_yaml)) {
+    result.floor_plan = core::readMapServer(floorplan_yaml);
+    result.map_agreement = core::compareMaps(*result.map, *result.floor_plan);
+  }
+}
+
+// A 3D pipeline's trajectory against the true base pose of each 3D scan.
+void SlamFeed::scoreTrajectory3d(RunResult& result) const {
+  if (result.estimate.size() != truth3d_.size() || truth3d_.size() < 2) return;
+  result.trajectory3d_errors = core::evaluateTrajectory3d(result.estimate, truth3d_);
+  result.online3d_errors = core::evaluateTrajectory3d(online3d_, truth3d_);
+}
+
+// A 3D map against the world's surfaces, sampled only where the map lies (plus a margin, so
+// that map points off the true surfaces still find them).
+void SlamFeed::scoreMapCloud(RunResult& result, const SurfaceSampler& sample) const {
+  result.map_cloud = pipeline_->mapCloud();
+  if (result.map_cloud.empty() || !sample) return;
+  Eigen::AlignedBox3d region;
+  for (const Eigen::Vector3f& p : result.map_cloud) region.extend(p.cast<double>());
+  const double margin = 1.0;  // m
+  region.min().array() -= margin;
+  region.max().array() += margin;
+  std::vector<Eigen::Vector3f> truth_cloud;
+  try {
+    truth_cloud = sample(region);
+  } catch (const std::invalid_argument&) {
+    // A mesh in the world, or a map so far off that its box is too large to sample: the map
+    // is left unscored (metrics.json has no slam.map_cloud; map_cloud_mean_max fails).
+    return;
+  }
+  std::vector<Eigen::Vector3d> map, truth;
+  map.reserve(result.map_cloud.size());
+  truth.reserve(truth_cloud.size());
+  for (const Eigen::Vector3f& p : result.map_cloud) map.push_back(p.cast<double>());
+  for (const Eigen::Vector3f& p : truth_cloud) truth.push_back(p.cast<double>());
+  if (!truth.empty()) result.map_cloud_distance = core::cloudToReferenceDistance(map, truth);
+}
+
+}  // namespace slamsim::harness
