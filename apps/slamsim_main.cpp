@@ -18,6 +18,7 @@
 #include "SweepCommand.h"
 #include "ViewCommand.h"
 #include "harness/ProgressMeter.h"
+#include "harness/ReplayRun.h"
 #include "harness/ScenarioConfig.h"
 #include "harness/ScenarioRunner.h"
 #include "sensors_sim/WorldSurfaceSampler.h"
@@ -70,6 +71,31 @@ int runCommand(const RunArgs& args) {
 
   slamsim::app::printRunSummary(config, result, args.out, args.record_sensors);
   return result.allExpectationsPassed() ? kExitOk : kExitExpectationFailed;
+}
+
+// A recorded run's SLAM inputs through a pipeline again, without physics.
+int replayCommand(const harness::ReplayOptions& options, const std::string& out, bool force) {
+  const sim::ResourceLocator resources;
+  harness::OutputStaging staging(out, force);
+  const harness::ReplayResult replay = harness::runReplay(options, resources);
+  harness::writeReplayOutputs(staging.path(), options, replay);
+  staging.commit();
+  std::printf(
+      "%s: %lld scans, %lld 3D scans, %lld odometry, %lld IMU messages through %s in %.2f s "
+      "wall, seed %llu\n",
+      options.run_dir.c_str(), static_cast<long long>(replay.inputs.scans),
+      static_cast<long long>(replay.inputs.clouds), static_cast<long long>(replay.inputs.odometry),
+      static_cast<long long>(replay.inputs.imu), replay.pipeline.c_str(), replay.wall_time,
+      static_cast<unsigned long long>(replay.seed));
+  const harness::RunResult& r = replay.result;
+  if (r.trajectory_errors) {
+    std::printf("slam %s: ATE RMSE %.4f m (aligned %.4f), online %.4f m\n", replay.pipeline.c_str(),
+                r.trajectory_errors->ate_rmse, r.trajectory_errors->ate_rmse_aligned,
+                r.online_errors ? r.online_errors->ate_rmse : 0.0);
+  }
+  std::printf("outputs: %s/{estimate.tum,estimate_online.tum,metrics.json,run.json,...}\n",
+              out.c_str());
+  return kExitOk;
 }
 
 int listCommand() {
@@ -230,6 +256,25 @@ int main(int argc, char** argv) {
 #ifdef SLAMSIM_WITH_SIM
   app.add_subcommand("list", "list scenarios, worlds and robots");
 
+  harness::ReplayOptions replay_options;
+  std::string replay_out;
+  bool replay_force = false;
+  long long replay_seed = -1;
+  CLI::App* replay = app.add_subcommand(
+      "replay",
+      "hand a recorded run's SLAM inputs (--record-sensors) to a pipeline again, "
+      "without physics");
+  replay->add_option("dir", replay_options.run_dir, "output directory of a recorded run")
+      ->required();
+  replay->add_option("--out", replay_out, "output directory")->required();
+  replay->add_option("--pipeline", replay_options.pipeline,
+                     "SLAM pipeline: " + pipelineList() + " (default: the recorded run's)");
+  replay->add_option("--set", replay_options.overrides,
+                     "override a key of the pipeline's slam: settings: key=value (repeatable)");
+  replay->add_option("--seed", replay_seed, "seed of the pipeline's random draws")
+      ->check(CLI::NonNegativeNumber);
+  replay->add_flag("--force", replay_force, "replace an existing output directory");
+
   slamsim::app::ViewArgs view_args;
   CLI::App* view = app.add_subcommand(
       "view",
@@ -324,6 +369,10 @@ int main(int argc, char** argv) {
     if (*run) return runCommand(run_args);
     if (app.got_subcommand("list")) return listCommand();
     if (*view) return slamsim::app::viewCommand(view_args);
+    if (*replay) {
+      if (replay_seed >= 0) replay_options.seed = static_cast<std::uint64_t>(replay_seed);
+      return replayCommand(replay_options, replay_out, replay_force);
+    }
     if (*sweep) return slamsim::app::sweepCommand(sweep_args);
     if (*floorplan) return floorplanCommand(world, out_stem, settings);
     if (*truthcloud) return truthCloudCommand(truth_world, truth_out, truth_spacing);

@@ -30,6 +30,7 @@ if(SLAMSIM_WITH_SIM)
     src/FaultPlan.cpp
     src/FaultReport.cpp
     src/LiveRun.cpp
+    src/ReplayRun.cpp
     src/RunMetrics.cpp
     src/ScanTruth.cpp
     src/SlamFeed.cpp
