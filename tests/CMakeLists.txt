@@ -111,6 +111,7 @@ if(SLAMSIM_WITH_SIM)
       harness/ScenarioRunTest.cpp
       harness/SensorRegistryTest.cpp
       harness/SensorRecorderTest.cpp
+      harness/SlamInputLogTest.cpp
       harness/SweepResultsTest.cpp
     LIBS slamsim_harness)
   slamsim_test(viewer_tests
@@ -151,6 +152,9 @@ if(SLAMSIM_WITH_SIM)
                    ${CMAKE_SOURCE_DIR}/scenarios)
   add_test(NAME cli.lidar_odom_3d
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/lidar_odom_3d_test.sh $<TARGET_FILE:slamsim>
+                   ${CMAKE_SOURCE_DIR}/scenarios)
+  add_test(NAME cli.replay
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/replay_test.sh $<TARGET_FILE:slamsim>
                    ${CMAKE_SOURCE_DIR}/scenarios)
   add_test(NAME cli.viewer
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/viewer_test.sh $<TARGET_FILE:slamsim>
