@@ -118,32 +118,35 @@ void ViewerWindow::toggleShadows() {
   scene_.flags[mjRND_SHADOW] = shadows_ ? 1 : 0;
 }
 
+// Following is a free camera whose target is put on the body every frame: MuJoCo's tracking
+// camera eases towards its body, which leaves the robot off centre after a fast frame.
 void ViewerWindow::follow(int body) {
-  camera_.type = mjCAMERA_TRACKING;
-  camera_.trackbodyid = body;
-  camera_.distance = 3.5;
-  camera_.elevation = -35.0;
+  follow_body_ = body;
+  camera_.type = mjCAMERA_FREE;
+  // Steeply from above, so that indoor walls rarely stand between the camera and the robot.
+  camera_.distance = 4.5;
+  camera_.elevation = -62.0;
   camera_.azimuth = 200.0;
 }
 
 void ViewerWindow::freeCamera() {
-  const mjtNum lookat[3] = {camera_.lookat[0], camera_.lookat[1], camera_.lookat[2]};
-  const bool was_tracking = camera_.type == mjCAMERA_TRACKING;
+  const bool was_following = following();
+  follow_body_ = -1;
   camera_.type = mjCAMERA_FREE;
-  camera_.trackbodyid = -1;
-  if (!was_tracking) {
+  if (!was_following) {
     // The whole world in view, from above at an angle.
     for (int i = 0; i < 3; ++i) camera_.lookat[i] = model_->stat.center[i];
     camera_.distance = 1.2 * model_->stat.extent;
     camera_.elevation = -55.0;
     camera_.azimuth = 90.0;
-  } else {
-    for (int i = 0; i < 3; ++i) camera_.lookat[i] = lookat[i];  // stays where it looked
-  }
+  }  // else it stays where it looked
 }
 
 mjvScene& ViewerWindow::beginFrame(const mjModel* model, mjData* data) {
   makeCurrent();
+  if (follow_body_ >= 0) {
+    for (int i = 0; i < 3; ++i) camera_.lookat[i] = data->xpos[3 * follow_body_ + i];
+  }
   mjv_updateScene(model, data, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   return scene_;
 }

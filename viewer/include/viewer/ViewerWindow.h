@@ -52,7 +52,7 @@ class ViewerWindow {
   // Camera: following `body` from behind and above, or free (mouse moves it).
   void follow(int body);
   void freeCamera();
-  bool following() const { return camera_.type == mjCAMERA_TRACKING; }
+  bool following() const { return follow_body_ >= 0; }
   void toggleShadows();
   // The OpenGL renderer's name (llvmpipe on a machine without GPU).
   const std::string& renderer() const { return renderer_; }
@@ -79,6 +79,7 @@ class ViewerWindow {
   mjvCamera camera_;
   mjvOption option_;
   bool egl_;
+  int follow_body_ = -1;
   bool shadows_ = true;
   std::string renderer_;
   int extra_geoms_ = 0;

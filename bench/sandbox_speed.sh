@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
-# The viewer's frame rate on this machine, and what it costs a headless run.
-#   bash bench/viewer_speed.sh [BASELINE_SLAMSIM]
+# The sandbox's speed on this machine: the viewer's frame rate, what the viewer's code costs a
+# headless run, and a replay against its live run.
+#   bash bench/sandbox_speed.sh [BASELINE_SLAMSIM]
 # 1. Frames per second of `slamsim view` under Xvfb (llvmpipe, 1280 x 720), real-time speed,
 #    20 s of living_room_slam (2D lidar overlay, map panel) and 10 s of underground_parking
 #    (spinning 3D lidar overlay too): the window's own count of frames over their drawing time.
 # 2. `slamsim run` of living_room_slam (150 s), median of 3 wall times, against the same run of
 #    BASELINE_SLAMSIM (e.g. a build from before the viewer) when one is given, alternating.
+# 3. `slamsim replay` of a recorded living_room_faults run (graph, 150 s) against the live run
+#    that recorded it, median of 3 each.
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 slamsim=${SLAMSIM:-$root/build/bin/slamsim}
@@ -36,3 +39,15 @@ if [ -n "$baseline" ]; then
   o=$(printf '%s\n' "${old[@]}" | sort -n | sed -n 2p)
   echo "slamsim run living_room_slam: $n s wall, baseline $o s (ratio $(python3 -c "print(f'{$n/$o:.3f}')"))"
 fi
+
+live=(); replayed=()
+for i in 1 2 3; do
+  rm -rf "$work/rec" "$work/rep"
+  live+=("$(/usr/bin/time -f "%e" "$slamsim" run "$root/scenarios/living_room_faults.yaml" \
+    --record-sensors --out "$work/rec" 2>&1 >/dev/null | tail -1)")
+  replayed+=("$(/usr/bin/time -f "%e" "$slamsim" replay "$work/rec" --out "$work/rep" \
+    2>&1 >/dev/null | tail -1)")
+done
+l=$(printf '%s\n' "${live[@]}" | sort -n | sed -n 2p)
+r=$(printf '%s\n' "${replayed[@]}" | sort -n | sed -n 2p)
+echo "living_room_faults (graph, 150 s): live run with recording $l s, replay $r s (ratio $(python3 -c "print(f'{$r/$l:.3f}')")), recording $(du -m "$work/rec/sensors/slam_inputs.bin" | cut -f1) MB"
