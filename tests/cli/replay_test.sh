@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # slamsim replay: a recorded run's SLAM inputs through a pipeline again, without physics.
-# - graph with transport faults (delays, drops) and lidar_odom: the live run's estimates, map,
-#   graph and SLAM metrics, byte for byte;
-# - another pipeline on the same recording equals that pipeline's own live run;
+# - graph with transport faults (delays, drops): the live run's estimates, map, graph and SLAM
+#   metrics, byte for byte;
+# - lidar_odom on the same recording equals lidar_odom's own live run (the sensors do not
+#   depend on the pipeline);
 # - bad input: no recording, a cut recording, a pipeline whose stream is missing: exit 2.
 set -eu
 slamsim=$1
@@ -30,12 +31,6 @@ same_outputs "$work/faults" "$work/faults_replay" estimate.tum estimate_online.t
   graph.g2o gt.tum
 grep -q "through graph" "$work/replay.log" || fail "the replay did not name its pipeline"
 
-# lidar_odom, recorded in its own scenario.
-"$slamsim" run "$scenarios/living_room_slam.yaml" --set duration=40 --set 'expect={}' \
-  --record-sensors --out "$work/lo" > /dev/null 2>&1 || fail "live lidar_odom"
-"$slamsim" replay "$work/lo" --out "$work/lo_replay" > /dev/null 2>&1 || fail "lidar_odom replay"
-same_outputs "$work/lo" "$work/lo_replay" estimate.tum estimate_online.tum map.pgm
-
 # Another pipeline on the faults recording: lidar_odom's own live run of that scenario.
 "$slamsim" replay "$work/faults" --pipeline lidar_odom --out "$work/other" > /dev/null 2>&1 ||
   fail "replay with another pipeline"
@@ -54,12 +49,14 @@ bad() {  # EXPECTED OUT ARGS...
 }
 "$slamsim" run "$scenarios/living_room_slam.yaml" --set duration=2 --set 'expect={}' \
   --out "$work/unrecorded" > /dev/null 2>&1
+"$slamsim" run "$scenarios/living_room_slam.yaml" --set duration=2 --set 'expect={}' \
+  --record-sensors --out "$work/lo" > /dev/null 2>&1  # lidar and wheels, no IMU
 bad "has no sensors/slam_inputs.bin" "$work/b1" "$work/unrecorded"
 bad "is not a run directory" "$work/b2" "$work/nowhere"
 bad "pipeline ekf_lei needs an IMU" "$work/b3" "$work/lo" --pipeline ekf_lei
 bad "unknown pipeline" "$work/b4" "$work/lo" --pipeline nope
 bad "set voxel=-1: voxel: must be in" "$work/b5" "$work/lo" --set voxel=-1
-head -c 100000 "$work/lo/sensors/slam_inputs.bin" > "$work/cut.bin"
+head -c 50000 "$work/lo/sensors/slam_inputs.bin" > "$work/cut.bin"
 mv "$work/cut.bin" "$work/lo/sensors/slam_inputs.bin"
 bad "ends early" "$work/b6" "$work/lo"
-echo "replay: graph with faults, lidar_odom, another pipeline, bad input: ok"
+echo "replay: graph with faults, lidar_odom on its recording, bad input: ok"
