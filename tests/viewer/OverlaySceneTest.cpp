@@ -92,6 +92,47 @@ TEST_F(OverlaySceneTest, ToggledOffOverlaysAreLeftOutAndAFullSceneIsNeverOverrun
   EXPECT_EQ(scene_.ngeom, scene_.maxgeom);
 }
 
+TEST_F(OverlaySceneTest, ParticlesAndLoopClosuresComeFromThePipelineSnapshot) {
+  const int model_geoms = fill(20000);
+  PipelineSnapshot snapshot;
+  for (int i = 0; i < 5; ++i) snapshot.trajectory.push_back({0.1 * i, {1.0 + i, 2.0, 0.0}});
+  snapshot.particles = {{1.0, 2.0, 0.0}, {1.1, 2.0, 0.1}, {1.0, 2.1, -0.1}};
+  snapshot.loop_closures = {{4, 0, {}}, {7, 1, {}}};  // the second names no pose: left out
+  OverlaySet only;
+  only.lidar2d = only.lidar3d = only.truth = only.estimate = only.total_station = false;
+  addOverlays(*run_, snapshot, only, scene_);
+  EXPECT_EQ(countColour(scene_, model_geoms, overlay_colour::kParticle, mjGEOM_ARROW), 3);
+  ASSERT_EQ(countColour(scene_, model_geoms, overlay_colour::kLoopClosure, mjGEOM_LINE), 1);
+  EXPECT_EQ(scene_.ngeom, model_geoms + 4);
+}
+
+// The total station's line of sight, from a run whose station sights the prism.
+TEST(SightLineTest, JoinsTheStationAndThePrismWhileTheSightingIsCurrent) {
+  const harness::ScenarioConfig config = harness::loadScenario(
+      test::sourceDir() + "/scenarios/all_sensors.yaml",
+      {"duration=2", "expect={}", "sensors.rgbd.enabled=false", "sensors.lidar3d.enabled=false"},
+      kResources);
+  harness::RunOptions options;
+  options.live_view = true;
+  harness::LiveRun run(config, options);
+  run.advance(run.stepsFor(1.0));
+  ASSERT_TRUE(run.measurements().prism.has_value());
+  const sim::Scene& s = run.liveScene();
+  mjvScene scene;
+  mjv_defaultScene(&scene);
+  mjv_makeScene(s.model(), &scene, s.model()->ngeom + 20000);
+  OverlaySet only;
+  only.lidar2d = only.lidar3d = only.truth = only.estimate = only.particles = false;
+  addOverlays(run, {}, only, scene);
+  ASSERT_EQ(scene.ngeom, 2);  // the line and the station's marker, nothing else
+  EXPECT_EQ(scene.geoms[0].type, mjGEOM_LINE);
+  EXPECT_TRUE(sameColour(scene.geoms[0].rgba, overlay_colour::kSightLine));
+  const Eigen::Vector3d station = run.measurements().station_position;
+  EXPECT_NEAR(scene.geoms[1].pos[0], station.x(), 1e-5);
+  EXPECT_NEAR(scene.geoms[1].pos[1], station.y(), 1e-5);
+  mjv_freeScene(&scene);
+}
+
 TEST(MapPanelTest, TheMapFillsThePanelCentredWithThePosesMarked) {
   // 20 x 10 cells of 0.1 m from (0, 0): the left half occupied, the right half free.
   core::OccupancyRaster map(20, 10, 0.1, 0.0, 0.0, core::OccupancyRaster::Cell::kFree);

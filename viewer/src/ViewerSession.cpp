@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <thread>
 
 #include "slam_core/io/AtomicFile.h"
 #include "slam_core/io/PngImage.h"
@@ -24,6 +25,7 @@ constexpr int kOverlayGeoms = 16000;
 constexpr double kSnapshotPeriod = 0.5;  // s
 // A frame of "as fast as it goes" simulates for this long before drawing.
 constexpr double kFastFrameWall = 0.04;  // s
+constexpr double kMaxFrameRate = 60.0;   // frames per second, paced modes
 constexpr double kMinSpeed = 1.0 / 16.0, kMaxSpeed = 64.0;
 constexpr int kMapPanelSize = 260;  // px
 
@@ -87,6 +89,12 @@ SessionEnd ViewerSession::run() {
     ++frames_;
     frame_wall_ += seconds(Clock::now() - frame_start);
     if (quit_) break;
+    // Paced modes draw at most kMaxFrameRate frames a second (without vsync a fast GPU would
+    // spin a core drawing frames nobody sees); "as fast as it goes" only simulates more.
+    const double frame_time = seconds(Clock::now() - frame_start);
+    if ((speed_ > 0.0 || paused_) && frame_time < 1.0 / kMaxFrameRate) {
+      std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / kMaxFrameRate - frame_time));
+    }
     const Clock::time_point now = Clock::now();
     const double wall_dt = std::min(seconds(now - last), 0.1);
     last = now;
