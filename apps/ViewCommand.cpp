@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include "RunSummary.h"
@@ -31,16 +32,78 @@ double parseSpeed(const std::string& text) {
                             "' is neither a factor in (0, 64] nor 'max' (as fast as it goes)");
 }
 
-// Refused before the window opens, so a bad path costs no session.
-void checkSessionPath(const std::string& path, bool force) {
-  if (path.empty()) return;
-  const std::filesystem::path p(path);
-  const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : ".";
-  if (!std::filesystem::is_directory(dir)) {
-    throw config::ConfigError("--save-session: no directory " + dir.string() + " for " + path);
+std::filesystem::path parentOf(const std::string& file) {
+  const std::filesystem::path p(file);
+  return p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
+}
+
+// Everything a session will write is checked before the window opens, so a bad path costs no
+// session: the session file's folder (and that the file is not there yet), the screenshot
+// folder, and the folder of every screenshot the script takes.
+void checkPaths(const ViewArgs& args, const viewer::ViewerScript* script) {
+  if (!args.save_session.empty()) {
+    if (!std::filesystem::is_directory(parentOf(args.save_session))) {
+      throw config::ConfigError("--save-session: no directory " +
+                                parentOf(args.save_session).string() + " for " + args.save_session);
+    }
+    if (std::filesystem::is_directory(args.save_session)) {
+      throw config::ConfigError("--save-session: " + args.save_session + " is a directory");
+    }
+    if (std::filesystem::exists(args.save_session) && !args.force) {
+      throw config::ConfigError("--save-session: " + args.save_session +
+                                " exists (--force replaces it)");
+    }
   }
-  if (std::filesystem::exists(p) && !force) {
-    throw config::ConfigError("--save-session: " + path + " exists (--force replaces it)");
+  if (!std::filesystem::is_directory(args.screenshot_dir)) {
+    throw config::ConfigError("--screenshot-dir: no directory " + args.screenshot_dir);
+  }
+  if (!script) return;
+  for (const viewer::ScriptEvent& e : script->events()) {
+    if (e.kind == viewer::ScriptEvent::Kind::kScreenshot &&
+        !std::filesystem::is_directory(parentOf(e.file))) {
+      throw config::ConfigError(args.script + ":" + std::to_string(e.line) + ": no directory " +
+                                parentOf(e.file).string() + " for " + e.file);
+    }
+  }
+}
+
+viewer::ViewerOptions viewerOptions(const ViewArgs& args, const viewer::ViewerScript* script) {
+  viewer::ViewerOptions options;
+  options.speed = parseSpeed(args.speed);
+  options.width = args.width;
+  options.height = args.height;
+  options.paused = args.paused;
+  options.follow = !args.free_camera;
+  options.screenshot_dir = args.screenshot_dir;
+  options.script = script;
+  return options;
+}
+
+std::optional<viewer::ViewerScript> loadScript(const std::string& path) {
+  if (path.empty()) return std::nullopt;
+  try {
+    return viewer::ViewerScript::load(path);
+  } catch (const std::invalid_argument& e) {
+    throw config::ConfigError(e.what());
+  }
+}
+
+// The session file first, then the run's outputs: a failed write leaves neither behind.
+void writeSession(const ViewArgs& args, const config::ConfigNode& root,
+                  const harness::ScenarioConfig& config, const viewer::SessionEnd& end,
+                  std::optional<harness::OutputStaging>& staging) {
+  if (!args.save_session.empty()) {
+    viewer::Session saved;
+    saved.scenario = &root;
+    saved.config = &config;
+    saved.duration = end.duration;
+    saved.commands = end.commands;
+    saved.result = &end.result;
+    core::writeFileAtomically(args.save_session, viewer::sessionScenarioYaml(saved));
+  }
+  if (staging) {
+    harness::writeRunOutputs(staging->path(), config, end.result);
+    staging->commit();
   }
 }
 
@@ -53,42 +116,19 @@ int viewCommand(const ViewArgs& args) {
   const std::string path = resources.scenarioPath(args.scenario);
   const config::ConfigNode root = config::ConfigNode::loadFile(path, overrides);
   const harness::ScenarioConfig config = harness::loadScenario(root, path, resources);
-
-  viewer::ViewerOptions options;
-  options.speed = parseSpeed(args.speed);
-  options.width = args.width;
-  options.height = args.height;
-  options.paused = args.paused;
-  options.follow = !args.free_camera;
-  options.screenshot_dir = args.screenshot_dir;
-  std::optional<viewer::ViewerScript> script;
-  if (!args.script.empty()) {
-    try {
-      script = viewer::ViewerScript::load(args.script);
-    } catch (const std::invalid_argument& e) {
-      throw config::ConfigError(e.what());
-    }
-    options.script = &*script;
-  }
-  checkSessionPath(args.save_session, args.force);
+  const std::optional<viewer::ViewerScript> script = loadScript(args.script);
+  const viewer::ViewerScript* script_ptr = script ? &*script : nullptr;
+  checkPaths(args, script_ptr);
+  const viewer::ViewerOptions options = viewerOptions(args, script_ptr);
   std::optional<harness::OutputStaging> staging;
   if (!args.out.empty()) staging.emplace(args.out, args.force);
 
   viewer::ViewerSession session(config, options);
   viewer::SessionEnd end = session.run();
   harness::evaluateExpectations(config, end.result);
-  if (staging) {
-    harness::writeRunOutputs(staging->path(), config, end.result);
-    staging->commit();
-  }
+  writeSession(args, root, config, end, staging);
+
   if (!args.save_session.empty()) {
-    viewer::Session saved;
-    saved.scenario = &root;
-    saved.config = &config;
-    saved.duration = end.duration;
-    saved.commands = end.commands;
-    saved.result = &end.result;
-    core::writeFileAtomically(args.save_session, viewer::sessionScenarioYaml(saved));
     std::printf(
         "session: %zu drive commands over %.3f s -> %s (replay: slamsim run %s --out DIR)\n",
         end.commands.size(), end.duration, args.save_session.c_str(), args.save_session.c_str());
@@ -97,7 +137,7 @@ int viewCommand(const ViewArgs& args) {
   const double fps =
       session.frameWallTime() > 0.0 ? session.frames() / session.frameWallTime() : 0.0;
   std::printf("viewer: %ld frames, %.1f frames per second of drawing\n", session.frames(), fps);
-  return 0;
+  return end.result.allExpectationsPassed() ? 0 : 1;
 }
 
 }  // namespace slamsim::app

@@ -157,6 +157,7 @@ void LiveRun::scoreRoute() {
   result_.physics_steps = clock_.stepCount();
   result_.sim_duration = clock_.time();
   result_.drive_commands = static_cast<std::int64_t>(config_.drive.size());
+  result_.has_route = follower_ != nullptr;
   if (!follower_) return;
   result_.route_completed = follower_->finished();
   const core::Pose2 end = scene_.basePose2();

@@ -101,6 +101,9 @@ void readDrive(const ConfigNode& node, ScenarioConfig& config) {
     config.drive.push_back({r[0], {r[1], r[2], r[3]}});
   }
   // With a route, the route's control_rate holds for both.
+  if (!config.route.waypoints.empty() && node.has("control_rate")) {
+    node.fail("control_rate", "with a route, route.control_rate sets the rate for both");
+  }
   if (config.route.waypoints.empty()) {
     config.control_rate =
         node.getDouble("control_rate", config.control_rate, {0.0, 1.0 / config.physics.dt, true});

@@ -123,7 +123,7 @@ nlohmann::ordered_json RunResult::metricsJson() const {
   nlohmann::ordered_json j;
   j["sim_duration_s"] = sim_duration;
   j["physics_steps"] = physics_steps;
-  if (drive_commands > 0 && route_length == 0.0) {
+  if (!has_route) {
     j["drive"] = {{"commands", drive_commands}};
   } else {
     j["route"] = {{"length_m", route_length},

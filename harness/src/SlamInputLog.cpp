@@ -18,6 +18,7 @@ constexpr char kStart3d = 'S', kOdometry = 'O', kImu = 'I', kScanTruth = 'T', kS
                kCloud = 'C';
 // No scan or cloud of this project comes near these; a larger count is a corrupt file.
 constexpr std::uint32_t kMaxBeams = 1u << 20, kMaxPoints = 1u << 24;
+constexpr size_t kPointBytes = 4 * sizeof(float) + sizeof(std::uint16_t);  // x y z time ring
 
 static_assert(std::numeric_limits<double>::is_iec559, "the log stores IEEE doubles as they are");
 
@@ -56,9 +57,12 @@ class RecordReader {
     get(t.matrix().data(), 16 * sizeof(double));
     return t;
   }
-  std::uint32_t count(std::uint32_t limit) {
+  // A count of items of `item_bytes` each, which the rest of the file must be able to hold
+  // (checked before anything is allocated for them).
+  std::uint32_t count(std::uint32_t limit, size_t item_bytes) {
     const auto n = get<std::uint32_t>();
     if (n > limit) fail("holds an impossible count " + std::to_string(n));
+    if (static_cast<std::uint64_t>(n) * item_bytes > bytes_.size() - pos_) fail("ends early");
     return n;
   }
   std::string headerProblem() {
@@ -135,9 +139,9 @@ void readRecord(char tag, RecordReader& r, SlamInputSink* sink, SlamInputCounts&
       s.angle_increment = r.get<double>();
       s.range_min = r.get<double>();
       s.range_max = r.get<double>();
-      s.ranges.resize(r.count(kMaxBeams));
+      s.ranges.resize(r.count(kMaxBeams, sizeof(double)));
       r.get(s.ranges.data(), s.ranges.size() * sizeof(double));
-      s.beam_time.resize(r.count(kMaxBeams));
+      s.beam_time.resize(r.count(kMaxBeams, sizeof(double)));
       r.get(s.beam_time.data(), s.beam_time.size() * sizeof(double));
       const core::Pose2 mount = r.pose();
       const core::Pose2 truth = r.pose();
@@ -149,7 +153,7 @@ void readRecord(char tag, RecordReader& r, SlamInputSink* sink, SlamInputCounts&
       core::PointCloud c;
       c.time = r.get<double>();
       c.duration = r.get<double>();
-      c.points.resize(r.count(kMaxPoints));
+      c.points.resize(r.count(kMaxPoints, kPointBytes));
       for (core::PointCloud::Point& p : c.points) {
         p.x = r.get<float>();
         p.y = r.get<float>();

@@ -4,6 +4,7 @@
 #include <EGL/eglext.h>
 
 #include <cstdio>
+#include <map>
 
 #include "sim/MujocoModel.h"
 
@@ -49,6 +50,22 @@ EGLDisplay surfacelessDisplay() {
   return EGL_NO_DISPLAY;
 }
 
+// Contexts alive on each display. A display handle is the same for every context of a process
+// on one device or platform, and eglTerminate ends all of them, so only the last one goes.
+std::map<EGLDisplay, int>& displayUsers() {
+  static std::map<EGLDisplay, int> users;
+  return users;
+}
+
+void retainDisplay(EGLDisplay d) { ++displayUsers()[d]; }
+
+void releaseDisplay(EGLDisplay d) {
+  auto it = displayUsers().find(d);
+  if (it == displayUsers().end() || --it->second > 0) return;
+  displayUsers().erase(it);
+  eglTerminate(d);
+}
+
 }  // namespace
 
 EglContext::EglContext() {
@@ -58,6 +75,7 @@ EglContext::EglContext() {
     display = surfacelessDisplay();
     description_ = "EGL Mesa surfaceless";
   }
+  if (display != EGL_NO_DISPLAY) retainDisplay(display);
   if (display == EGL_NO_DISPLAY) {
     throw sim::SimError("rgbd: no EGL display for headless rendering (" + eglErrorText() +
                         "); install Mesa's EGL (libegl-mesa0, libgl1-mesa-dri) or disable "
@@ -82,14 +100,14 @@ EglContext::EglContext() {
   EGLint count = 0;
   if (!eglChooseConfig(display, config_attributes, &config, 1, &count) || count < 1 ||
       !eglBindAPI(EGL_OPENGL_API)) {
-    eglTerminate(display);
+    releaseDisplay(display);
     throw sim::SimError("rgbd: EGL offers no desktop OpenGL configuration (" + eglErrorText() +
                         ")");
   }
   EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, nullptr);
   if (context == EGL_NO_CONTEXT ||
       !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
-    eglTerminate(display);
+    releaseDisplay(display);
     throw sim::SimError("rgbd: cannot create a headless OpenGL context (" + eglErrorText() + ")");
   }
   display_ = display;
@@ -100,7 +118,8 @@ EglContext::EglContext() {
 
 void EglContext::makeCurrent() {
   if (eglGetCurrentContext() == context_) return;
-  if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
+  if (!eglBindAPI(EGL_OPENGL_API) ||
+      !eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
     throw sim::SimError("rgbd: cannot make the headless OpenGL context current (" + eglErrorText() +
                         ")");
   }
@@ -110,9 +129,11 @@ EglContext::~EglContext() {
   if (display_ != nullptr) {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (context_ != nullptr) eglDestroyContext(display_, context_);
-    eglTerminate(display_);
-    // The thread's EGL state (current API, error) lives until released or until exit.
-    eglReleaseThread();
+    const bool last = displayUsers().count(display_) == 1 && displayUsers()[display_] == 1;
+    releaseDisplay(display_);
+    // The thread's EGL state (current API, error) lives until released or until exit; it is
+    // released with the last context, not under another still in use.
+    if (last) eglReleaseThread();
   }
 }
 

@@ -74,6 +74,12 @@ RgbdCamera::RgbdCamera(const RgbdConfig& config, sim::Scene& scene, std::uint64_
 
 RgbdCamera::~RgbdCamera() {
   if (!egl_) return;
+  // Its GL objects live in its own context, which a viewer's window may have displaced.
+  try {
+    egl_->makeCurrent();
+  } catch (const std::exception&) {
+    return;  // the context is gone; so are the objects in it
+  }
   mjr_freeContext(&context_);
   mjv_freeScene(&vscene_);
 }

@@ -4,6 +4,7 @@
 #   metrics, byte for byte;
 # - lidar_odom on the same recording equals lidar_odom's own live run (the sensors do not
 #   depend on the pipeline);
+# - lidar_odom_3d: estimates, map.pcd and its distance to the world's surfaces, byte for byte;
 # - bad input: no recording, a cut recording, a pipeline whose stream is missing: exit 2.
 set -eu
 slamsim=$1
@@ -38,6 +39,13 @@ grep -q "through graph" "$work/replay.log" || fail "the replay did not name its 
   --out "$work/other_live" > /dev/null 2>&1 || true
 same_outputs "$work/other_live" "$work/other" estimate.tum estimate_online.tum map.pgm
 
+# lidar_odom_3d: the 3D scans, their truth and the map scored against the world alone.
+"$slamsim" run "$scenarios/building_parking.yaml" --set duration=5 --set 'expect={}' \
+  --set slam.pipeline=lidar_odom_3d --record-sensors --out "$work/3d" > /dev/null 2>&1 ||
+  fail "live lidar_odom_3d"
+"$slamsim" replay "$work/3d" --out "$work/3d_replay" > /dev/null 2>&1 || fail "3D replay"
+same_outputs "$work/3d" "$work/3d_replay" estimate.tum estimate_online.tum map.pcd
+
 # Bad input: one message, exit 2, nothing written.
 bad() {  # EXPECTED OUT ARGS...
   local want=$1 out=$2 code=0
@@ -59,4 +67,4 @@ bad "set voxel=-1: voxel: must be in" "$work/b5" "$work/lo" --set voxel=-1
 head -c 50000 "$work/lo/sensors/slam_inputs.bin" > "$work/cut.bin"
 mv "$work/cut.bin" "$work/lo/sensors/slam_inputs.bin"
 bad "ends early" "$work/b6" "$work/lo"
-echo "replay: graph with faults, lidar_odom on its recording, bad input: ok"
+echo "replay: graph with faults, lidar_odom on its recording, lidar_odom_3d, bad input: ok"

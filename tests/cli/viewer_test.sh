@@ -33,8 +33,8 @@ cat > "$work/drive.txt" <<SCRIPT
 5.0 screenshot $work/toggled.png
 5.0 quit
 SCRIPT
-view "$scenario" --script "$work/drive.txt" --speed max --save-session "$work/session.yaml" \
-  --out "$work/live" > "$work/view.log" 2>&1 || { cat "$work/view.log"; fail "scripted session"; }
+view "$scenario" --set 'expect={}' --script "$work/drive.txt" --speed max \
+  --save-session "$work/session.yaml" --out "$work/live" > "$work/view.log" 2>&1 || { cat "$work/view.log"; fail "scripted session"; }
 grep -q "session: 3 drive commands over 5.000 s" "$work/view.log" || fail "session summary"
 python3 - "$work/live/gt.tum" <<'PY' || fail "the robot did not move as the keys commanded"
 import sys
@@ -78,15 +78,35 @@ done
 
 # 3. Watching changes nothing: a session nobody drives equals slamsim run.
 echo "999 quit   # at the run's end" > "$work/watch.txt"
-view "$scenario" --set duration=6 --script "$work/watch.txt" --speed max --out "$work/watched" \
+view "$scenario" --set duration=6 --set 'expect={}' --script "$work/watch.txt" --speed max \
+  --out "$work/watched" \
   > "$work/watch.log" 2>&1 || { cat "$work/watch.log"; fail "watching"; }
-"$slamsim" run "$scenario" --set duration=6 --out "$work/headless" > /dev/null 2>&1 || true
+"$slamsim" run "$scenario" --set duration=6 --set 'expect={}' --out "$work/headless" \
+  > /dev/null 2>&1 || fail "headless run"
 for f in gt.tum estimate.tum estimate_online.tum map.pgm; do
   cmp "$work/watched/$f" "$work/headless/$f" || fail "the viewer changed $f"
 done
 strip_timing() { python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); j.pop("timing"); print(json.dumps(j))' "$1"; }
 [ "$(strip_timing "$work/watched/metrics.json")" = "$(strip_timing "$work/headless/metrics.json")" ] ||
   fail "the viewer changed metrics.json"
+
+# A script that runs out before the run does not leave the session hanging: it ends with the run.
+echo "0.5 tap 3" > "$work/noquit.txt"
+timeout 300 xvfb-run -a -s "-screen 0 1280x720x24" "$slamsim" view "$scenario" \
+  --set duration=2 --set 'expect={}' --script "$work/noquit.txt" --speed max \
+  > "$work/noquit.log" 2>&1 || { cat "$work/noquit.log"; fail "a script without quit"; }
+
+# Reset with the RGB-D camera rendering through EGL beside the window: the old camera's context
+# goes, a new one comes, and the window keeps drawing.
+cat > "$work/reset.txt" <<SCRIPT
+0.5 tap BACKSPACE
+0.5 screenshot $work/reset.png
+0.5 quit
+SCRIPT
+view "$scenarios/all_sensors.yaml" --set duration=3 --set 'expect={}' --script "$work/reset.txt" \
+  --speed max > "$work/reset.log" 2>&1 || { cat "$work/reset.log"; fail "reset with RGB-D"; }
+python3 "$here/png_regions.py" "$work/reset.png" > "$work/reset.txt.out"
+at_least "$work/reset.txt.out" centre robot 300
 
 # 4. Bad input: one message, exit 2, nothing written.
 bad() {  # EXPECTED_MESSAGE ARGS...
@@ -106,4 +126,10 @@ bad "cannot open a window" env -u DISPLAY -u WAYLAND_DISPLAY "$slamsim" view "$s
 bad "exists (--force replaces it)" \
   view "$scenario" --script "$work/watch.txt" --save-session "$work/session.yaml"
 bad "--speed: 'fast'" view "$scenario" --speed fast
+printf '1 screenshot %s/nowhere/shot.png\n' "$work" > "$work/bad_shot.txt"
+bad "bad_shot.txt:1: no directory $work/nowhere" view "$scenario" --script "$work/bad_shot.txt" \
+  --out "$work/never3"
+[ ! -e "$work/never3" ] || fail "a bad screenshot path left outputs"
+bad "is a directory" view "$scenario" --save-session "$work"
+bad "--screenshot-dir: no directory" view "$scenario" --screenshot-dir "$work/nowhere"
 echo "viewer: scripted drive, screenshots, replay, watch-only and bad input: ok"

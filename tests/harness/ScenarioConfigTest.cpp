@@ -165,6 +165,16 @@ TEST(ScenarioConfigTest, BadDriveCommandsNameTheirRow) {
   EXPECT_NE(errorOf(kDriven, {"drive.commands=[[0, 0, 0, 11]]"}).find("yaw rate must lie"),
             std::string::npos);
   EXPECT_NE(errorOf(kDriven, {"drive.commands=[]"}).find("at least one"), std::string::npos);
+  // With a route, its control_rate is the drive's too.
+  try {
+    loadScenario(scenarioPath(), {"drive.commands=[[3, 0, 0, 0]]", "drive.control_rate=50"},
+                 kResources);
+    ADD_FAILURE() << "drive.control_rate beside a route was accepted";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("route.control_rate sets the rate for both"),
+              std::string::npos)
+        << e.what();
+  }
   EXPECT_NE(errorOf(kDriven, {"expect.route_complete=true"}).find("needs a route"),
             std::string::npos);
   // A scenario with neither a route nor commands still asks for its route.

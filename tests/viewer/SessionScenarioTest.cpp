@@ -70,5 +70,22 @@ TEST(SessionScenarioTest, ASessionDrivenFromItsFirstTickNeedsNoRoute) {
   EXPECT_DOUBLE_EQ(*reload(sessionScenarioYaml(session)).expect.ate_rmse_max, 0.007);
 }
 
+// A scenario driven by commands alone, its session ended before the first one: still a
+// scenario, the robot standing still throughout.
+TEST(SessionScenarioTest, ASessionThatNeverReachedItsCommandsStandsStill) {
+  const std::string text =
+      "name: driven\nworld: living_room\nduration: 10\nstart: {x: 0.95, y: 1.2}\n"
+      "drive: {commands: [[5, 0.3, 0, 0]], control_rate: 50}\n";
+  const config::ConfigNode root = config::ConfigNode::loadString(text, "driven.yaml");
+  const harness::ScenarioConfig config = harness::loadScenario(root, "driven.yaml", kResources);
+  Session session{&root, &config, 2.0, {}, nullptr};
+  const harness::ScenarioConfig back = reload(sessionScenarioYaml(session));
+  ASSERT_EQ(back.drive.size(), 1u);
+  EXPECT_EQ(back.drive[0].time, 0.0);
+  EXPECT_EQ(back.drive[0].twist.vx, 0.0);
+  EXPECT_EQ(back.control_rate, 50.0);
+  EXPECT_EQ(back.duration, 2.0);
+}
+
 }  // namespace
 }  // namespace slamsim::viewer

@@ -218,6 +218,8 @@ std::vector<unsigned char> mapPanelPixels(const core::OccupancyRaster& map,
         (p.x - map.originX()) / map.resolution() / cells_per_pixel + off_x / cells_per_pixel;
     const double py =
         (p.y - map.originY()) / map.resolution() / cells_per_pixel + off_y / cells_per_pixel;
+    // A pose off the panel (or not a number, from a diverged filter) is not drawn.
+    if (!(px >= 0.0 && py >= 0.0 && px < size && py < size)) return;
     for (int dy = -2; dy <= 2; ++dy) {
       for (int dx = -2; dx <= 2; ++dx) {
         const int x = static_cast<int>(px) + dx, y = static_cast<int>(py) + dy;

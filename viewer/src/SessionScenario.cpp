@@ -67,6 +67,12 @@ std::string sessionScenarioYaml(const Session& session) {
     drive["commands"] = rows;
     if (!tree["route"]) drive["control_rate"] = exactNumber(config.control_rate);
     tree["drive"] = drive;
+  } else if (!tree["route"]) {
+    // Commands that were never reached, and no route: the robot stood still throughout.
+    YAML::Node drive(YAML::NodeType::Map);
+    drive["commands"] = YAML::Load("[[0, 0, 0, 0]]");
+    drive["control_rate"] = exactNumber(config.control_rate);
+    tree["drive"] = drive;
   }
   tree["expect"] =
       session.result ? sessionExpectations(*session.result) : YAML::Node(YAML::NodeType::Map);

@@ -62,6 +62,8 @@ ViewerSession::ViewerSession(const harness::ScenarioConfig& config, const Viewer
 ViewerSession::~ViewerSession() = default;
 
 void ViewerSession::startRun() {
+  // The old run goes first: its RGB-D camera's context must be gone before a new one is made.
+  run_.reset();
   run_ = std::make_unique<harness::LiveRun>(config_, run_options_);
   snapshot_ = PipelineSnapshot{};
   sim_budget_ = 0.0;
@@ -69,9 +71,9 @@ void ViewerSession::startRun() {
 
 SessionEnd ViewerSession::run() {
   startRun();
-  window_ = std::make_unique<ViewerWindow>(run_->liveScene().model(), options_.width,
-                                           options_.height, "slamsim view: " + config_.name,
-                                           kOverlayGeoms, config_.sensors.rgbd.has_value());
+  window_ = std::make_unique<ViewerWindow>(
+      run_->liveScene().model(), options_.width, options_.height, "slamsim view: " + config_.name,
+      kOverlayGeoms, config_.sensors.rgbd && config_.sensors.rgbd->color);
   if (options_.follow) window_->follow(run_->liveScene().baseBody());
   Clock::time_point last = Clock::now();
   Clock::time_point rtf_since = last;
@@ -80,6 +82,9 @@ SessionEnd ViewerSession::run() {
     for (const KeyEvent& e : window_->pollKeys()) handleKey(e.key, e.pressed);
     if (window_->closeRequested()) quit_ = true;
     applyScriptEvents();
+    // A script stands in for the person: once it has nothing left and the run is over, the
+    // session is too (so an unattended session cannot hang).
+    if (script_.active() && script_.nextTime() < 0.0 && run_->atEnd()) quit_ = true;
     updateTeleop();
     const Clock::time_point frame_start = Clock::now();
     drawFrame();
@@ -167,6 +172,9 @@ void ViewerSession::handleKey(int key, bool pressed) {
       break;
     case GLFW_KEY_X:
       run_->takeOver({});
+      break;
+    case GLFW_KEY_L:
+      window_->toggleShadows();
       break;
     case GLFW_KEY_1:
       overlays_.lidar2d = !overlays_.lidar2d;

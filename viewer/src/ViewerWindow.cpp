@@ -60,7 +60,13 @@ ViewerWindow::ViewerWindow(const mjModel* model, int width, int height, const st
   mjv_defaultScene(&scene_);
   mjr_defaultContext(&context_);
   extra_geoms_ = extra_geoms;
-  attach(model);
+  try {
+    attach(model);
+  } catch (...) {
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+    throw;
+  }
   freeCamera();
 }
 
@@ -93,7 +99,9 @@ ViewerWindow::~ViewerWindow() {
 void ViewerWindow::makeCurrent() {
   const bool current = egl_ ? eglGetCurrentContext() == glfwGetEGLContext(window_)
                             : glfwGetCurrentContext() == window_;
-  if (!current) glfwMakeContextCurrent(window_);
+  if (current) return;
+  if (egl_) eglBindAPI(EGL_OPENGL_API);  // the camera's thread state may have reset the API
+  glfwMakeContextCurrent(window_);
 }
 
 std::vector<KeyEvent> ViewerWindow::pollKeys() {

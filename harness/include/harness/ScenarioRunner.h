@@ -36,6 +36,7 @@ struct RunResult {
   bool route_completed = false;
   double route_completion_time = -1.0;  // s, negative when not reached
   double route_end_error = 0.0;         // m, final position vs route goal
+  bool has_route = true;                // false for a scenario driven by commands alone
   std::int64_t drive_commands = 0;      // the scenario's drive.commands
   std::vector<ExpectationResult> expectations;
   std::map<std::string, std::int64_t> sensor_counts;
