@@ -15,12 +15,6 @@ std::string markText(const std::string& file, const YAML::Mark& mark) {
   return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
 }
 
-std::string formatNumber(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
-
 // Maps may not repeat a key: YAML says so, and yaml-cpp would silently keep the first.
 void rejectDuplicateKeys(const YAML::Node& node, const std::string& path, const std::string& file) {
   if (node.IsMap()) {
@@ -113,6 +107,12 @@ std::string yamlText(const YAML::Node& node) {
 }
 
 }  // namespace
+
+std::string formatNumber(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
 
 void ConfigValue::fail(const std::string& problem) const {
   throw ConfigError(where + ": " + path + ": " + problem);

@@ -8,7 +8,6 @@
 #include "harness/FaultReport.h"
 #include "harness/SensorRegistry.h"
 #include "sensors_sim/SiteFrame.h"
-#include "sensors_sim/WorldSurfaceSampler.h"
 #include "slam_core/geometry/StampedPose3.h"
 #include "slam_core/geometry/TrajectoryInterpolation.h"
 #include "slam_core/io/MapServerFormat.h"
@@ -17,10 +16,6 @@
 namespace slamsim::harness {
 
 namespace {
-
-// Spacing of the cloud sampled from the world's surfaces that 3D maps are scored against: a
-// map point on a true surface lies at most spacing / sqrt(2) from the nearest sample.
-constexpr double kTruthCloudSpacing = 0.05;
 
 bool sameTwist(const core::Twist2& a, const core::Twist2& b) {
   return a.vx == b.vx && a.vy == b.vy && a.wz == b.wz;
@@ -134,10 +129,7 @@ RunResult LiveRun::finish() {
   if (recorder_) recorder_->close();
   if (input_log_) input_log_->close();
   feed_->finish(result_, config_.floorplan_yaml, [this](const Eigen::AlignedBox3d& region) {
-    sensors::SurfaceSampling sampling;
-    sampling.spacing = kTruthCloudSpacing;
-    sampling.region = region;
-    return sensors::sampleWorldSurfaces(scene_.model(), scene_.data(), sampling);
+    return referenceSurfaces(scene_.model(), scene_.data(), region);
   });
   assessFaults();
   scoreRoute();

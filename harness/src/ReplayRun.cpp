@@ -7,7 +7,6 @@
 #include "config/ConfigNode.h"
 #include "harness/ProcessUsage.h"
 #include "harness/SlamFeed.h"
-#include "sensors_sim/WorldSurfaceSampler.h"
 #include "sim/MujocoModel.h"
 #include "slam_core/io/AtomicFile.h"
 #include "slam_core/io/MapImage.h"
@@ -104,19 +103,18 @@ ReplayResult runReplay(const ReplayOptions& options, const sim::ResourceLocator&
   replay.settings = settings->echo();
   replay.seed = options.seed.value_or(run.seed);
   const std::string inputs = inputsPath(options.run_dir);
-  checkInputs(entry, countSlamInputLog(inputs), options.run_dir);
+  const SlamInputLog log = SlamInputLog::load(inputs);
+  checkInputs(entry, log.counts(), options.run_dir);
 
   SlamFeed feed(entry.create(*settings, run.start, replay.seed), entry.needs, nullptr);
-  replay.inputs = readSlamInputLog(inputs, feed);
+  log.replay(feed);
+  replay.inputs = log.counts();
   // The world without the robot: the same static surfaces the live run's map was scored on.
   const std::string world_xml = resources.worldXml(run.world);
   feed.finish(replay.result, resources.worldDir(run.world) + "/floorplan.yaml",
               [&world_xml](const Eigen::AlignedBox3d& region) {
                 const sim::MujocoModel world = sim::MujocoModel::fromFile(world_xml);
-                sensors::SurfaceSampling sampling;
-                sampling.spacing = 0.05;
-                sampling.region = region;
-                return sensors::sampleWorldSurfaces(world.model(), world.data(), sampling);
+                return referenceSurfaces(world.model(), world.data(), region);
               });
   replay.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

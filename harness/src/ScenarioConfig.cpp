@@ -1,7 +1,6 @@
 #include "harness/ScenarioConfig.h"
 
 #include <cmath>
-#include <cstdio>
 
 #include "config/ConfigFields.h"
 #include "config/ConfigNode.h"
@@ -12,6 +11,7 @@ namespace slamsim::harness {
 namespace {
 
 using config::ConfigNode;
+using config::formatNumber;
 using config::Range;
 
 std::string joined(const std::vector<std::string>& names) {
@@ -72,12 +72,6 @@ void readRoute(const ConfigNode& node, ScenarioConfig& config) {
   config.control_rate =
       node.getDouble("control_rate", config.control_rate, {0.0, 1.0 / config.physics.dt, true});
   node.done();
-}
-
-std::string formatNumber(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
 }
 
 // `drive:`, a scenario driven by recorded commands instead of a route.

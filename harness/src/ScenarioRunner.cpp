@@ -1,34 +1,16 @@
 #include "harness/ScenarioRunner.h"
 
-#include <unistd.h>
-
-#include <chrono>
-#include <filesystem>
 #include <limits>
-#include <map>
-#include <stdexcept>
 
-#include "harness/DeliveryQueue.h"
-#include "harness/FaultInjector.h"
 #include "harness/FaultReport.h"
 #include "harness/LiveRun.h"
 #include "harness/ProcessUsage.h"
 #include "harness/RunReport.h"
-#include "harness/SensorRecorder.h"
-#include "harness/SensorRegistry.h"
-#include "harness/SensorWiring.h"
-#include "sensors_sim/WorldSurfaceSampler.h"
-#include "sim/LockstepScheduler.h"
-#include "sim/MecanumDrive.h"
-#include "sim/Scene.h"
-#include "slam_core/geometry/TrajectoryInterpolation.h"
 #include "slam_core/io/AtomicFile.h"
 #include "slam_core/io/MapImage.h"
 #include "slam_core/io/MapServerFormat.h"
 #include "slam_core/io/PcdFile.h"
 #include "slam_core/io/TumTrajectory.h"
-#include "slam_core/odometry/WheelOdometry.h"
-#include "slam_core/pipelines/PipelineRegistry.h"
 
 #ifndef SLAMSIM_VERSION
 #define SLAMSIM_VERSION "unknown"
@@ -192,7 +174,7 @@ nlohmann::ordered_json RunResult::metricsJson() const {
 RunResult runScenario(const ScenarioConfig& config, const RunOptions& options) {
   LiveRun run(config, options);
   const std::int64_t steps_per_report = std::max<std::int64_t>(1, run.stepsFor(1.0));
-  while (!run.atEnd()) {
+  while (!run.reachedEnd()) {
     run.advance(steps_per_report);
     if (options.progress) options.progress(run.time(), config.duration, run.wallTime());
   }

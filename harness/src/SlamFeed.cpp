@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "sensors_sim/WorldSurfaceSampler.h"
 #include "sim/ResourceLocator.h"
 #include "slam_core/geometry/TrajectoryInterpolation.h"
 #include "slam_core/io/MapServerFormat.h"
@@ -18,6 +19,14 @@ std::vector<core::StampedPose3> toStamped(const std::vector<core::PoseEstimate>&
 }
 
 }  // namespace
+
+std::vector<Eigen::Vector3f> referenceSurfaces(const mjModel* model, const mjData* data,
+                                               const Eigen::AlignedBox3d& region) {
+  sensors::SurfaceSampling sampling;
+  sampling.spacing = 0.05;  // m
+  sampling.region = region;
+  return sensors::sampleWorldSurfaces(model, data, sampling);
+}
 
 SlamFeed::SlamFeed(std::unique_ptr<core::SlamPipeline> pipeline, const core::PipelineInputs& needs,
                    SlamInputSink* log)

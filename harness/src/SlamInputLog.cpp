@@ -25,8 +25,8 @@ static_assert(std::numeric_limits<double>::is_iec559, "the log stores IEEE doubl
 // Reads fields off the file's bytes, naming the record that ended early.
 class RecordReader {
  public:
-  RecordReader(const std::string& path, std::vector<char> bytes)
-      : path_(path), bytes_(std::move(bytes)) {}
+  RecordReader(const std::string& path, const std::vector<char>& bytes)
+      : path_(path), bytes_(bytes) {}
 
   bool atEnd() const { return pos_ == bytes_.size(); }
   void begin(std::int64_t index, const char* kind) {
@@ -80,7 +80,7 @@ class RecordReader {
 
  private:
   std::string path_;
-  std::vector<char> bytes_;
+  const std::vector<char>& bytes_;
   size_t pos_ = 0;
   std::int64_t index_ = 0;
   const char* kind_ = "";
@@ -195,8 +195,10 @@ const char* kindOf(char tag) {
   }
 }
 
-SlamInputCounts readLog(const std::string& path, SlamInputSink* sink) {
-  RecordReader r(path, readAll(path));
+// Every record of the file's bytes, checked and counted, each handed to `sink` unless null.
+SlamInputCounts readLog(const std::string& path, const std::vector<char>& bytes,
+                        SlamInputSink* sink) {
+  RecordReader r(path, bytes);
   const std::string problem = r.headerProblem();
   if (!problem.empty()) throw core::IoError(problem);
   SlamInputCounts counts;
@@ -312,10 +314,14 @@ void SlamInputLogWriter::close() {
   if (failed_ || !closed) throw core::IoError(path_ + ": writing the SLAM input log failed");
 }
 
-SlamInputCounts readSlamInputLog(const std::string& path, SlamInputSink& sink) {
-  return readLog(path, &sink);
+SlamInputLog SlamInputLog::load(const std::string& path) {
+  SlamInputLog log;
+  log.path_ = path;
+  log.bytes_ = readAll(path);
+  log.counts_ = readLog(path, log.bytes_, nullptr);
+  return log;
 }
 
-SlamInputCounts countSlamInputLog(const std::string& path) { return readLog(path, nullptr); }
+void SlamInputLog::replay(SlamInputSink& sink) const { readLog(path_, bytes_, &sink); }
 
 }  // namespace slamsim::harness

@@ -33,7 +33,7 @@ TEST(LiveRunTest, AdvancingInOddChunksGivesWhatRunScenarioGives) {
   const ScenarioConfig c = livingRoomSlam(3.0);
   const RunResult whole = runScenario(c);
   LiveRun run(c, {});
-  while (!run.atEnd()) run.advance(37);
+  while (!run.reachedEnd()) run.advance(37);
   EXPECT_EQ(run.stepCount(), 1500);
   run.advance(10);  // nothing past the end
   EXPECT_EQ(run.stepCount(), 1500);
@@ -53,7 +53,7 @@ TEST(LiveRunTest, ATakeOverIsLoggedAtItsTicksAndItsCommandsReplayIt) {
   run.advance(run.stepsFor(1.0));
   run.takeOver({});
   run.takeOver({});  // the same twist again is no new command
-  while (!run.atEnd()) run.advance(100);
+  while (!run.reachedEnd()) run.advance(100);
   const std::vector<sim::TimedTwist> log = run.driveLog();
   const RunResult live = run.finish();
   ASSERT_EQ(log.size(), 3u);

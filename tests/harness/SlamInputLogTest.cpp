@@ -118,21 +118,24 @@ TEST(SlamInputLogTest, EveryRecordReadsBackBitForBitInOrder) {
     writer.close();
   }
   Capture replayed;
-  const SlamInputCounts counts = readSlamInputLog(path, replayed);
+  const SlamInputLog log = SlamInputLog::load(path);
+  log.replay(replayed);
+  const SlamInputCounts counts = log.counts();
   EXPECT_EQ(replayed.calls, direct.calls);
   EXPECT_EQ(counts.odometry, 2);
   EXPECT_EQ(counts.imu, 1);
   EXPECT_EQ(counts.scans, 1);
   EXPECT_EQ(counts.clouds, 1);
-  const SlamInputCounts counted = countSlamInputLog(path);
-  EXPECT_EQ(counted.scans, 1);
+  Capture again;  // a loaded log feeds the same calls each time
+  log.replay(again);
+  EXPECT_EQ(again.calls, direct.calls);
   std::filesystem::remove(path);
 }
 
 std::string readError(const std::string& path) {
   Capture sink;
   try {
-    readSlamInputLog(path, sink);
+    SlamInputLog::load(path).replay(sink);
   } catch (const core::IoError& e) {
     return e.what();
   }

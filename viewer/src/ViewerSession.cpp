@@ -84,7 +84,7 @@ SessionEnd ViewerSession::run() {
     applyScriptEvents();
     // A script stands in for the person: once it has nothing left and the run is over, the
     // session is too (so an unattended session cannot hang).
-    if (script_.active() && script_.nextTime() < 0.0 && run_->atEnd()) quit_ = true;
+    if (script_.active() && script_.nextTime() < 0.0 && run_->reachedEnd()) quit_ = true;
     updateTeleop();
     const Clock::time_point frame_start = Clock::now();
     drawFrame();
@@ -208,7 +208,7 @@ void ViewerSession::handleKey(int key, bool pressed) {
 // Script events due now, in their order; at the run's end, all that are left (a "quit" after
 // the end ends the session there).
 void ViewerSession::applyScriptEvents() {
-  const double now = run_->atEnd() ? std::numeric_limits<double>::infinity() : run_->time();
+  const double now = run_->reachedEnd() ? std::numeric_limits<double>::infinity() : run_->time();
   for (const ScriptEvent& e : script_.due(now)) {
     switch (e.kind) {
       case ScriptEvent::Kind::kPress:
@@ -262,7 +262,7 @@ std::int64_t ViewerSession::stepsToNextEvent() const {
 }
 
 void ViewerSession::advanceFrame(double wall_dt) {
-  if (run_->atEnd()) return;
+  if (run_->reachedEnd()) return;
   std::int64_t limit = stepsToNextEvent();
   if (paused_) {
     if (step_once_) run_->advance(std::min(limit, run_->stepsFor(1.0 / config_.control_rate)));
@@ -280,7 +280,7 @@ void ViewerSession::advanceFrame(double wall_dt) {
   }
   const Clock::time_point start = Clock::now();
   const std::int64_t chunk = std::max<std::int64_t>(1, run_->stepsFor(0.01));
-  while (limit > 0 && !run_->atEnd() && seconds(Clock::now() - start) < kFastFrameWall) {
+  while (limit > 0 && !run_->reachedEnd() && seconds(Clock::now() - start) < kFastFrameWall) {
     const std::int64_t n = std::min(chunk, limit);
     run_->advance(n);
     limit -= n;
@@ -302,7 +302,7 @@ void ViewerSession::drawFrame() {
 FrameText ViewerSession::frameText() const {
   FrameText text;
   std::string speed = speed_ > 0.0 ? "x" + number("%g", speed_) : "as fast as it goes";
-  speed += paused_ ? ", paused" : run_->atEnd() ? ", at the end" : "";
+  speed += paused_ ? ", paused" : run_->reachedEnd() ? ", at the end" : "";
   if (measured_rtf_ > 0.0) speed += number(" (%.2fx real time)", measured_rtf_);
   std::string error = "-";
   const std::vector<core::PoseEstimate>& online = run_->onlineEstimates();

@@ -20,6 +20,9 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A number as messages show it (six significant digits, no trailing zeros).
+std::string formatNumber(double v);
+
 // Accepted interval of a number. Open ends say "must be > lo" rather than ">= lo".
 struct Range {
   double lo = -std::numeric_limits<double>::infinity();

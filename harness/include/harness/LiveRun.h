@@ -56,7 +56,7 @@ class LiveRun : public SensorWiring {
 
   // Advances up to `steps` physics steps, never past the scenario's duration.
   void advance(std::int64_t steps);
-  bool atEnd() const { return clock_.stepCount() >= total_steps_; }
+  bool reachedEnd() const { return clock_.stepCount() >= total_steps_; }
   double time() const { return clock_.time(); }
   std::int64_t stepCount() const { return clock_.stepCount(); }
   std::int64_t stepsFor(double seconds) const { return clock_.stepsFor(seconds); }

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <mujoco/mujoco.h>
+
 #include <functional>
 #include <memory>
 #include <string>
@@ -15,6 +17,12 @@ namespace slamsim::harness {
 // The world's surfaces as points, sampled within a box (the reference of 3D maps); throws
 // std::invalid_argument when the world cannot be sampled there.
 using SurfaceSampler = std::function<std::vector<Eigen::Vector3f>(const Eigen::AlignedBox3d&)>;
+
+// The reference cloud 3D maps are scored against: the surfaces of a model's static geoms within
+// `region`, sampled every 5 cm, so a map point on a true surface lies at most 3.5 cm from the
+// nearest sample. The live run samples its scene, a replay the world alone: the same surfaces.
+std::vector<Eigen::Vector3f> referenceSurfaces(const mjModel* model, const mjData* data,
+                                               const Eigen::AlignedBox3d& region);
 
 // The SLAM side of a run: hands each message to the pipeline (as far as it takes that kind),
 // keeps the ground truth each estimate is scored against, and scores the pipeline's answers at

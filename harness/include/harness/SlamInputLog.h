@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "harness/SlamInputSink.h"
 
@@ -53,11 +54,22 @@ struct SlamInputCounts {
   std::int64_t odometry = 0, imu = 0, scans = 0, clouds = 0;
 };
 
-// Feeds every record of `path` to `sink`, in order. Throws core::IoError naming the file and
-// the record when it is not such a log, or a record is cut short or malformed.
-SlamInputCounts readSlamInputLog(const std::string& path, SlamInputSink& sink);
+// A recording, read from its file once: checked and counted on loading (what a replay can
+// offer is known before any pipeline is built), then fed to a sink record by record.
+class SlamInputLog {
+ public:
+  // Throws core::IoError naming the file and the record when it is not such a log, or a
+  // record is cut short or malformed.
+  static SlamInputLog load(const std::string& path);
 
-// Counts the records of `path` without feeding them anywhere (what a replay can offer).
-SlamInputCounts countSlamInputLog(const std::string& path);
+  const SlamInputCounts& counts() const { return counts_; }
+  // Feeds every record to `sink`, in order.
+  void replay(SlamInputSink& sink) const;
+
+ private:
+  std::string path_;
+  std::vector<char> bytes_;
+  SlamInputCounts counts_;
+};
 
 }  // namespace slamsim::harness
