@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The particle filters on the Freiburg logs for docs/RESULTS.md: gmapping, gmapping_improved
-# (KLD-sampling when selective resampling triggers, the default) and gmapping_improved with
-# kld.schedule=alternate, on Intel and ACES, seeds 0-2, two runs at a time. Prints the
+# (KLD-sampling when selective resampling triggers, the default), gmapping_improved with
+# kld.schedule=alternate, and both filters with online_pose=weighted_mean, on Intel and ACES,
+# seeds 0-2, two runs at a time. Prints the
 # relations error (Kuemmerle et al. 2009, mean absolute translation) of the final path and of
 # the online poses per seed and their mean. Times are not reported here (runs share the cores):
 # bench/rbpf_scaling.sh measures speed.
@@ -13,7 +14,9 @@ data=${2:-${SLAMSIM_CARMEN_DIR:-$root/../shared/data/carmen}}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 variants=("gmapping|gmapping|" "gmapping_improved|gmapping_improved|"
-          "gmapping_improved_alternate|gmapping_improved|kld.schedule=alternate")
+          "gmapping_improved_alternate|gmapping_improved|kld.schedule=alternate"
+          "gmapping_mean|gmapping|online_pose=weighted_mean"
+          "gmapping_improved_mean|gmapping_improved|online_pose=weighted_mean")
 jobs=()
 for log in intel aces; do
   for v in "${variants[@]}"; do
@@ -34,7 +37,8 @@ work = sys.argv[1]
 print("| log | pipeline | final, seeds 0 / 1 / 2 (m) | final mean (m) | online, seeds 0 / 1 / 2 (m) | online mean (m) | particles (mean) | resamplings |")
 print("|---|---|---|---|---|---|---|---|")
 for log in ("intel", "aces"):
-    for name in ("gmapping", "gmapping_improved", "gmapping_improved_alternate"):
+    for name in ("gmapping", "gmapping_improved", "gmapping_improved_alternate",
+                 "gmapping_mean", "gmapping_improved_mean"):
         ms = [json.load(open(f"{work}/{log}-{name}-{s}/metrics.json")) for s in (0, 1, 2)]
         final = [m["relations"]["trans_abs_mean_m"] for m in ms]
         online = [m["relations_online"]["trans_abs_mean_m"] for m in ms]

@@ -5,7 +5,9 @@
 # of Hess et al. 2016, Table II (Intel <= 0.0229 m, ACES <= 0.0375 m), with the relations found
 # beside the log; gmapping_improved (particle filter, 30 particles, seed 0) must beat the
 # original OpenSLAM GMapping's final path on this kind of machine (ROS defaults: Intel 0.039 m,
-# ACES 0.050 m). Bad input gives exit 2 and no output.
+# ACES 0.050 m), and with online_pose=weighted_mean (which changes nothing but the online poses)
+# its online poses must reach Intel 0.070 m and ACES 0.060 m. Bad input gives exit 2 and no
+# output.
 # Logs: $SLAMSIM_CARMEN_DIR, else ../shared/data/carmen beside the source tree.
 set -u
 bin=$1
@@ -19,15 +21,19 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failures=0
 passed=0
+# pipeline:log:final path bar[:online bar:--set]
 for spec in lidar_odom:intel:0.220 lidar_odom:aces:0.173 graph:intel:0.0229 graph:aces:0.0375 \
-            gmapping_improved:intel:0.039 gmapping_improved:aces:0.050; do
-  IFS=: read -r pipeline name bar <<<"$spec"
+            gmapping_improved:intel:0.039:0.070:online_pose=weighted_mean \
+            gmapping_improved:aces:0.050:0.060:online_pose=weighted_mean; do
+  IFS=: read -r pipeline name bar online_bar set <<<"$spec"
   out="$work/$pipeline-$name"
-  if ! "$bin" dataset "$data/$name.clf.bz2" --pipeline "$pipeline" --out "$out" >"$out.txt"; then
+  extra=()
+  [ -n "$set" ] && extra=(--set "$set")
+  if ! "$bin" dataset "$data/$name.clf.bz2" --pipeline "$pipeline" "${extra[@]}" --out "$out" >"$out.txt"; then
     echo "FAIL $pipeline $name: exit $?"; failures=$((failures + 1)); continue
   fi
   cat "$out.txt"
-  if python3 - "$out/metrics.json" "$bar" "$out/estimate.tum" <<'PY'
+  if python3 - "$out/metrics.json" "$bar" "$out/estimate.tum" "$online_bar" <<'PY'
 import json, sys
 m = json.load(open(sys.argv[1]))
 bar = float(sys.argv[2])
@@ -35,6 +41,10 @@ r = m["relations"]
 lines = sum(1 for _ in open(sys.argv[3]))
 ok = r["missing"] == 0 and r["trans_abs_mean_m"] <= bar and lines == m["scans"]
 print(f"  {m['pipeline']}: relations {r['trans_abs_mean_m']:.4f} +- {r['trans_abs_std_m']:.4f} m (bar {bar}), {lines} poses")
+if sys.argv[4]:
+    online = m["relations_online"]["trans_abs_mean_m"]
+    ok = ok and online <= float(sys.argv[4])
+    print(f"  {m['pipeline']}: online relations {online:.4f} m (bar {sys.argv[4]})")
 sys.exit(0 if ok else 1)
 PY
   then passed=$((passed + 1)); else echo "FAIL $pipeline $name above the bar"; failures=$((failures + 1)); fi

@@ -227,6 +227,49 @@ TEST(GmappingPipelineTest, CorrectsDriftingOdometry) {
   EXPECT_LT(headingError(t.back().pose, run.truth.back()), 0.03);
 }
 
+// online_pose: weighted_mean starts at the mean of the particles drawn around the start, and
+// changes the online poses only: the path and the map follow the best particle as before.
+TEST(GmappingPipelineTest, WeightedMeanOnlinePoseChangesOnlyTheOnlinePoses) {
+  GmappingSettings best = lapSettings();
+  best.filter.initial_sigma_xy = 0.02;
+  best.filter.initial_sigma_theta = 0.01;
+  GmappingSettings mean = best;
+  mean.online_pose = OnlinePose::kWeightedMean;
+  const LapDrive a = drive(best);
+  const LapDrive b = drive(mean);
+
+  // After the first scan the weights are equal: the mean of the drawn poses. The first online
+  // pose of `best` is one of them (all equal weight: the first particle).
+  GmappingPipeline first(mean, kMapFrame.compose(circlePose(0)), 17);
+  first.addOdometry({0.0, circlePose(0), std::nullopt});
+  LidarScan scan = test::roomScanAt(circlePose(0));
+  scan.time = 0.0;
+  const Pose2 online = first.addScan(scan, {}).pose;
+  const std::vector<Pose2> drawn = first.particlePoses();
+  const std::vector<double> equal(drawn.size(), 1.0 / static_cast<double>(drawn.size()));
+  const Pose2 expected = weightedMeanPose(drawn, equal);
+  EXPECT_NEAR(online.x, expected.x, 1e-12);
+  EXPECT_NEAR(online.y, expected.y, 1e-12);
+  EXPECT_NEAR(online.yaw, expected.yaw, 1e-12);
+  EXPECT_GT(online.distanceTo(drawn.front()), 1e-4);  // the cloud has spread: not one particle
+  EXPECT_EQ(a.online[0].pose.x, drawn.front().x);
+
+  size_t differing = 0;
+  for (int i = 0; i < kScans; ++i) {
+    EXPECT_LT(b.online[i].pose.distanceTo(b.truth[i]), 0.05) << i;
+    if (b.online[i].pose.distanceTo(a.online[i].pose) > 1e-9) ++differing;
+  }
+  EXPECT_GT(differing, static_cast<size_t>(kScans / 2));
+  const std::vector<PoseEstimate> ta = a.pipeline->trajectory(), tb = b.pipeline->trajectory();
+  ASSERT_EQ(ta.size(), tb.size());
+  for (size_t i = 0; i < ta.size(); ++i) {
+    EXPECT_EQ(ta[i].pose.x, tb[i].pose.x) << i;
+    EXPECT_EQ(ta[i].pose.y, tb[i].pose.y) << i;
+    EXPECT_EQ(ta[i].pose.yaw, tb[i].pose.yaw) << i;
+  }
+  EXPECT_TRUE(a.pipeline->map() == b.pipeline->map());
+}
+
 // gmapping_improved's alternating schedule on the same lap: KLD steps run and shrink the cloud,
 // which stays on the true path.
 TEST(GmappingPipelineTest, KldSchemeAdaptsTheParticleCount) {

@@ -9,6 +9,23 @@
 namespace slamsim::core {
 namespace {
 
+// x = 0 with 0.75, x = 2 with 0.25: mean 0.5; headings 0.2 and -0.2 rad, equally far from 0,
+// but weighted towards the first: atan2(0.5 sin 0.2, cos 0.2).
+TEST(ParticleConvergenceTest, WeightedMeanPose) {
+  const Pose2 m = weightedMeanPose({{0, 1, 0.2}, {2, 1, 0.2}}, {0.75, 0.25});
+  EXPECT_NEAR(m.x, 0.5, 1e-12);
+  EXPECT_NEAR(m.y, 1.0, 1e-12);
+  EXPECT_NEAR(m.yaw, 0.2, 1e-12);
+  EXPECT_NEAR(weightedMeanPose({{0, 0, 0.2}, {0, 0, -0.2}}, {0.75, 0.25}).yaw,
+              std::atan2(0.5 * std::sin(0.2), std::cos(0.2)), 1e-12);
+}
+
+// The mean of headings either side of +-pi is pi, not 0.
+TEST(ParticleConvergenceTest, WeightedMeanHeadingAcrossThePiWrap) {
+  const Pose2 m = weightedMeanPose({{0, 0, M_PI - 0.1}, {0, 0, -M_PI + 0.1}}, {0.5, 0.5});
+  EXPECT_NEAR(std::abs(m.yaw), M_PI, 1e-9);
+}
+
 TEST(ParticleConvergenceTest, TwoParticlesEquallyWeighted) {
   const ParticleSpread s = weightedSpread({{-0.1, 2.0, 0.5}, {0.1, 2.0, 0.5}}, {0.5, 0.5});
   EXPECT_NEAR(s.position, 0.1, 1e-12);

@@ -77,6 +77,17 @@ TEST(PipelineRegistryTest, BadSettingsAreConfigErrors) {
   EXPECT_THROW(readSettings(graph, "{}", {"loop_closure.typo=1"}), config::ConfigError);
   EXPECT_THROW(readSettings(PipelineRegistry::instance().find("lidar_odom"), "{matcher: magic}"),
                config::ConfigError);
+  const PipelineEntry& gmapping = PipelineRegistry::instance().find("gmapping_improved");
+  EXPECT_EQ(readSettings(gmapping, "{online_pose: weighted_mean}")->echo()["online_pose"],
+            "weighted_mean");
+  EXPECT_EQ(readSettings(gmapping, "{}")->echo()["online_pose"], "best_particle");
+  try {
+    readSettings(gmapping, "{online_pose: mean}");
+    ADD_FAILURE() << "online_pose: mean was accepted";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("online_pose"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("weighted_mean"), std::string::npos) << e.what();
+  }
 }
 
 // Each pipeline, built from its entry, maps the synthetic room from a resting robot: one pose

@@ -66,10 +66,20 @@ PoseEstimate GmappingPipeline::addScan(const LidarScan& scan, const Pose2& laser
   if (due(scan.time, odometry)) {
     process(scan, laser_in_base, odometry, reading ? reading->velocity : std::nullopt);
   }
-  const RbpfParticle& best = filter_.particles()[filter_.bestIndex()];
-  const Pose2 moved = last_processed_odometry_->between(odometry);
-  online_.push_back({scan.time, best.pose.compose(moved)});
+  online_.push_back({scan.time, onlinePose(last_processed_odometry_->between(odometry))});
   return online_.back();
+}
+
+Pose2 GmappingPipeline::onlinePose(const Pose2& moved_since_processed) const {
+  if (settings_.online_pose == OnlinePose::kBestParticle) {
+    return filter_.particles()[filter_.bestIndex()].pose.compose(moved_since_processed);
+  }
+  std::vector<Pose2> moved;
+  moved.reserve(filter_.particles().size());
+  for (const RbpfParticle& p : filter_.particles()) {
+    moved.push_back(p.pose.compose(moved_since_processed));
+  }
+  return weightedMeanPose(moved, filter_.normalisedWeights());
 }
 
 void GmappingPipeline::process(const LidarScan& scan, const Pose2& laser_in_base,

@@ -4,8 +4,8 @@
 
 namespace slamsim::core {
 
-ParticleSpread weightedSpread(const std::vector<Pose2>& poses,
-                              const std::vector<double>& normalised_weights) {
+Pose2 weightedMeanPose(const std::vector<Pose2>& poses,
+                       const std::vector<double>& normalised_weights) {
   double mx = 0.0, my = 0.0, sin_sum = 0.0, cos_sum = 0.0;
   for (size_t i = 0; i < poses.size(); ++i) {
     const double w = normalised_weights[i];
@@ -14,12 +14,17 @@ ParticleSpread weightedSpread(const std::vector<Pose2>& poses,
     sin_sum += w * std::sin(poses[i].yaw);
     cos_sum += w * std::cos(poses[i].yaw);
   }
-  const double mean_yaw = std::atan2(sin_sum, cos_sum);
+  return {mx, my, std::atan2(sin_sum, cos_sum)};
+}
+
+ParticleSpread weightedSpread(const std::vector<Pose2>& poses,
+                              const std::vector<double>& normalised_weights) {
+  const Pose2 mean = weightedMeanPose(poses, normalised_weights);
   double position = 0.0, heading = 0.0;
   for (size_t i = 0; i < poses.size(); ++i) {
     const double w = normalised_weights[i];
-    const double dx = poses[i].x - mx, dy = poses[i].y - my;
-    const double dyaw = normalizeAngle(poses[i].yaw - mean_yaw);
+    const double dx = poses[i].x - mean.x, dy = poses[i].y - mean.y;
+    const double dyaw = normalizeAngle(poses[i].yaw - mean.yaw);
     position += w * (dx * dx + dy * dy);
     heading += w * dyaw * dyaw;
   }

@@ -28,6 +28,15 @@ struct ConvergenceSettings {
   }
 };
 
+// Which pose a scan's online estimate reports (slam.online_pose).
+enum class OnlinePose {
+  // The particle with the largest accumulated weight, as GMapping and its ROS node publish.
+  kBestParticle,
+  // The weighted mean of all particles: the posterior mean, which does not jump when the best
+  // particle changes from one lineage to another before a loop is closed.
+  kWeightedMean,
+};
+
 // The `gmapping` pipeline's settings. Keys named like the ROS gmapping node's parameters where
 // it has one (same meaning and default); the rest are this project's.
 struct GmappingSettings {
@@ -39,6 +48,7 @@ struct GmappingSettings {
   double max_range = 80.0;         // m, beams at or beyond are no returns
   ConvergenceSettings convergence;
   double snapshot_every = 0.0;  // s between particles_*.png snapshots (0: first, converged, last)
+  OnlinePose online_pose = OnlinePose::kBestParticle;
 
   template <class Fields>
   void fields(Fields& f) {
@@ -74,6 +84,10 @@ struct GmappingSettings {
     f("initial_sigma_theta", s.initial_sigma_theta, Range::nonNegative());
     f.section("convergence", convergence);
     f("snapshot_every", snapshot_every, Range::nonNegative());
+    f.choice("online_pose", online_pose,
+             std::vector<std::pair<std::string, OnlinePose>>{
+                 {"best_particle", OnlinePose::kBestParticle},
+                 {"weighted_mean", OnlinePose::kWeightedMean}});
   }
 };
 
@@ -116,7 +130,8 @@ struct GmappingImprovedSettings {
 // `gmapping` and `gmapping_improved`: a Rao-Blackwellized particle filter (RbpfFilter) run on
 // the scans taken after the robot moved linearUpdate or turned angularUpdate, as the ROS node
 // does. Outputs follow the best particle (the largest accumulated weight):
-//   online pose: its pose at a processed scan, or that pose moved on by the odometry since;
+//   online pose: its pose at a processed scan, or that pose moved on by the odometry since
+//   (with online_pose: weighted_mean, the weighted mean of all particles moved on likewise);
 //   trajectory: its path, each scan between two processed ones placed by the odometry from
 //   both ends and blended by time; map: its map.
 // files(): particles.csv (one row per processed scan: particle count, N_eff, spreads,
@@ -138,6 +153,7 @@ class GmappingPipeline : public SlamPipeline {
   void process(const LidarScan& scan, const Pose2& laser_in_base, const Pose2& odometry,
                const std::optional<Twist2>& velocity);
   PipelineFile snapshotFile(const std::string& label, double elapsed) const;
+  Pose2 onlinePose(const Pose2& moved_since_processed) const;
 
   GmappingSettings settings_;
   RbpfFilter filter_;

@@ -13,6 +13,9 @@ struct ParticleSpread {
   double position = 0.0;  // m
   double heading = 0.0;   // rad
 };
+// The weighted mean of a particle set: positions averaged, headings by their circular mean.
+Pose2 weightedMeanPose(const std::vector<Pose2>& poses,
+                       const std::vector<double>& normalised_weights);
 ParticleSpread weightedSpread(const std::vector<Pose2>& poses,
                               const std::vector<double>& normalised_weights);
 
