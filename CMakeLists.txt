@@ -22,7 +22,10 @@ if(SLAMSIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "SLAMSIM_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++ (Debian: clang)")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g)
+  # Line tables are all a sanitizer report needs to name file and line; full debug information
+  # would make the instrumented build a tenth slower for nothing the tests read.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -gline-tables-only)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(SLAMSIM_SANITIZE)

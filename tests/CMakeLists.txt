@@ -167,10 +167,11 @@ if(SLAMSIM_WITH_SIM)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/dataset_test.sh $<TARGET_FILE:slamsim>
                    ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli.dataset_freiburg PROPERTIES SKIP_RETURN_CODE 77)
-  # End-to-end repeats that take 18 minutes under the sanitizers; sanitize.suite leaves them out
-  # (their code runs there in the other tests: the 3D odometry in ScenarioRunTest).
+  # End-to-end repeats that take 20 minutes under the sanitizers; sanitize.suite leaves them out
+  # (their code runs there in the other tests: the 3D odometry in LidarOdometry3dTest, both ray
+  # casters in RayCasterTest and EmbreeWorldSceneTest).
   set_tests_properties(cli.dataset_freiburg cli.outputs_survive cli.determinism cli.large_worlds
-                       cli.lidar_odom_3d PROPERTIES LABELS slow)
+                       cli.lidar_odom_3d cli.raycaster_backends PROPERTIES LABELS slow)
   # Studies: bad study files, the sweep end to end (resume, interrupt, killed worker), the
   # reports in a real browser, the Slurm array on a real single-node Slurm.
   add_test(NAME cli.bad_studies
@@ -213,6 +214,12 @@ if(SLAMSIM_WITH_SIM AND NOT SLAMSIM_FUZZ AND NOT SLAMSIM_SANITIZE)
                    ${CMAKE_BINARY_DIR}/sanitized)
   set_tests_properties(fuzz.short sanitize.suite PROPERTIES FIXTURES_REQUIRED sanitized_tree)
   set_tests_properties(sanitize.build sanitize.suite PROPERTIES TIMEOUT 3000)
+  # The instrumented build and then its suite are the longest chain (about 14 minutes of the
+  # 25): a high cost starts them first, so the rest of the suite runs beside them. ctest orders
+  # by cost, and a fresh tree has no measured costs: without these it would start the chain
+  # after the tests declared before it.
+  set_tests_properties(sanitize.build PROPERTIES COST 100000)
+  set_tests_properties(sanitize.suite PROPERTIES COST 90000)
   add_test(NAME build.without_sim
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/without_sim_test.sh ${CMAKE_SOURCE_DIR}
                    ${CMAKE_BINARY_DIR}/without_sim)

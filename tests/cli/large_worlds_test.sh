@@ -2,14 +2,21 @@
 # The survey scenarios of the three large worlds run to the end of their routes (their
 # expectations: the route completes within 5 cm of its goal), the robot stands still at each
 # checkpoint for its dwell, climbs to the upper deck of building_parking, and the spinning
-# lidar delivers every scan and the total station's setups see the prism most of the time.
+# lidar delivers every scan and the total station's setups see the prism most of the time. Each
+# is run twice: the two runs' outputs are byte-identical (cli.outputs_survive leaves these
+# worlds to this test).
 set -eu
 bin=$1
 scenarios=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+source "$(dirname "$0")/output_digest.sh"
 for world in building_parking underground_parking flyover; do
   "$bin" run "$scenarios/$world.yaml" --out "$work/$world" >/dev/null
+  "$bin" run "$scenarios/$world.yaml" --out "$work/$world-again" >/dev/null
+  if [ "$(output_digest "$work/$world")" != "$(output_digest "$work/$world-again")" ]; then
+    echo "FAIL $world: two runs differ"; exit 1
+  fi
   python3 - "$work/$world" "$scenarios/$world.yaml" "$world" <<'PY'
 import json, math, sys
 out, scenario, world = sys.argv[1], sys.argv[2], sys.argv[3]

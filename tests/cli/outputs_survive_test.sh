@@ -2,6 +2,7 @@
 # Outputs survive: SIGKILL in the middle of a run leaves no output directory (only its staging
 # folder, which the next run into the same place removes), and every shipped scenario, run
 # twice, gives byte-identical outputs (hashes of every file but the wall-clock "timing" block).
+# The three large worlds are run twice and compared by cli.large_worlds, which runs them anyway.
 set -u
 bin=$1
 root=$2
@@ -25,13 +26,10 @@ else
     echo "ok   SIGKILL leaves no output; the next run clears its staging folder"
   fi
 fi
-digest() {  # DIR: a hash of every output file, metrics.json without its timing block
-  (cd "$1" && find . -type f ! -name metrics.json | sort | xargs sha256sum
-   python3 -c 'import json; d=json.load(open("metrics.json")); d.pop("timing"); print(json.dumps(d))' |
-     sha256sum)
-}
+source "$(dirname "$0")/output_digest.sh"
 for scenario in "$root"/scenarios/*.yaml; do
   name=$(basename "$scenario" .yaml)
+  case $name in building_parking | underground_parking | flyover) continue ;; esac
   extra=()
   # The all-sensors scenario renders RGB-D and records 3D clouds: its first 5 s are enough.
   [ "$name" = all_sensors ] && extra=(--set duration=5 --set expect={} --record-sensors)
@@ -39,10 +37,10 @@ for scenario in "$root"/scenarios/*.yaml; do
   "$bin" run "$scenario" "${extra[@]}" --out "$work/$name-2" >/dev/null 2>&1
   if [ ! -e "$work/$name-1/run.json" ]; then
     echo "FAIL $name did not run"; failures=$((failures + 1))
-  elif [ "$(digest "$work/$name-1")" != "$(digest "$work/$name-2")" ]; then
+  elif [ "$(output_digest "$work/$name-1")" != "$(output_digest "$work/$name-2")" ]; then
     echo "FAIL $name: two runs differ"; failures=$((failures + 1))
   else
-    echo "ok   $name: $(digest "$work/$name-1" | wc -l) files hashed equal twice"
+    echo "ok   $name: $(output_digest "$work/$name-1" | wc -l) files hashed equal twice"
   fi
 done
 echo "$((failures == 0 ? 1 : 0)) passed, $failures failed"
