@@ -23,7 +23,7 @@ add_library(slam_core
   src/lidar3d/AdaptiveThreshold.cpp
   src/lidar3d/CloudFilters.cpp
   src/lidar3d/LidarOdometry3d.cpp
-  src/lidar3d/PointToPointIcp3d.cpp
+  src/lidar3d/VoxelMapIcp3d.cpp
   src/lidar3d/VoxelCentroidMap.cpp
   src/lidar3d/VoxelHashMap.cpp
   src/mapping/OccupancyGrid.cpp

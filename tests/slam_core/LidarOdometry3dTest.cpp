@@ -1,5 +1,5 @@
 // lidar_odom_3d's parts on synthetic fixtures with known answers: SE(3) exp/log, the voxel hash
-// map, point-to-point ICP, the adaptive threshold, PCL's filters, and the odometry driven
+// map, ICP against the voxel map, the adaptive threshold, PCL's filters, and the odometry driven
 // through an analytic room by a simulated spinning lidar.
 #include <gtest/gtest.h>
 #include <pcl/filters/statistical_outlier_removal.h>
@@ -15,9 +15,9 @@
 #include "slam_core/lidar3d/AdaptiveThreshold.h"
 #include "slam_core/lidar3d/CloudFilters.h"
 #include "slam_core/lidar3d/LidarOdometry3d.h"
-#include "slam_core/lidar3d/PointToPointIcp3d.h"
 #include "slam_core/lidar3d/VoxelCentroidMap.h"
 #include "slam_core/lidar3d/VoxelHashMap.h"
+#include "slam_core/lidar3d/VoxelMapIcp3d.h"
 #include "slam_core/pipelines/LidarOdometry3dPipeline.h"
 
 namespace slamsim::core {
@@ -156,7 +156,7 @@ std::vector<Eigen::Vector3d> jittered(std::vector<Eigen::Vector3d> points, doubl
   return points;
 }
 
-TEST(PointToPointIcp3dTest, RecoversAKnownOffset) {
+TEST(VoxelMapIcp3dTest, RecoversAKnownOffset) {
   VoxelHashMap map(0.5, 1000);  // every point kept: this tests ICP, not the map's thinning
   map.add(jittered(roomSurfaces(0.1), 0.1, 1));
   const Eigen::Isometry3d truth = pose(8.0, 4.0, 1.0, 0.02, -0.03, 0.4);
@@ -165,7 +165,7 @@ TEST(PointToPointIcp3dTest, RecoversAKnownOffset) {
   std::vector<Eigen::Vector3d> scan;
   for (size_t i = 0; i < world.size(); i += 7) scan.push_back(truth.inverse() * world[i]);
   const Eigen::Isometry3d guess = truth * pose(0.25, -0.2, 0.05, 0.0, 0.01, -0.06);
-  const PointToPointIcp3dResult r = PointToPointIcp3d().align(scan, map, guess, 1.5, 0.3);
+  const VoxelMapIcp3dResult r = VoxelMapIcp3d().align(scan, map, guess, 1.5, 0.3);
   EXPECT_TRUE(r.converged) << r.iterations;
   EXPECT_LT((r.pose.translation() - truth.translation()).norm(), 2e-3);
   EXPECT_LT(rotationError(r.pose, truth), 1e-3);

@@ -137,7 +137,7 @@ Eigen::Isometry3d LidarOdometry3d::registerScan(Thinned& thinned, const Eigen::I
       redeskew(thinned.source, deskew_velocity, found);
       deskew_velocity = found;
     }
-    const PointToPointIcp3dResult icp =
+    const VoxelMapIcp3dResult icp =
         icp_.align(positionsOf(thinned.source), local_map_, estimate, 3.0 * sigma, sigma / 3.0);
     estimate = icp.pose;
     iterations_ += icp.iterations;

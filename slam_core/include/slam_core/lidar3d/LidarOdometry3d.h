@@ -9,9 +9,9 @@
 #include "slam_core/geometry/Se3.h"
 #include "slam_core/lidar3d/AdaptiveThreshold.h"
 #include "slam_core/lidar3d/CloudFilters.h"
-#include "slam_core/lidar3d/PointToPointIcp3d.h"
 #include "slam_core/lidar3d/VoxelCentroidMap.h"
 #include "slam_core/lidar3d/VoxelHashMap.h"
+#include "slam_core/lidar3d/VoxelMapIcp3d.h"
 #include "slam_core/messages/PointCloud.h"
 
 namespace slamsim::core {
@@ -38,7 +38,7 @@ struct LidarOdometry3dSettings {
   // Predict each scan's motion from the wheel odometry when there is any (a ground robot's
   // usual prior); off, the prediction is KISS-ICP's constant velocity alone.
   bool wheel_odometry = true;
-  PointToPointIcp3dSettings icp;
+  VoxelMapIcp3dSettings icp;
 
   // The scenario keys of lidar_odom_3d's slam: section (config/ConfigFields.h).
   template <class Fields>
@@ -110,7 +110,7 @@ class LidarOdometry3d {
 
  private:
   LidarOdometry3dSettings settings_;
-  PointToPointIcp3d icp_;
+  VoxelMapIcp3d icp_;
   AdaptiveThreshold threshold_;
   VoxelHashMap local_map_;
   VoxelCentroidMap map_;

@@ -1,14 +1,13 @@
-#include "slam_core/lidar3d/PointToPointIcp3d.h"
+#include "slam_core/lidar3d/VoxelMapIcp3d.h"
 
 #include "slam_core/geometry/Se3.h"
 
 namespace slamsim::core {
 
-PointToPointIcp3dResult PointToPointIcp3d::align(const std::vector<Eigen::Vector3d>& scan,
-                                                 const VoxelHashMap& map,
-                                                 const Eigen::Isometry3d& initial,
-                                                 double max_distance, double kernel) const {
-  PointToPointIcp3dResult result;
+VoxelMapIcp3dResult VoxelMapIcp3d::align(const std::vector<Eigen::Vector3d>& scan,
+                                         const VoxelHashMap& map, const Eigen::Isometry3d& initial,
+                                         double max_distance, double kernel) const {
+  VoxelMapIcp3dResult result;
   result.pose = initial;
   if (map.empty() || scan.empty()) return result;
   const double k2 = kernel * kernel;

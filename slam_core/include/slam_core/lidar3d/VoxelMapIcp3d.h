@@ -7,7 +7,7 @@
 
 namespace slamsim::core {
 
-struct PointToPointIcp3dSettings {
+struct VoxelMapIcp3dSettings {
   // Point to plane where the map point's voxel is planar (fast convergence, no pull towards
   // where past scans' rings happened to fall); point to point everywhere is KISS-ICP's own.
   bool point_to_plane = true;
@@ -15,7 +15,7 @@ struct PointToPointIcp3dSettings {
   double convergence = 1e-4;  // stop when an update's norm (m and rad together) is below this
 };
 
-struct PointToPointIcp3dResult {
+struct VoxelMapIcp3dResult {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   int iterations = 0;
   size_t correspondences = 0;  // in the last iteration
@@ -29,18 +29,17 @@ struct PointToPointIcp3dResult {
 // Vizzo et al. 2023). With point_to_plane, the residual is the distance to the map point's
 // plane where its voxel is planar, a voxel whose points lie along a line (one ring's arc) is
 // not used, and the rest are matched point to point.
-class PointToPointIcp3d {
+class VoxelMapIcp3d {
  public:
-  explicit PointToPointIcp3d(const PointToPointIcp3dSettings& settings = {})
-      : settings_(settings) {}
+  explicit VoxelMapIcp3d(const VoxelMapIcp3dSettings& settings = {}) : settings_(settings) {}
 
   // `scan` in the frame whose map pose is sought; `initial` that frame's predicted map pose.
-  PointToPointIcp3dResult align(const std::vector<Eigen::Vector3d>& scan, const VoxelHashMap& map,
-                                const Eigen::Isometry3d& initial, double max_distance,
-                                double kernel) const;
+  VoxelMapIcp3dResult align(const std::vector<Eigen::Vector3d>& scan, const VoxelHashMap& map,
+                            const Eigen::Isometry3d& initial, double max_distance,
+                            double kernel) const;
 
  private:
-  PointToPointIcp3dSettings settings_;
+  VoxelMapIcp3dSettings settings_;
 };
 
 }  // namespace slamsim::core
