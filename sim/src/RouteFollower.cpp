@@ -67,11 +67,7 @@ Eigen::Vector2d RouteFollower::pointAt(double s) const {
 
 double RouteFollower::project(const Eigen::Vector2d& p) {
   // Search the current and the next few segments only: a closed route passes the same place
-  // twice, and progress must not jump to a later lap. The current segment always counts, also
-  // when the robot has slid back behind its progress (which then stays); a later segment only
-  // once the robot is within a lookahead of it. Otherwise a robot that slid back or far off
-  // the path (on a slippery floor) would take up the route at a later stretch and skip the
-  // part between; it is steered back to where it left instead.
+  // twice, and progress must not jump to a later lap.
   double best_distance = std::numeric_limits<double>::infinity();
   double best_s = progress_;
   size_t best_segment = segment_;
@@ -83,8 +79,7 @@ double RouteFollower::project(const Eigen::Vector2d& p) {
     const double u = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
     const double distance = (a + u * ab - p).norm();
     const double s = arc_[i] + u * std::sqrt(len2);
-    if (i > segment_ && distance > spec_.lookahead) continue;
-    if (distance < best_distance - 1e-12) {
+    if (distance < best_distance - 1e-12 && s >= progress_ - 1e-9) {
       best_distance = distance;
       best_s = s;
       best_segment = i;

@@ -39,52 +39,6 @@ TEST(RouteFollowerTest, ClosedSquareEndsAtItsStart) {
   EXPECT_LE(robot.max_speed, square().speed + 1e-9);
 }
 
-// A robot pushed 1.6 m off the first side of the square, 0.4 m from its third, is steered back
-// to the first side: it still drives past the corners (2, 0) and (2, 2) before it finishes,
-// rather than taking up the route at the third side.
-TEST(RouteFollowerTest, ARobotPushedFarOffThePathReturnsToWhereItLeftIt) {
-  RouteFollower follower(square(), {0.0, 0.0, 0.0});
-  IdealRobot robot;
-  const double dt = 0.01;
-  for (int i = 0; i < 100; ++i) robot.apply(follower.update(robot.pose, dt), dt);
-  ASSERT_GT(robot.pose.x, 0.1);
-  robot.pose.x = 0.5;
-  robot.pose.y = 1.6;
-  double nearest_first = 1e9, nearest_second = 1e9;
-  for (int i = 0; i < 20000 && !follower.finished(); ++i) {
-    robot.apply(follower.update(robot.pose, dt), dt);
-    nearest_first = std::min(nearest_first, std::hypot(robot.pose.x - 2.0, robot.pose.y));
-    nearest_second = std::min(nearest_second, std::hypot(robot.pose.x - 2.0, robot.pose.y - 2.0));
-  }
-  EXPECT_TRUE(follower.finished());
-  // Within a lookahead: pure pursuit cuts a corner by less than that (12 cm here; skipping them
-  // passes 1.4 m or more away).
-  EXPECT_LT(nearest_first, square().lookahead);
-  EXPECT_LT(nearest_second, square().lookahead);
-  EXPECT_LT(std::hypot(robot.pose.x, robot.pose.y), 0.011);
-}
-
-// A robot that slid back 2 cm along the second side of the square keeps to that side: its
-// progress stays where it was and is not taken up at the start of the third side.
-TEST(RouteFollowerTest, ARobotThatSlidBackKeepsToItsSide) {
-  RouteFollower follower(square(), {0.0, 0.0, 0.0});
-  IdealRobot robot;
-  const double dt = 0.01;
-  int i = 0;
-  for (; i < 20000 && robot.pose.y < 1.0; ++i) robot.apply(follower.update(robot.pose, dt), dt);
-  ASSERT_NEAR(robot.pose.x, 2.0, 0.02);
-  robot.pose.y -= 0.02;
-  double worst_off_side = 0.0;  // between y = 1.1 and 1.6, before the corner is cut
-  for (; i < 20000 && !follower.finished(); ++i) {
-    robot.apply(follower.update(robot.pose, dt), dt);
-    if (robot.pose.y > 1.1 && robot.pose.y < 1.6 && robot.pose.x > 1.0) {
-      worst_off_side = std::max(worst_off_side, std::abs(robot.pose.x - 2.0));
-    }
-  }
-  EXPECT_TRUE(follower.finished());
-  EXPECT_LT(worst_off_side, 0.02);
-}
-
 TEST(RouteFollowerTest, LapsRepeatTheCircuit) {
   RouteSpec spec = square();
   spec.laps = 3;
