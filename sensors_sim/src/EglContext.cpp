@@ -59,11 +59,13 @@ std::map<EGLDisplay, int>& displayUsers() {
 
 void retainDisplay(EGLDisplay d) { ++displayUsers()[d]; }
 
-void releaseDisplay(EGLDisplay d) {
+// Whether this was the display's last context (and the display is now terminated).
+bool releaseDisplay(EGLDisplay d) {
   auto it = displayUsers().find(d);
-  if (it == displayUsers().end() || --it->second > 0) return;
+  if (it == displayUsers().end() || --it->second > 0) return false;
   displayUsers().erase(it);
   eglTerminate(d);
+  return true;
 }
 
 }  // namespace
@@ -129,11 +131,9 @@ EglContext::~EglContext() {
   if (display_ != nullptr) {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (context_ != nullptr) eglDestroyContext(display_, context_);
-    const bool last = displayUsers().count(display_) == 1 && displayUsers()[display_] == 1;
-    releaseDisplay(display_);
     // The thread's EGL state (current API, error) lives until released or until exit; it is
     // released with the last context, not under another still in use.
-    if (last) eglReleaseThread();
+    if (releaseDisplay(display_)) eglReleaseThread();
   }
 }
 

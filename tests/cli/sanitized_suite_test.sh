@@ -8,9 +8,10 @@
 # twice, the determinism triple run, the 3D odometry's command-line checks, the two ray casters'
 # whole runs compared, the 30-run sweep test and the Slurm sweep), which take 20 minutes or more
 # under the sanitizers while their code runs in the other tests, and the 3D odometry's 40 s
-# drive in building_parking (two minutes here; LidarOdometry3dTest runs the same code). The tests that render through EGL (the RGB-D camera, the viewer's window)
-# run without leak checking: Mesa's driver leaves 112 bytes allocated in a module it unloads,
-# which LeakSanitizer cannot attribute (and so cannot suppress).
+# drive in building_parking (two minutes here; LidarOdometry3dTest runs the same code). The
+# tests that render through EGL (the RGB-D camera, the viewer's window) run without leak
+# checking: Mesa's driver leaves 112 bytes allocated in a module it unloads, which
+# LeakSanitizer cannot attribute (and so cannot suppress).
 set -eu
 build_dir=$1
 skip=(-LE slow)
