@@ -69,6 +69,7 @@ bad "unknown matcher" "matcher" "$bin" dataset "$data/aces.clf.bz2" --matcher ma
 bad "pipeline needing an IMU" "needs an IMU" "$bin" dataset "$data/aces.clf.bz2" --pipeline ekf_lei --out "$work/bad"
 bad "bad particle count" "particles" "$bin" dataset "$data/aces.clf.bz2" --pipeline gmapping --set particles=0 --out "$work/bad"
 bad "bad KLD schedule" "kld.schedule" "$bin" dataset "$data/aces.clf.bz2" --pipeline gmapping_improved --set kld.schedule=often --out "$work/bad"
+bad "bad online pose" "online_pose" "$bin" dataset "$data/aces.clf.bz2" --pipeline gmapping_improved --set online_pose=mean --out "$work/bad"
 bad "KLD key on gmapping" "kld" "$bin" dataset "$data/aces.clf.bz2" --pipeline gmapping --set kld.epsilon=0.1 --out "$work/bad"
 bad "bad pipeline setting" "loop_closure.threshold" "$bin" dataset "$data/aces.clf.bz2" --pipeline graph --set loop_closure.threshold=2 --out "$work/bad"
 bad "missing relations" "cannot read" "$bin" dataset "$data/aces.clf.bz2" --relations "$work/none" --out "$work/bad"
