@@ -31,7 +31,7 @@ void printRunSummary(const harness::ScenarioConfig& config, const harness::RunRe
               slam_files.c_str(), record_sensors ? ",sensors/" : "");
   if (result.trajectory_errors) {
     std::printf("slam %s: ATE RMSE %.4f m (aligned %.4f), RPE %.4f m/m",
-                config.slam_pipeline.c_str(), result.trajectory_errors->ate_rmse,
+                config.slam->name().c_str(), result.trajectory_errors->ate_rmse,
                 result.trajectory_errors->ate_rmse_aligned, result.trajectory_errors->rpe_per_m);
     if (result.map_agreement) {
       std::printf(", map precision %.3f recall %.3f IoU %.3f", result.map_agreement->precision,

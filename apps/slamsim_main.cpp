@@ -80,13 +80,15 @@ int replayCommand(const harness::ReplayOptions& options, const std::string& out,
   const harness::ReplayResult replay = harness::runReplay(options, resources);
   harness::writeReplayOutputs(staging.path(), options, replay);
   staging.commit();
-  std::printf(
-      "%s: %lld scans, %lld 3D scans, %lld odometry, %lld IMU messages through %s in %.2f s "
-      "wall, seed %llu\n",
-      options.run_dir.c_str(), static_cast<long long>(replay.inputs.scans),
-      static_cast<long long>(replay.inputs.clouds), static_cast<long long>(replay.inputs.odometry),
-      static_cast<long long>(replay.inputs.imu), replay.pipeline.c_str(), replay.wall_time,
-      static_cast<unsigned long long>(replay.seed));
+  std::string held;
+  for (core::MessageKind kind : core::allMessageKinds()) {
+    const long long n = static_cast<long long>(replay.inputs.of(kind));
+    if (n > 0)
+      held += (held.empty() ? "" : ", ") + std::to_string(n) + " " + core::messageKindName(kind);
+  }
+  std::printf("%s: %s messages through %s in %.2f s wall, seed %llu\n", options.run_dir.c_str(),
+              held.empty() ? "no" : held.c_str(), replay.pipeline.c_str(), replay.wall_time,
+              static_cast<unsigned long long>(replay.seed));
   const harness::RunResult& r = replay.result;
   if (r.trajectory_errors) {
     std::printf("slam %s: ATE RMSE %.4f m (aligned %.4f), online %.4f m\n", replay.pipeline.c_str(),

@@ -39,6 +39,7 @@ if(SLAMSIM_WITH_SIM)
     src/ScenarioRunner.cpp
     src/SensorRecorder.cpp
     src/SensorRegistry.cpp
+    src/SensorsConfig.cpp
     src/StudySpec.cpp
     src/SweepPlan.cpp
     src/SweepReport.cpp

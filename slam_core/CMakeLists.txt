@@ -29,6 +29,7 @@ add_library(slam_core
   src/mapping/OccupancyGrid.cpp
   src/mapping/OccupancyRaster.cpp
   src/mapping/ScanArchive.cpp
+  src/messages/SlamMessage.cpp
   src/odometry/MecanumKinematics.cpp
   src/odometry/OdometryBuffer.cpp
   src/odometry/WheelOdometry.cpp

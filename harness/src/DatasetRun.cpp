@@ -55,14 +55,13 @@ std::shared_ptr<const core::PipelineSettings> readSettings(const core::PipelineE
   return settings;
 }
 
-// A CARMEN log has wheel odometry (inside every laser line) and 2D scans, never an IMU or a
-// 3D lidar.
+// A CARMEN log has wheel odometry (inside every laser line) and 2D scans, nothing else.
 void checkInputs(const core::PipelineEntry& entry, const std::string& log_path) {
-  const std::pair<bool, const char*> missing[] = {{entry.needs.imu, "an IMU"},
-                                                  {entry.needs.lidar3d, "a 3D lidar"}};
-  for (const auto& [needed, what] : missing) {
-    if (!needed) continue;
-    throw config::ConfigError("--pipeline " + entry.name + ": needs " + what + ", and " + log_path +
+  const core::MessageKinds in_log = {core::MessageKind::kOdometry, core::MessageKind::kLidar2d};
+  for (core::MessageKind kind : entry.inputs.required.list()) {
+    if (in_log.contains(kind)) continue;
+    throw config::ConfigError("--pipeline " + entry.name + ": needs " +
+                              core::messageKindDescription(kind) + ", and " + log_path +
                               " has none (CARMEN logs carry odometry and laser only)");
   }
 }
@@ -129,6 +128,7 @@ DatasetResult runDataset(const DatasetOptions& options) {
   result.no_return_range = log.no_return_range;
 
   std::unique_ptr<core::SlamPipeline> pipeline;
+  const bool uses_odometry = entry->inputs.used().contains(core::MessageKind::kOdometry);
   std::vector<double> stamps;  // each scan's original stamp, the key of the relations
   std::vector<core::StampedPose3> odometry;
   std::vector<core::PoseEstimate> online;
@@ -137,10 +137,12 @@ DatasetResult runDataset(const DatasetOptions& options) {
     // The map frame is the first odometry pose; the filters integrate the monotonic time
     // (Intel's stamps jitter backwards), the outputs keep the original stamps.
     if (!pipeline) pipeline = entry->create(*settings, m.odometry, options.seed);
-    pipeline->addOdometry({m.monotonic_time, m.odometry, std::nullopt});
-    core::LidarScan scan = m.scan;
-    scan.time = m.monotonic_time;
-    online.push_back(pipeline->addScan(scan, m.odometry.between(m.laser)));
+    if (uses_odometry) {
+      core::dispatch(*pipeline, core::OdometryReading{m.monotonic_time, m.odometry, std::nullopt});
+    }
+    core::ScanMessage scan{m.scan, m.odometry.between(m.laser)};
+    scan.scan.time = m.monotonic_time;
+    online.push_back(std::get<core::PoseEstimate>(core::dispatch(*pipeline, scan)));
     stamps.push_back(m.time);
     odometry.push_back(core::toPose3(m.odometry, m.time));
   }

@@ -25,7 +25,7 @@ std::vector<FaultInjector::Active> FaultInjector::active(std::initializer_list<F
 
 void FaultInjector::lidarScan(core::LidarScan& scan) {
   for (const Active& a : active({FaultType::kLidarBlackout}, scan.time)) {
-    if (a.fault->lidar != FaultLidar::kLidar2d) continue;
+    if (a.fault->sensor != "lidar2d") continue;
     std::fill(scan.ranges.begin(), scan.ranges.end(), core::LidarScan::kNoReturn);
     ++*a.affected;
   }
@@ -33,7 +33,7 @@ void FaultInjector::lidarScan(core::LidarScan& scan) {
 
 void FaultInjector::lidarCloud(core::PointCloud& cloud) {
   for (const Active& a : active({FaultType::kLidarBlackout}, cloud.time)) {
-    if (a.fault->lidar != FaultLidar::kLidar3d) continue;
+    if (a.fault->sensor != "lidar3d") continue;
     cloud.points.clear();
     ++*a.affected;
   }
@@ -102,7 +102,7 @@ bool FaultInjector::totalStation(core::TotalStationObservation& o, const Eigen::
   return true;
 }
 
-std::optional<double> FaultInjector::arrival(FaultStream stream, double time) {
+std::optional<double> FaultInjector::arrival(core::MessageKind stream, double time) {
   double when = time;
   for (const Active& a : active({FaultType::kDelay, FaultType::kDrop}, time)) {
     const Fault& f = *a.fault;

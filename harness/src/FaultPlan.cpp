@@ -1,10 +1,10 @@
 #include "harness/FaultPlan.h"
 
+#include <algorithm>
 #include <sstream>
 #include <utility>
 
 #include "config/ConfigNode.h"
-#include "harness/ScenarioConfig.h"
 
 namespace slamsim::harness {
 namespace {
@@ -23,35 +23,19 @@ const std::vector<std::pair<std::string, FaultType>>& typeNames() {
   return names;
 }
 
-// The sensor a fault acts on, and whether the scenario enables it.
-std::pair<const char*, bool> sensorOf(const Fault& fault, const SensorsConfig& sensors) {
-  switch (fault.type) {
-    case FaultType::kLidarBlackout:
-      return fault.lidar == FaultLidar::kLidar2d
-                 ? std::make_pair("lidar2d", sensors.lidar2d.has_value())
-                 : std::make_pair("lidar3d", sensors.lidar3d.has_value());
-    case FaultType::kImuSpikes:
-    case FaultType::kImuSaturation:
-      return {"imu", sensors.imu.has_value()};
-    case FaultType::kEncoderSlip:
-    case FaultType::kEncoderStuck:
-      return {"encoders", sensors.encoders.has_value()};
-    case FaultType::kTotalStationOutliers:
-    case FaultType::kTotalStationOcclusion:
-      return {"total_station", sensors.total_station.has_value()};
-    case FaultType::kDelay:
-    case FaultType::kDrop:
-      break;
+// The sensors a fault of `type` may act on: those that take it, or for a transport fault those
+// that send the SLAM side messages.
+std::vector<const FaultTarget*> candidates(FaultType type,
+                                           const std::vector<FaultTarget>& targets) {
+  const bool transport = type == FaultType::kDelay || type == FaultType::kDrop;
+  std::vector<const FaultTarget*> out;
+  for (const FaultTarget& t : targets) {
+    const bool takes = transport
+                           ? t.stream.has_value()
+                           : std::find(t.faults.begin(), t.faults.end(), type) != t.faults.end();
+    if (takes) out.push_back(&t);
   }
-  switch (fault.stream) {
-    case FaultStream::kEncoders:
-      return {"encoders", sensors.encoders.has_value()};
-    case FaultStream::kImu:
-      return {"imu", sensors.imu.has_value()};
-    case FaultStream::kLidar2d:
-      break;
-  }
-  return {"lidar2d", sensors.lidar2d.has_value()};
+  return out;
 }
 
 // Collects the keys a fault's fields() lists, to ask for those without a default.
@@ -74,7 +58,7 @@ bool hasDefault(const std::string& key) {
 }
 
 Fault readFault(const config::ConfigNode& node, const std::string& name, double duration,
-                const SensorsConfig& sensors) {
+                const std::vector<FaultTarget>& targets) {
   Fault fault;
   fault.name = name;
   std::vector<std::string> allowed;
@@ -83,6 +67,9 @@ Fault readFault(const config::ConfigNode& node, const std::string& name, double 
   for (const auto& [type_name, value] : typeNames()) {
     if (type_name == type) fault.type = value;
   }
+  const std::vector<const FaultTarget*> options = candidates(fault.type, targets);
+  for (const FaultTarget* t : options) fault.sensor_choices.push_back(t->sensor);
+  if (!options.empty()) fault.sensor = options.front()->sensor;  // the default where one may choose
   KeyList listed;
   fault.fields(listed);
   for (const std::string& key : listed.keys) {
@@ -96,10 +83,15 @@ Fault readFault(const config::ConfigNode& node, const std::string& name, double 
     text << "is after the run ends (duration " << duration << " s)";
     node.fail("end", text.str());
   }
-  const auto [sensor, enabled] = sensorOf(fault, sensors);
-  if (!enabled) {
-    node.fail("type", type + " acts on sensors." + sensor + ", which is not enabled");
+  const FaultTarget* target = nullptr;
+  for (const FaultTarget* t : options) {
+    if (t->sensor == fault.sensor) target = t;
   }
+  if (target == nullptr) node.fail("type", type + " acts on no sensor of this scenario");
+  if (!target->enabled) {
+    node.fail("type", type + " acts on sensors." + fault.sensor + ", which is not enabled");
+  }
+  if (target->stream) fault.stream = *target->stream;
   return fault;
 }
 
@@ -131,10 +123,10 @@ nlohmann::ordered_json FaultPlan::toJson() const {
 }
 
 FaultPlan readFaultPlan(const config::ConfigNode& section, double duration,
-                        const SensorsConfig& sensors) {
+                        const std::vector<FaultTarget>& targets) {
   FaultPlan plan;
   for (const std::string& name : section.keys()) {
-    plan.faults.push_back(readFault(section.child(name), name, duration, sensors));
+    plan.faults.push_back(readFault(section.child(name), name, duration, targets));
   }
   section.done();
   return plan;

@@ -32,7 +32,7 @@ LiveRun::LiveRun(const ScenarioConfig& config, const RunOptions& options)
       drive_(scene_),
       commands_(config.drive),
       clock_(config.physics.dt),
-      odometry_(robot_.kinematics(), config.start),
+      passed_on_(SensorRegistry::instance().pipelineInputs(config.sensors)),
       faults_(config.faults, config.seed) {
   if (!config.route.waypoints.empty()) {
     follower_ = std::make_unique<sim::RouteFollower>(config.route, config.start);
@@ -56,22 +56,17 @@ double LiveRun::wallTime() const {
 // The pipeline (if any) behind the SLAM feed, which is recorded when the run records.
 void LiveRun::createPipeline() {
   std::unique_ptr<core::SlamPipeline> pipeline;
-  core::PipelineInputs needs;
-  if (config_.slam_pipeline != "none") {
-    const core::PipelineEntry& entry =
-        core::PipelineRegistry::instance().find(config_.slam_pipeline);
+  core::PipelineInputs inputs;
+  if (config_.slam) {
     // The harness shares the start frame: the map's origin is the start pose.
-    pipeline = entry.create(*config_.slam_settings, config_.start, config_.seed);
-    needs = entry.needs;
+    pipeline = config_.slam->entry->create(*config_.slam->settings, config_.start, config_.seed);
+    inputs = config_.slam->entry->inputs;
   }
   if (recorder_) {
     input_log_ = std::make_unique<SlamInputLogWriter>(options_.record_dir + "/slam_inputs.bin");
   }
-  feed_ = std::make_unique<SlamFeed>(std::move(pipeline), needs, input_log_.get());
+  feed_ = std::make_unique<SlamFeed>(std::move(pipeline), inputs, input_log_.get());
   feed_->start3d(core::toIsometry(scene_.basePose(0.0)));
-  if (config_.sensors.encoders) {
-    feed_->odometry({0.0, odometry_.pose(), odometry_.velocity()});
-  }
 }
 
 void LiveRun::addDrive() {
@@ -167,54 +162,53 @@ const sensors::RayCaster& LiveRun::rays() {
   return *rays_;
 }
 
-// Every message goes through the transport faults to the SLAM feed, pipeline or not, so that a
-// recording holds what any pipeline could have been handed.
-void LiveRun::wheelEncoders(double time, const core::WheelEncoderSample& sample) {
-  odometry_.update(sample);
-  if (recorder_) recorder_->odometry(time, odometry_.pose(), odometry_.velocity());
-  const core::OdometryReading reading{sample.time, odometry_.pose(), odometry_.velocity()};
-  deliver(FaultStream::kEncoders, time, [this, reading] { feed_->odometry(reading); });
+void LiveRun::startMessage(core::SlamMessage message) {
+  if (passed_on_.contains(core::kindOf(message))) feed_->message(message, {});
 }
 
-void LiveRun::imu(const core::ImuSample& sample) {
-  deliver(FaultStream::kImu, sample.time, [this, sample] { feed_->imu(sample); });
+// Every message goes through the transport faults to the SLAM feed, pipeline or not, so that a
+// recording holds what any pipeline could have been handed.
+void LiveRun::publish(core::SlamMessage message, const MessageTruth& truth, double sent) {
+  const core::MessageKind kind = core::kindOf(message);
+  if (!passed_on_.contains(kind)) return;
+  if (options_.live_view) show(message);
+  const std::optional<double> arrival = faults_.arrival(kind, sent);
+  if (!arrival) return;
+  delivery_.send(sent, *arrival,
+                 [this, message = std::move(message), truth] { feed_->message(message, truth); });
 }
 
 // The scan's ground truth is that of the steps that measured its first and its last beam.
-void LiveRun::scanCompleted(const core::LidarScan& scan, const core::Pose2& laser_in_base) {
-  if (options_.live_view && config_.sensors.lidar2d) {
+MessageTruth LiveRun::scanCompleted(double start, double end) {
+  feed_->scanTruth(start, truth_at_scan_start_, end, scene_.basePose2());
+  MessageTruth truth;
+  truth.base2d = truth_at_scan_start_;
+  return truth;
+}
+
+MessageTruth LiveRun::truthNow() const {
+  MessageTruth truth;
+  truth.base2d = scene_.basePose2();
+  truth.base3d = scene_.basePose(clock_.time());
+  return truth;
+}
+
+void LiveRun::show(const core::SlamMessage& message) {
+  if (const auto* m = std::get_if<core::ScanMessage>(&message)) {
+    if (!config_.sensors.lidar2d) return;
     const sensors::SiteFrame site =
         sensors::SiteFrame::of(scene_.data(), scene_.mountSite(config_.sensors.lidar2d->mount));
-    live_.scan = scan;
+    live_.scan = m->scan;
     live_.laser_in_world.linear() = site.rotation;
     live_.laser_in_world.translation() = site.position;
+  } else if (const auto* m = std::get_if<core::CloudMessage>(&message)) {
+    live_.cloud = m->cloud;
+    live_.lidar3d_in_world = core::toIsometry(scene_.basePose(0.0)) * m->sensor_in_base;
+  } else if (const auto* m = std::get_if<core::TotalStationMessage>(&message)) {
+    if (m->observation.target != "prism") return;
+    live_.prism = m->observation;
+    live_.station_position = m->station_position;
   }
-  const double end = scan.time + (scan.beam_time.empty() ? 0.0 : scan.beam_time.back());
-  feed_->scanTruth(scan.time, truth_at_scan_start_, end, scene_.basePose2());
-  deliver(FaultStream::kLidar2d, end, [this, scan, laser_in_base, truth = truth_at_scan_start_] {
-    feed_->scan(scan, laser_in_base, truth);
-  });
-}
-
-void LiveRun::cloudCompleted(const core::PointCloud& cloud,
-                             const Eigen::Isometry3d& sensor_in_base) {
-  if (options_.live_view) {
-    live_.cloud = cloud;
-    live_.lidar3d_in_world = core::toIsometry(scene_.basePose(0.0)) * sensor_in_base;
-  }
-  feed_->cloud(cloud, sensor_in_base, scene_.basePose(clock_.time()), scene_.basePose2());
-}
-
-void LiveRun::totalStation(const core::TotalStationObservation& o,
-                           const Eigen::Vector3d& station_position) {
-  if (!options_.live_view) return;
-  live_.prism = o;
-  live_.station_position = station_position;
-}
-
-void LiveRun::deliver(FaultStream stream, double now, std::function<void()> to_pipeline) {
-  const std::optional<double> arrival = faults_.arrival(stream, now);
-  if (arrival) delivery_.send(now, *arrival, std::move(to_pipeline));
 }
 
 }  // namespace slamsim::harness

@@ -74,16 +74,29 @@ std::shared_ptr<const core::PipelineSettings> readSettings(const core::PipelineE
 
 void checkInputs(const core::PipelineEntry& entry, const SlamInputCounts& have,
                  const std::string& dir) {
-  const auto lacking = [&](bool needed, std::int64_t count, const char* what) {
-    if (needed && count == 0) {
-      throw config::ConfigError("replay: pipeline " + entry.name + " needs " + what +
-                                "; the recording in " + dir + " has none");
-    }
-  };
-  lacking(entry.needs.wheel_odometry, have.odometry, "wheel odometry");
-  lacking(entry.needs.imu, have.imu, "an IMU");
-  lacking(entry.needs.lidar2d, have.scans, "2D scans");
-  lacking(entry.needs.lidar3d, have.clouds, "3D scans");
+  for (core::MessageKind kind : entry.inputs.required.list()) {
+    if (have.of(kind) > 0) continue;
+    throw config::ConfigError("replay: pipeline " + entry.name + " needs " +
+                              core::messageKindDescription(kind) + "; the recording in " + dir +
+                              " has none");
+  }
+}
+
+// metrics.json's `inputs`: the recording's messages of each kind. Odometry, IMU samples, scans
+// and clouds are always listed (a recording has held them since its first format), later
+// kinds when the recording has them.
+nlohmann::ordered_json inputsJson(const SlamInputCounts& counts) {
+  using core::MessageKind;
+  const std::pair<MessageKind, const char*> always[] = {{MessageKind::kOdometry, "odometry"},
+                                                        {MessageKind::kImu, "imu"},
+                                                        {MessageKind::kLidar2d, "scans"},
+                                                        {MessageKind::kLidar3d, "clouds"}};
+  nlohmann::ordered_json j;
+  for (const auto& [kind, key] : always) j[key] = counts.of(kind);
+  for (MessageKind kind : {MessageKind::kTotalStation, MessageKind::kRgbd}) {
+    if (counts.of(kind) > 0) j[core::messageKindName(kind)] = counts.of(kind);
+  }
+  return j;
 }
 
 }  // namespace
@@ -106,7 +119,7 @@ ReplayResult runReplay(const ReplayOptions& options, const sim::ResourceLocator&
   const SlamInputLog log = SlamInputLog::load(inputs);
   checkInputs(entry, log.counts(), options.run_dir);
 
-  SlamFeed feed(entry.create(*settings, run.start, replay.seed), entry.needs, nullptr);
+  SlamFeed feed(entry.create(*settings, run.start, replay.seed), entry.inputs, nullptr);
   log.replay(feed);
   replay.inputs = log.counts();
   // The world without the robot: the same static surfaces the live run's map was scored on.
@@ -149,10 +162,7 @@ void writeReplayOutputs(const std::string& dir, const ReplayOptions& options,
   }
   nlohmann::ordered_json metrics;
   metrics["replay_of"] = options.run_dir;
-  metrics["inputs"] = {{"odometry", replay.inputs.odometry},
-                       {"imu", replay.inputs.imu},
-                       {"scans", replay.inputs.scans},
-                       {"clouds", replay.inputs.clouds}};
+  metrics["inputs"] = inputsJson(replay.inputs);
   // The same slam object as the live run's metrics.json, and its timing apart.
   const nlohmann::ordered_json full = r.metricsJson();
   if (full.contains("slam")) metrics["slam"] = full["slam"];

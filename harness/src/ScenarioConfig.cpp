@@ -122,35 +122,34 @@ void readSensors(const ConfigNode& node, ScenarioConfig& config,
   node.done();
 }
 
-// The sensors a pipeline cannot work without must be enabled.
-void checkPipelineInputs(const ConfigNode& slam, const ScenarioConfig& config) {
-  const core::PipelineInputs& needs =
-      core::PipelineRegistry::instance().find(config.slam_pipeline).needs;
-  const SensorsConfig& s = config.sensors;
-  const std::pair<bool, const char*> required[] = {
-      {needs.lidar2d && !s.lidar2d, "lidar2d"},
-      {needs.lidar3d && !s.lidar3d, "lidar3d"},
-      {needs.wheel_odometry && !s.encoders, "encoders"},
-      {needs.imu && !s.imu, "imu"}};
-  for (const auto& [missing, sensor] : required) {
-    if (missing) {
-      slam.fail("pipeline", config.slam_pipeline + " needs sensors." + std::string(sensor));
-    }
+// The messages a pipeline cannot work without must come from an enabled sensor that hands them
+// to pipelines.
+void checkPipelineInputs(const ConfigNode& slam, const SlamChoice& choice,
+                         const SensorsConfig& sensors) {
+  const SensorRegistry& registry = SensorRegistry::instance();
+  const core::MessageKinds offered = registry.pipelineInputs(sensors);
+  for (core::MessageKind kind : choice.entry->inputs.required.list()) {
+    if (offered.contains(kind)) continue;
+    const SensorEntry* sensor = registry.emitterOf(kind);
+    slam.fail("pipeline", choice.name() + " needs " +
+                              (sensor ? "sensors." + sensor->name
+                                      : std::string(core::messageKindDescription(kind)) +
+                                            ", which no sensor gives pipelines"));
   }
 }
 
 // An expectation the pipeline can never be scored on would pass by being left out: 3D scores
 // need a 3D pipeline, occupancy-map scores a pipeline that makes an occupancy map.
-void checkExpectationsApply(const ConfigNode& expect, const ScenarioConfig& config) {
-  const bool in_3d = core::PipelineRegistry::instance().find(config.slam_pipeline).needs.lidar3d;
-  const ExpectConfig& e = config.expect;
+void checkExpectationsApply(const ConfigNode& expect, const ExpectConfig& e,
+                            const SlamChoice& choice) {
+  const bool in_3d = choice.entry->inputs.in3d();
   const std::pair<bool, const char*> scores_3d[] = {
       {e.ate_3d_rmse_max.has_value(), "ate_3d_rmse_max"},
       {e.error_rate_max.has_value(), "error_rate_max"},
       {e.map_cloud_mean_max.has_value(), "map_cloud_mean_max"}};
   for (const auto& [set, key] : scores_3d) {
     if (set && !in_3d)
-      expect.fail(key, config.slam_pipeline + " estimates in 2D; this scores a 3D pipeline");
+      expect.fail(key, choice.name() + " estimates in 2D; this scores a 3D pipeline");
   }
   const std::pair<bool, const char*> scores_map[] = {
       {e.map_iou_min.has_value(), "map_iou_min"},
@@ -158,9 +157,21 @@ void checkExpectationsApply(const ConfigNode& expect, const ScenarioConfig& conf
   for (const auto& [set, key] : scores_map) {
     if (set && in_3d)
       expect.fail(key,
-                  config.slam_pipeline +
+                  choice.name() +
                       " makes a 3D map (map.pcd), not an occupancy map; see map_cloud_mean_max");
   }
+}
+
+// `slam:`: the pipeline by name, resolved into its entry and its settings; none without one.
+std::optional<SlamChoice> readSlam(const ConfigNode& slam) {
+  const std::string name = slam.getString("pipeline", "none", knownPipelineNames());
+  std::optional<SlamChoice> choice;
+  if (name != "none") {
+    const core::PipelineEntry& entry = core::PipelineRegistry::instance().find(name);
+    choice = SlamChoice{&entry, entry.read(slam)};
+  }
+  slam.done();
+  return choice;
 }
 
 void readExpect(const ConfigNode& node, ExpectConfig& expect) {
@@ -244,15 +255,10 @@ ScenarioConfig loadScenario(const ConfigNode& root, const std::string& source,
       gt.getDouble("rate", config.ground_truth_rate, {0.0, 1.0 / config.physics.dt, true, false});
   gt.done();
   readSensors(root.child("sensors"), config, resources);
-  config.faults = readFaultPlan(root.child("faults"), config.duration, config.sensors);
+  config.faults = readFaultPlan(root.child("faults"), config.duration,
+                                SensorRegistry::instance().faultTargets(config.sensors));
   const ConfigNode slam = root.child("slam");
-  config.slam_pipeline = slam.getString("pipeline", "none", knownPipelineNames());
-  if (config.slam_pipeline != "none") {
-    const core::PipelineEntry& entry =
-        core::PipelineRegistry::instance().find(config.slam_pipeline);
-    config.slam_settings = entry.read(slam);
-  }
-  slam.done();
+  config.slam = readSlam(slam);
   const ConfigNode expect = root.child("expect");
   readExpect(expect, config.expect);
   if (config.route.waypoints.empty() &&
@@ -263,12 +269,12 @@ ScenarioConfig loadScenario(const ConfigNode& root, const std::string& source,
   const bool slam_expected = config.expect.ate_rmse_max || config.expect.map_iou_min ||
                              config.expect.map_precision_min || config.expect.ate_3d_rmse_max ||
                              config.expect.error_rate_max || config.expect.map_cloud_mean_max;
-  if (slam_expected && config.slam_pipeline == "none") {
+  if (slam_expected && !config.slam) {
     root.fail("expect", "SLAM expectations (ate_*, error_rate_max, map_*) need a slam.pipeline");
   }
-  if (config.slam_pipeline != "none") {
-    checkPipelineInputs(slam, config);
-    checkExpectationsApply(expect, config);
+  if (config.slam) {
+    checkPipelineInputs(slam, *config.slam, config.sensors);
+    checkExpectationsApply(expect, config.expect, *config.slam);
   }
   config.floorplan_yaml = resources.worldDir(config.world) + "/floorplan.yaml";
   if ((config.expect.map_iou_min || config.expect.map_precision_min) &&
@@ -277,15 +283,6 @@ ScenarioConfig loadScenario(const ConfigNode& root, const std::string& source,
   }
   root.done();
   return config;
-}
-
-nlohmann::ordered_json SensorsConfig::toJson() const {
-  nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  for (const SensorEntry& entry : SensorRegistry::instance().entries()) {
-    if (const auto echo = entry.echo(*this)) j[entry.name] = *echo;
-  }
-  config::FieldEcho(j).choice("raycaster", raycaster, sensors::rayCasterBackendNames());
-  return j;
 }
 
 nlohmann::ordered_json ScenarioConfig::toJson() const {
@@ -341,8 +338,8 @@ nlohmann::ordered_json ScenarioConfig::toJson() const {
   j["ground_truth"] = {{"rate", ground_truth_rate}};
   j["sensors"] = sensors.toJson();
   if (!faults.empty()) j["faults"] = faults.toJson();
-  j["slam"] = {{"pipeline", slam_pipeline}};
-  if (slam_settings) j["slam"].update(slam_settings->echo());
+  j["slam"] = {{"pipeline", slam ? slam->name() : "none"}};
+  if (slam) j["slam"].update(slam->settings->echo());
   nlohmann::ordered_json expect_json = nlohmann::ordered_json::object();
   if (expect.route_end_error_max) expect_json["route_end_error_max"] = *expect.route_end_error_max;
   if (expect.route_complete) expect_json["route_complete"] = *expect.route_complete;

@@ -28,53 +28,46 @@ std::vector<Eigen::Vector3f> referenceSurfaces(const mjModel* model, const mjDat
   return sensors::sampleWorldSurfaces(model, data, sampling);
 }
 
-SlamFeed::SlamFeed(std::unique_ptr<core::SlamPipeline> pipeline, const core::PipelineInputs& needs,
+SlamFeed::SlamFeed(std::unique_ptr<core::SlamPipeline> pipeline, const core::PipelineInputs& inputs,
                    SlamInputSink* log)
-    : pipeline_(std::move(pipeline)), needs_(needs), log_(log) {}
+    : pipeline_(std::move(pipeline)), inputs_(inputs), used_(inputs.used()), log_(log) {}
 
 void SlamFeed::start3d(const Eigen::Isometry3d& base_at_start) {
   if (log_) log_->start3d(base_at_start);
   if (pipeline_) pipeline_->setStart3d(base_at_start);
 }
 
-void SlamFeed::odometry(const core::OdometryReading& reading) {
-  if (log_) log_->odometry(reading);
-  if (pipeline_) pipeline_->addOdometry(reading);
-}
-
-void SlamFeed::imu(const core::ImuSample& sample) {
-  if (log_) log_->imu(sample);
-  if (pipeline_) pipeline_->addImu(sample);
-}
-
 void SlamFeed::scanTruth(double start, const core::Pose2& at_start, double end,
                          const core::Pose2& at_end) {
   if (log_) log_->scanTruth(start, at_start, end, at_end);
-  if (!pipeline_ || !needs_.lidar2d) return;
+  if (!pipeline_ || !used_.contains(core::MessageKind::kLidar2d)) return;
   truth_.add(start, at_start);
   truth_.add(end, at_end);
 }
 
-void SlamFeed::scan(const core::LidarScan& scan, const core::Pose2& laser_in_base,
-                    const core::Pose2& truth_at_start) {
-  if (log_) log_->scan(scan, laser_in_base, truth_at_start);
-  if (!pipeline_ || !needs_.lidar2d) return;
-  truth_.addScanStart(truth_at_start);  // loop closures name scans by the index the pipeline saw
-  online_.push_back(pipeline_->addScan(scan, laser_in_base));
+void SlamFeed::message(const core::SlamMessage& message, const MessageTruth& truth) {
+  if (log_) log_->message(message, truth);
+  if (!pipeline_ || !used_.contains(core::kindOf(message))) return;
+  const core::OnlineEstimate estimate = core::dispatch(*pipeline_, message);
+  if (const auto* e = std::get_if<core::PoseEstimate>(&estimate)) keepOnline2d(*e, truth);
+  if (const auto* e = std::get_if<core::StampedPose3>(&estimate)) keepOnline3d(*e, truth);
+}
+
+// A 2D scan's estimate is scored against the base at its first beam; loop closures name scans
+// by the index the pipeline saw.
+void SlamFeed::keepOnline2d(const core::PoseEstimate& estimate, const MessageTruth& truth) {
+  truth_.addScanStart(*truth.base2d);
+  online_.push_back(estimate);
 }
 
 // A 3D scan is scored against the true pose of the step that cast its last rays, stamped with
 // the time the pipeline gave its estimate.
-void SlamFeed::cloud(const core::PointCloud& cloud, const Eigen::Isometry3d& sensor_in_base,
-                     const core::StampedPose3& truth, const core::Pose2& truth2d) {
-  if (log_) log_->cloud(cloud, sensor_in_base, truth, truth2d);
-  if (!pipeline_ || !needs_.lidar3d) return;
-  const core::StampedPose3 estimate = pipeline_->addCloud(cloud, sensor_in_base);
-  core::StampedPose3 stamped = truth;
+void SlamFeed::keepOnline3d(const core::StampedPose3& estimate, const MessageTruth& truth) {
+  core::StampedPose3 stamped = *truth.base3d;
   stamped.time = estimate.time;
   truth3d_.push_back(stamped);
   online3d_.push_back(estimate);
-  truth_.add(estimate.time, truth2d);
+  truth_.add(estimate.time, *truth.base2d);
   online_.push_back({estimate.time, core::toPose2(estimate)});
 }
 
@@ -84,7 +77,7 @@ void SlamFeed::finish(RunResult& result, const std::string& floorplan_yaml,
   pipeline_->finish();
   const std::vector<core::PoseEstimate> final_poses = pipeline_->trajectory();
   result.estimate = pipeline_->trajectory3d();
-  result.estimate_online = needs_.lidar3d ? online3d_ : toStamped(online_);
+  result.estimate_online = inputs_.in3d() ? online3d_ : toStamped(online_);
   final_pairs_ = truth_.pair(final_poses);
   online_pairs_ = truth_.pair(online_);
   result.trajectory_errors = core::evaluateTrajectory(final_pairs_);
@@ -92,7 +85,7 @@ void SlamFeed::finish(RunResult& result, const std::string& floorplan_yaml,
   result.slam_counters = pipeline_->counters();
   result.slam_files = pipeline_->files();
   result.loop_closures = core::labelLoopClosures(pipeline_->loopClosures(), truth_.atScanStart());
-  if (needs_.lidar3d) {
+  if (inputs_.in3d()) {
     scoreTrajectory3d(result);
     scoreMapCloud(result, sample);
   }

@@ -4,6 +4,9 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <stdexcept>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "slam_core/io/AtomicFile.h"
@@ -13,14 +16,96 @@ namespace slamsim::harness {
 namespace {
 
 constexpr char kHeader[] = "slamsim slam inputs 1\n";
-// Record tags.
-constexpr char kStart3d = 'S', kOdometry = 'O', kImu = 'I', kScanTruth = 'T', kScan = 'L',
-               kCloud = 'C';
-// No scan or cloud of this project comes near these; a larger count is a corrupt file.
-constexpr std::uint32_t kMaxBeams = 1u << 20, kMaxPoints = 1u << 24;
-constexpr size_t kPointBytes = 4 * sizeof(float) + sizeof(std::uint16_t);  // x y z time ring
+// Record tags besides the messages' own (SlamMessage's kLogTag).
+constexpr char kStart3d = 'S', kScanTruth = 'T';
+// No list in a message of this project comes near this; a larger count is a corrupt file.
+constexpr std::uint32_t kMaxItems = 1u << 26;
 
 static_assert(std::numeric_limits<double>::is_iec559, "the log stores IEEE doubles as they are");
+
+template <class T, class = void>
+struct HasFields : std::false_type {};
+template <class T>
+struct HasFields<T, std::void_t<decltype(T::fields(std::declval<T&>(), std::declval<int&>()))>>
+    : std::true_type {};
+
+template <class T>
+struct IsVector : std::false_type {};
+template <class T>
+struct IsVector<std::vector<T>> : std::true_type {};
+
+template <class T>
+struct IsOptional : std::false_type {};
+template <class T>
+struct IsOptional<std::optional<T>> : std::true_type {};
+
+// The bytes a value of T takes at least (a list or a string: its count only), to check a
+// count against what is left of the file before anything is allocated.
+struct MinimumSize {
+  size_t bytes = 0;
+  template <class T>
+  void operator()(const T& value) {
+    if constexpr (std::is_arithmetic_v<T>) {
+      bytes += sizeof(T);
+    } else if constexpr (HasFields<T>::value) {
+      T::fields(value, *this);
+    } else if constexpr (IsVector<T>::value || std::is_same_v<T, std::string>) {
+      bytes += sizeof(std::uint32_t);
+    } else if constexpr (IsOptional<T>::value) {
+      bytes += 1;
+    } else if constexpr (std::is_same_v<T, core::Pose2> || std::is_same_v<T, core::Twist2>) {
+      bytes += 3 * sizeof(double);
+    } else if constexpr (std::is_same_v<T, Eigen::Isometry3d>) {
+      bytes += 16 * sizeof(double);
+    } else {
+      bytes += sizeof(typename T::Scalar) * T::SizeAtCompileTime;  // a fixed Eigen matrix
+    }
+  }
+};
+
+template <class T>
+size_t minimumSize() {
+  MinimumSize size;
+  size(T{});
+  return size.bytes;
+}
+
+// Writes every field of a value, as docs/RECORDING.md lays them out.
+template <class Put>
+struct FieldWriter {
+  Put& put;  // put(const void*, size_t)
+
+  template <class T>
+  void operator()(const T& value) {
+    if constexpr (std::is_arithmetic_v<T>) {
+      put(&value, sizeof value);
+    } else if constexpr (HasFields<T>::value) {
+      T::fields(value, *this);
+    } else if constexpr (IsVector<T>::value) {
+      count(value.size());
+      if constexpr (std::is_arithmetic_v<typename T::value_type>) {
+        put(value.data(), value.size() * sizeof(typename T::value_type));
+      } else {
+        for (const auto& item : value) (*this)(item);
+      }
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      count(value.size());
+      put(value.data(), value.size());
+    } else if constexpr (IsOptional<T>::value) {
+      (*this)(static_cast<std::uint8_t>(value ? 1 : 0));
+      if (value) (*this)(*value);
+    } else if constexpr (std::is_same_v<T, core::Pose2>) {
+      for (double v : {value.x, value.y, value.yaw}) (*this)(v);
+    } else if constexpr (std::is_same_v<T, core::Twist2>) {
+      for (double v : {value.vx, value.vy, value.wz}) (*this)(v);
+    } else if constexpr (std::is_same_v<T, Eigen::Isometry3d>) {
+      put(value.matrix().data(), 16 * sizeof(double));
+    } else {
+      put(value.data(), sizeof(typename T::Scalar) * T::SizeAtCompileTime);
+    }
+  }
+  void count(size_t n) { (*this)(static_cast<std::uint32_t>(n)); }
+};
 
 // Reads fields off the file's bytes, naming the record that ended early.
 class RecordReader {
@@ -39,31 +124,42 @@ class RecordReader {
     std::memcpy(out, bytes_.data() + pos_, n);
     pos_ += n;
   }
-  template <typename T>
+  template <class T>
   T get() {
     T v;
     get(&v, sizeof v);
     return v;
   }
-  core::Pose2 pose() {
-    core::Pose2 p;
-    p.x = get<double>();
-    p.y = get<double>();
-    p.yaw = get<double>();
-    return p;
-  }
-  Eigen::Isometry3d isometry() {
-    Eigen::Isometry3d t;
-    get(t.matrix().data(), 16 * sizeof(double));
-    return t;
-  }
-  // A count of items of `item_bytes` each, which the rest of the file must be able to hold
-  // (checked before anything is allocated for them).
-  std::uint32_t count(std::uint32_t limit, size_t item_bytes) {
-    const auto n = get<std::uint32_t>();
-    if (n > limit) fail("holds an impossible count " + std::to_string(n));
-    if (static_cast<std::uint64_t>(n) * item_bytes > bytes_.size() - pos_) fail("ends early");
-    return n;
+  // Reads every field of `value`, the inverse of FieldWriter.
+  template <class T>
+  void operator()(T& value) {
+    if constexpr (std::is_arithmetic_v<T>) {
+      get(&value, sizeof value);
+    } else if constexpr (HasFields<T>::value) {
+      T::fields(value, *this);
+    } else if constexpr (IsVector<T>::value) {
+      using Item = typename T::value_type;
+      value.resize(count(minimumSize<Item>()));
+      if constexpr (std::is_arithmetic_v<Item>) {
+        get(value.data(), value.size() * sizeof(Item));
+      } else {
+        for (Item& item : value) (*this)(item);
+      }
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      value.resize(count(1));
+      get(value.data(), value.size());
+    } else if constexpr (IsOptional<T>::value) {
+      value.reset();
+      if (get<std::uint8_t>() != 0) (*this)(value.emplace());
+    } else if constexpr (std::is_same_v<T, core::Pose2>) {
+      for (double* v : {&value.x, &value.y, &value.yaw}) (*this)(*v);
+    } else if constexpr (std::is_same_v<T, core::Twist2>) {
+      for (double* v : {&value.vx, &value.vy, &value.wz}) (*this)(*v);
+    } else if constexpr (std::is_same_v<T, Eigen::Isometry3d>) {
+      get(value.matrix().data(), 16 * sizeof(double));
+    } else {
+      get(value.data(), sizeof(typename T::Scalar) * T::SizeAtCompileTime);
+    }
   }
   std::string headerProblem() {
     const size_t n = sizeof kHeader - 1;
@@ -79,12 +175,48 @@ class RecordReader {
   }
 
  private:
+  // A count of items of at least `item_bytes` each, which the rest of the file must be able to
+  // hold (checked before anything is allocated for them).
+  std::uint32_t count(size_t item_bytes) {
+    const auto n = get<std::uint32_t>();
+    if (n > kMaxItems) fail("holds an impossible count " + std::to_string(n));
+    if (static_cast<std::uint64_t>(n) * item_bytes > bytes_.size() - pos_) fail("ends early");
+    return n;
+  }
+
   std::string path_;
   const std::vector<char>& bytes_;
   size_t pos_ = 0;
   std::int64_t index_ = 0;
   const char* kind_ = "";
 };
+
+// The truths of `shape`, in the log's order: the 3D one first. `truth` holds every one of them.
+template <class Truth, class Visit>
+void visitTruth(const TruthShape& shape, Truth& truth, Visit& visit) {
+  if (shape.base3d) {
+    auto& t = *truth.base3d;
+    visit(t.time);
+    visit(t.position);
+    visit(t.orientation.coeffs());
+  }
+  if (shape.base2d) visit(*truth.base2d);
+}
+
+// Reads a message of the alternative `I` of SlamMessage.
+template <size_t I>
+core::SlamMessage readMessage(RecordReader& r) {
+  std::variant_alternative_t<I, core::SlamMessage> message;
+  r(message);
+  return message;
+}
+
+template <size_t... I>
+constexpr auto messageReaders(std::index_sequence<I...>) {
+  return std::array<core::SlamMessage (*)(RecordReader&), sizeof...(I)>{&readMessage<I>...};
+}
+constexpr auto kMessageReaders =
+    messageReaders(std::make_index_sequence<core::kMessageKindCount>());
 
 std::vector<char> readAll(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -94,105 +226,39 @@ std::vector<char> readAll(const std::string& path) {
 
 // Reads one record after its tag and hands it to `sink` (null: only counted).
 void readRecord(char tag, RecordReader& r, SlamInputSink* sink, SlamInputCounts& counts) {
-  switch (tag) {
-    case kStart3d: {
-      const Eigen::Isometry3d t = r.isometry();
-      if (sink) sink->start3d(t);
-      return;
-    }
-    case kOdometry: {
-      core::OdometryReading o;
-      o.time = r.get<double>();
-      o.pose = r.pose();
-      if (r.get<std::uint8_t>() != 0) {
-        core::Twist2 v;
-        v.vx = r.get<double>();
-        v.vy = r.get<double>();
-        v.wz = r.get<double>();
-        o.velocity = v;
-      }
-      ++counts.odometry;
-      if (sink) sink->odometry(o);
-      return;
-    }
-    case kImu: {
-      core::ImuSample s;
-      s.time = r.get<double>();
-      r.get(s.accel.data(), 3 * sizeof(double));
-      r.get(s.gyro.data(), 3 * sizeof(double));
-      ++counts.imu;
-      if (sink) sink->imu(s);
-      return;
-    }
-    case kScanTruth: {
-      const double start = r.get<double>();
-      const core::Pose2 at_start = r.pose();
-      const double end = r.get<double>();
-      const core::Pose2 at_end = r.pose();
-      if (sink) sink->scanTruth(start, at_start, end, at_end);
-      return;
-    }
-    case kScan: {
-      core::LidarScan s;
-      s.time = r.get<double>();
-      s.angle_min = r.get<double>();
-      s.angle_increment = r.get<double>();
-      s.range_min = r.get<double>();
-      s.range_max = r.get<double>();
-      s.ranges.resize(r.count(kMaxBeams, sizeof(double)));
-      r.get(s.ranges.data(), s.ranges.size() * sizeof(double));
-      s.beam_time.resize(r.count(kMaxBeams, sizeof(double)));
-      r.get(s.beam_time.data(), s.beam_time.size() * sizeof(double));
-      const core::Pose2 mount = r.pose();
-      const core::Pose2 truth = r.pose();
-      ++counts.scans;
-      if (sink) sink->scan(s, mount, truth);
-      return;
-    }
-    case kCloud: {
-      core::PointCloud c;
-      c.time = r.get<double>();
-      c.duration = r.get<double>();
-      c.points.resize(r.count(kMaxPoints, kPointBytes));
-      for (core::PointCloud::Point& p : c.points) {
-        p.x = r.get<float>();
-        p.y = r.get<float>();
-        p.z = r.get<float>();
-        p.time = r.get<float>();
-        p.ring = r.get<std::uint16_t>();
-      }
-      const Eigen::Isometry3d mount = r.isometry();
-      core::StampedPose3 truth;
-      truth.time = r.get<double>();
-      r.get(truth.position.data(), 3 * sizeof(double));
-      r.get(truth.orientation.coeffs().data(), 4 * sizeof(double));
-      const core::Pose2 truth2d = r.pose();
-      ++counts.clouds;
-      if (sink) sink->cloud(c, mount, truth, truth2d);
-      return;
-    }
-    default:
-      r.fail("has an unknown tag");
+  if (tag == kStart3d) {
+    Eigen::Isometry3d t;
+    r(t);
+    if (sink) sink->start3d(t);
+    return;
   }
+  if (tag == kScanTruth) {
+    double start = 0.0, end = 0.0;
+    core::Pose2 at_start, at_end;
+    r(start);
+    r(at_start);
+    r(end);
+    r(at_end);
+    if (sink) sink->scanTruth(start, at_start, end, at_end);
+    return;
+  }
+  const std::optional<core::MessageKind> kind = core::messageKindOfLogTag(tag);
+  if (!kind) r.fail("has an unknown tag");
+  const core::SlamMessage message = kMessageReaders[static_cast<size_t>(*kind)](r);
+  const TruthShape shape = truthShapeOf(*kind);
+  MessageTruth truth;
+  if (shape.base3d) truth.base3d.emplace();
+  if (shape.base2d) truth.base2d.emplace();
+  visitTruth(shape, truth, r);
+  ++counts.messages[static_cast<size_t>(*kind)];
+  if (sink) sink->message(message, truth);
 }
 
 const char* kindOf(char tag) {
-  switch (tag) {
-    case kStart3d:
-      return "start";
-    case kOdometry:
-      return "odometry";
-    case kImu:
-      return "imu";
-    case kScanTruth:
-      return "scan truth";
-    case kScan:
-      return "scan";
-    case kCloud:
-      return "3D scan";
-    default:
-      return "unknown";
-  }
+  if (tag == kStart3d) return "start";
+  if (tag == kScanTruth) return "scan truth";
+  const std::optional<core::MessageKind> kind = core::messageKindOfLogTag(tag);
+  return kind ? core::messageKindName(*kind) : "unknown";
 }
 
 // Every record of the file's bytes, checked and counted, each handed to `sink` unless null.
@@ -227,84 +293,36 @@ void SlamInputLogWriter::put(const void* data, size_t bytes) {
   if (bytes > 0 && std::fwrite(data, 1, bytes, file_) != bytes) failed_ = true;
 }
 
-void SlamInputLogWriter::putPose(const core::Pose2& p) {
-  put(p.x);
-  put(p.y);
-  put(p.yaw);
-}
-
-void SlamInputLogWriter::putIsometry(const Eigen::Isometry3d& t) {
-  put(t.matrix().data(), 16 * sizeof(double));
-}
-
 void SlamInputLogWriter::start3d(const Eigen::Isometry3d& base_at_start) {
-  put(kStart3d);
-  putIsometry(base_at_start);
-}
-
-void SlamInputLogWriter::odometry(const core::OdometryReading& reading) {
-  put(kOdometry);
-  put(reading.time);
-  putPose(reading.pose);
-  put(static_cast<std::uint8_t>(reading.velocity ? 1 : 0));
-  if (reading.velocity) {
-    put(reading.velocity->vx);
-    put(reading.velocity->vy);
-    put(reading.velocity->wz);
-  }
-}
-
-void SlamInputLogWriter::imu(const core::ImuSample& sample) {
-  put(kImu);
-  put(sample.time);
-  put(sample.accel.data(), 3 * sizeof(double));
-  put(sample.gyro.data(), 3 * sizeof(double));
+  auto out = [this](const void* data, size_t bytes) { put(data, bytes); };
+  FieldWriter<decltype(out)> write{out};
+  write(kStart3d);
+  write(base_at_start);
 }
 
 void SlamInputLogWriter::scanTruth(double start, const core::Pose2& at_start, double end,
                                    const core::Pose2& at_end) {
-  put(kScanTruth);
-  put(start);
-  putPose(at_start);
-  put(end);
-  putPose(at_end);
+  auto out = [this](const void* data, size_t bytes) { put(data, bytes); };
+  FieldWriter<decltype(out)> write{out};
+  write(kScanTruth);
+  write(start);
+  write(at_start);
+  write(end);
+  write(at_end);
 }
 
-void SlamInputLogWriter::scan(const core::LidarScan& scan, const core::Pose2& laser_in_base,
-                              const core::Pose2& truth_at_start) {
-  put(kScan);
-  put(scan.time);
-  put(scan.angle_min);
-  put(scan.angle_increment);
-  put(scan.range_min);
-  put(scan.range_max);
-  put(static_cast<std::uint32_t>(scan.ranges.size()));
-  put(scan.ranges.data(), scan.ranges.size() * sizeof(double));
-  put(static_cast<std::uint32_t>(scan.beam_time.size()));
-  put(scan.beam_time.data(), scan.beam_time.size() * sizeof(double));
-  putPose(laser_in_base);
-  putPose(truth_at_start);
-}
-
-void SlamInputLogWriter::cloud(const core::PointCloud& cloud,
-                               const Eigen::Isometry3d& sensor_in_base,
-                               const core::StampedPose3& truth, const core::Pose2& truth2d) {
-  put(kCloud);
-  put(cloud.time);
-  put(cloud.duration);
-  put(static_cast<std::uint32_t>(cloud.points.size()));
-  for (const core::PointCloud::Point& p : cloud.points) {
-    put(p.x);
-    put(p.y);
-    put(p.z);
-    put(p.time);
-    put(p.ring);
+void SlamInputLogWriter::message(const core::SlamMessage& message, const MessageTruth& truth) {
+  auto out = [this](const void* data, size_t bytes) { put(data, bytes); };
+  FieldWriter<decltype(out)> write{out};
+  const core::MessageKind kind = core::kindOf(message);
+  write(core::logTagOf(kind));
+  std::visit(write, message);
+  const TruthShape shape = truthShapeOf(kind);
+  if ((shape.base3d && !truth.base3d) || (shape.base2d && !truth.base2d)) {
+    throw std::logic_error(std::string("a ") + core::messageKindName(kind) +
+                           " message without the truth it is scored against");
   }
-  putIsometry(sensor_in_base);
-  put(truth.time);
-  put(truth.position.data(), 3 * sizeof(double));
-  put(truth.orientation.coeffs().data(), 4 * sizeof(double));
-  putPose(truth2d);
+  visitTruth(shape, truth, write);
 }
 
 void SlamInputLogWriter::close() {

@@ -86,8 +86,10 @@ class DatasetRunTest : public ::testing::Test {
 // in the frame of the first odometry pose, and the shape of the true path.
 TEST_F(DatasetRunTest, EveryPipelineWithoutImuRunsOnTheLog) {
   for (const std::string& name : core::PipelineRegistry::instance().names()) {
-    const core::PipelineInputs& needs = core::PipelineRegistry::instance().find(name).needs;
-    if (needs.imu || needs.lidar3d) continue;
+    const core::MessageKinds& needs = core::PipelineRegistry::instance().find(name).inputs.required;
+    if (needs.contains(core::MessageKind::kImu) || needs.contains(core::MessageKind::kLidar3d)) {
+      continue;
+    }
     const DatasetResult r = runDataset(options(name));
     ASSERT_EQ(r.scans, kScans) << name;
     ASSERT_EQ(r.estimate.size(), static_cast<size_t>(kScans));
@@ -114,7 +116,7 @@ TEST_F(DatasetRunTest, PipelineThatNeedsA3dLidarIsABadInput) {
     runDataset(options("lidar_odom_3d"));
     FAIL() << "expected a ConfigError";
   } catch (const config::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("needs a 3D lidar"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("needs 3D scans"), std::string::npos) << e.what();
   }
 }
 

@@ -14,6 +14,7 @@ Fault fault(FaultType type, double start, double end, const std::string& name = 
   f.type = type;
   f.start = start;
   f.end = end;
+  if (type == FaultType::kLidarBlackout) f.sensor = "lidar2d";  // the reader's default
   return f;
 }
 
@@ -56,7 +57,7 @@ TEST(FaultInjectorTest, LidarBlackoutEmptiesScansInsideItsIntervalOnly) {
 
 TEST(FaultInjectorTest, LidarBlackoutActsOnTheSensorItNames) {
   Fault f = fault(FaultType::kLidarBlackout, 0.0, 1.0);
-  f.lidar = FaultLidar::kLidar3d;
+  f.sensor = "lidar3d";
   FaultInjector faults(planOf({f}), 7);
   core::LidarScan scan = scanAt(0.5);
   faults.lidarScan(scan);
@@ -199,34 +200,34 @@ TEST(FaultInjectorTest, OcclusionLosesThePrismButNotTheControlPoints) {
 
 TEST(FaultInjectorTest, DelayWithJitterStaysInOrderAndInItsBounds) {
   Fault f = fault(FaultType::kDelay, 1.0, 2.0);
-  f.stream = FaultStream::kLidar2d;
+  f.stream = core::MessageKind::kLidar2d;
   f.delay = 0.2;
   f.jitter = 0.3;
   FaultInjector faults(planOf({f}), 7);
-  EXPECT_EQ(*faults.arrival(FaultStream::kLidar2d, 0.9), 0.9);
-  EXPECT_EQ(*faults.arrival(FaultStream::kImu, 1.5), 1.5);  // another stream is not delayed
+  EXPECT_EQ(*faults.arrival(core::MessageKind::kLidar2d, 0.9), 0.9);
+  EXPECT_EQ(*faults.arrival(core::MessageKind::kImu, 1.5), 1.5);  // another stream is not delayed
   double previous = 0.0;
   for (int i = 0; i < 100; ++i) {
     const double sent = 1.0 + 0.01 * i;
-    const double arrival = *faults.arrival(FaultStream::kLidar2d, sent);
+    const double arrival = *faults.arrival(core::MessageKind::kLidar2d, sent);
     EXPECT_GE(arrival, previous);
     EXPECT_GE(arrival, sent + 0.2);
     EXPECT_LE(arrival, std::max(previous, sent + 0.5));
     previous = arrival;
   }
   // After the fault the backlog drains: nothing overtakes the last delayed message.
-  EXPECT_EQ(*faults.arrival(FaultStream::kLidar2d, 2.0), std::max(previous, 2.0));
+  EXPECT_EQ(*faults.arrival(core::MessageKind::kLidar2d, 2.0), std::max(previous, 2.0));
   EXPECT_EQ(faults.affected()[0], 100);
 }
 
 TEST(FaultInjectorTest, DropLosesMessagesOfItsStreamOnly) {
   Fault f = fault(FaultType::kDrop, 0.0, 1.0);
-  f.stream = FaultStream::kEncoders;
+  f.stream = core::MessageKind::kOdometry;
   f.probability = 1.0;
   FaultInjector faults(planOf({f}), 7);
-  EXPECT_FALSE(faults.arrival(FaultStream::kEncoders, 0.5).has_value());
-  EXPECT_TRUE(faults.arrival(FaultStream::kEncoders, 1.0).has_value());
-  EXPECT_TRUE(faults.arrival(FaultStream::kImu, 0.5).has_value());
+  EXPECT_FALSE(faults.arrival(core::MessageKind::kOdometry, 0.5).has_value());
+  EXPECT_TRUE(faults.arrival(core::MessageKind::kOdometry, 1.0).has_value());
+  EXPECT_TRUE(faults.arrival(core::MessageKind::kImu, 0.5).has_value());
 }
 
 TEST(FaultInjectorTest, WithoutFaultsNothingChanges) {
@@ -237,7 +238,7 @@ TEST(FaultInjectorTest, WithoutFaultsNothingChanges) {
   core::WheelEncoderSample e = encodersAt(1.0, 12345);
   faults.encoders(e);
   EXPECT_EQ(e.ticks, encodersAt(1.0, 12345).ticks);
-  EXPECT_EQ(*faults.arrival(FaultStream::kLidar2d, 3.25), 3.25);
+  EXPECT_EQ(*faults.arrival(core::MessageKind::kLidar2d, 3.25), 3.25);
 }
 
 }  // namespace

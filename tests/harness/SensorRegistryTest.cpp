@@ -4,6 +4,7 @@
 
 #include "TestPaths.h"
 #include "harness/SensorRegistry.h"
+#include "sim/ResourceLocator.h"
 
 namespace slamsim::harness {
 namespace {

@@ -40,18 +40,29 @@ TEST(PipelineRegistryTest, UnknownNameListsTheKnownOnes) {
 
 TEST(PipelineRegistryTest, InputsEachPipelineNeeds) {
   const auto& r = PipelineRegistry::instance();
-  EXPECT_TRUE(r.find("ekf_lei").needs.imu);
-  EXPECT_TRUE(r.find("ekf_lei").needs.wheel_odometry);
-  EXPECT_TRUE(r.find("ekf_le").needs.wheel_odometry);
-  EXPECT_FALSE(r.find("ekf_le").needs.imu);
-  EXPECT_FALSE(r.find("lidar_odom").needs.wheel_odometry);
-  EXPECT_FALSE(r.find("graph").needs.wheel_odometry);
+  using K = MessageKind;
+  EXPECT_TRUE(r.find("ekf_lei").inputs.required.contains(K::kImu));
+  EXPECT_TRUE(r.find("ekf_lei").inputs.required.contains(K::kOdometry));
+  EXPECT_TRUE(r.find("ekf_le").inputs.required.contains(K::kOdometry));
+  EXPECT_FALSE(r.find("ekf_le").inputs.used().contains(K::kImu));
+  EXPECT_FALSE(r.find("lidar_odom").inputs.required.contains(K::kOdometry));
+  EXPECT_TRUE(r.find("lidar_odom").inputs.used().contains(K::kOdometry));
+  EXPECT_FALSE(r.find("graph").inputs.required.contains(K::kOdometry));
   // Every pipeline takes one lidar: the 2D one, or lidar_odom_3d the 3D one.
   for (const std::string& n : r.names()) {
-    EXPECT_NE(r.find(n).needs.lidar2d, r.find(n).needs.lidar3d) << n;
+    const PipelineInputs& in = r.find(n).inputs;
+    EXPECT_NE(in.required.contains(K::kLidar2d), in.required.contains(K::kLidar3d)) << n;
+    EXPECT_EQ(in.in3d(), in.required.contains(K::kLidar3d)) << n;
+    // What it needs, it uses.
+    for (MessageKind k : in.required.list()) EXPECT_TRUE(in.used().contains(k)) << n;
   }
-  EXPECT_TRUE(r.find("lidar_odom_3d").needs.lidar3d);
-  EXPECT_FALSE(r.find("lidar_odom_3d").needs.wheel_odometry);
+  EXPECT_TRUE(r.find("lidar_odom_3d").inputs.required.contains(K::kLidar3d));
+  EXPECT_FALSE(r.find("lidar_odom_3d").inputs.required.contains(K::kOdometry));
+  // No pipeline takes the total station or the camera yet.
+  for (const std::string& n : r.names()) {
+    EXPECT_FALSE(r.find(n).inputs.used().contains(K::kTotalStation)) << n;
+    EXPECT_FALSE(r.find(n).inputs.used().contains(K::kRgbd)) << n;
+  }
 }
 
 // Every pipeline's settings: read -> echo -> read gives the same echo, with defaults and with
@@ -96,7 +107,7 @@ TEST(PipelineRegistryTest, EveryPipelineRunsFromItsEntry) {
   const Pose2 origin{1.0, 2.0, 0.3};
   for (const std::string& n : PipelineRegistry::instance().names()) {
     const PipelineEntry& entry = PipelineRegistry::instance().find(n);
-    if (!entry.needs.lidar2d) continue;  // lidar_odom_3d: LidarOdometry3dTest
+    if (entry.inputs.in3d()) continue;  // lidar_odom_3d: LidarOdometry3dTest
     auto settings = entry.read(config::ConfigNode::loadString("{}", "d"));
     std::unique_ptr<SlamPipeline> p = entry.create(*settings, origin, 0);
     for (int i = 0; i < 5; ++i) {

@@ -45,7 +45,8 @@ TEST(SessionScenarioTest, ASessionAfterTheRouteKeepsItAndExpectsItsOwnFigures) {
   EXPECT_EQ(back.drive[0].time, 1.01);
   EXPECT_EQ(back.drive[0].twist.vx, 0.4);
   EXPECT_EQ(back.sensors.toJson(), config.sensors.toJson());
-  EXPECT_EQ(back.slam_pipeline, config.slam_pipeline);
+  EXPECT_EQ(back.slam.has_value(), config.slam.has_value());
+  if (config.slam) EXPECT_EQ(back.slam->name(), config.slam->name());
   // 1.25 x 0.04 m; 0.9 x 0.9; the scenario's own route expectations are gone.
   EXPECT_DOUBLE_EQ(*back.expect.ate_rmse_max, 0.05);
   EXPECT_DOUBLE_EQ(*back.expect.map_iou_min, 0.81);

@@ -316,7 +316,7 @@ FrameText ViewerSession::frameText() const {
     error = number("%.3f m", std::hypot(online.back().pose.x - it->position.x(),
                                         online.back().pose.y - it->position.y()));
   }
-  std::string pipeline = config_.slam_pipeline;
+  std::string pipeline = config_.slam ? config_.slam->name() : "none";
   if (run_->pipeline()) {
     pipeline += ", " + std::to_string(online.size()) + " poses";
     if (!snapshot_.particles.empty()) {

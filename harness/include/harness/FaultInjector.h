@@ -7,10 +7,7 @@
 #include <vector>
 
 #include "harness/FaultPlan.h"
-#include "slam_core/messages/ImuSample.h"
-#include "slam_core/messages/LidarScan.h"
-#include "slam_core/messages/PointCloud.h"
-#include "slam_core/messages/TotalStationObservation.h"
+#include "slam_core/messages/SlamMessage.h"
 #include "slam_core/messages/WheelEncoderSample.h"
 #include "slam_core/random/SeededRng.h"
 
@@ -35,7 +32,7 @@ class FaultInjector {
 
   // Transport faults: when a message stamped `time` reaches the pipeline, or nullopt when it
   // is lost. A stream stays in order (a late message holds back those behind it).
-  std::optional<double> arrival(FaultStream stream, double time);
+  std::optional<double> arrival(core::MessageKind stream, double time);
 
   // Messages each fault changed, delayed or lost, in plan order.
   const std::vector<std::int64_t>& affected() const { return affected_; }
@@ -58,7 +55,13 @@ class FaultInjector {
   bool have_encoders_ = false;
   std::array<std::int64_t, 4> last_true_ticks_{};
   std::array<double, 4> reported_ticks_{};
-  std::array<double, 3> last_arrival_{-1e300, -1e300, -1e300};
+  std::array<double, core::kMessageKindCount> last_arrival_ = filled(-1e300);
+
+  static std::array<double, core::kMessageKindCount> filled(double value) {
+    std::array<double, core::kMessageKindCount> out;
+    out.fill(value);
+    return out;
+  }
 };
 
 }  // namespace slamsim::harness

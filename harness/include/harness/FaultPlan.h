@@ -1,18 +1,18 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "config/ConfigFields.h"
+#include "slam_core/messages/SlamMessage.h"
 
 namespace slamsim::config {
 class ConfigNode;
 }
 
 namespace slamsim::harness {
-
-struct SensorsConfig;
 
 // What goes wrong. Sensor faults change what a sensor measures (and so what is recorded);
 // transport faults (delay, drop) change only when, or whether, a measurement reaches the SLAM
@@ -29,10 +29,17 @@ enum class FaultType {
   kDrop,                   // random messages of a stream are lost
 };
 
-// Streams a transport fault can act on: those the SLAM pipeline receives.
-enum class FaultStream { kEncoders, kImu, kLidar2d };
 enum class FaultWheel { kAll = -1, kFrontLeft = 0, kFrontRight = 1, kRearLeft = 2, kRearRight = 3 };
-enum class FaultLidar { kLidar2d, kLidar3d };
+
+// A sensor of the scenario as faults see it (from its SensorRegistry entry): a sensor fault
+// names a sensor that takes faults of its type; a transport fault names a sensor whose
+// readings reach the SLAM side as messages, and acts on that stream.
+struct FaultTarget {
+  std::string sensor;  // its key under `sensors:`
+  bool enabled = false;
+  std::vector<FaultType> faults;            // the sensor faults that act on it
+  std::optional<core::MessageKind> stream;  // the SLAM messages it sends, when it sends any
+};
 
 // One entry of a scenario's `faults:` section, keyed by a name of the user's choosing
 // (`faults.<name>.<key>`, so `--set` and sweeps reach each key). Active over [start, end) of
@@ -45,18 +52,23 @@ struct Fault {
   double end = 0.0;      // s
   double settle = 10.0;  // s
 
-  FaultLidar lidar = FaultLidar::kLidar2d;     // lidar_blackout
-  double probability = 0.0;                    // imu_spikes, total_station_outliers, drop
-  double gyro = 0.0;                           // rad/s, imu_spikes
-  double accel = 0.0;                          // m/s^2, imu_spikes
-  double gyro_limit = 0.0;                     // rad/s, imu_saturation
-  double accel_limit = 0.0;                    // m/s^2, imu_saturation
-  FaultWheel wheel = FaultWheel::kAll;         // encoder_slip, encoder_stuck
-  double slip = 0.0;                           // encoder_slip
-  double magnitude = 0.0;                      // m, total_station_outliers
-  FaultStream stream = FaultStream::kLidar2d;  // delay, drop
-  double delay = 0.0;                          // s, delay
-  double jitter = 0.0;                         // s, delay: uniform extra in [0, jitter]
+  // The sensor it acts on: `sensor` of lidar_blackout, `stream` of delay and drop, and the one
+  // sensor that takes faults of its type otherwise. Transport faults act on its messages.
+  std::string sensor;
+  core::MessageKind stream = core::MessageKind::kLidar2d;  // delay, drop
+  double probability = 0.0;             // imu_spikes, total_station_outliers, drop
+  double gyro = 0.0;                    // rad/s, imu_spikes
+  double accel = 0.0;                   // m/s^2, imu_spikes
+  double gyro_limit = 0.0;              // rad/s, imu_saturation
+  double accel_limit = 0.0;             // m/s^2, imu_saturation
+  FaultWheel wheel = FaultWheel::kAll;  // encoder_slip, encoder_stuck
+  double slip = 0.0;                    // encoder_slip
+  double magnitude = 0.0;               // m, total_station_outliers
+  double delay = 0.0;                   // s, delay
+  double jitter = 0.0;                  // s, delay: uniform extra in [0, jitter]
+
+  // The sensors `sensor` or `stream` may name (set by the reader, from the scenario's sensors).
+  std::vector<std::string> sensor_choices;
 
   bool activeAt(double time) const { return time >= start && time < end; }
   bool isTransport() const { return type == FaultType::kDelay || type == FaultType::kDrop; }
@@ -71,8 +83,7 @@ struct Fault {
     f("settle", settle, Range::nonNegative());
     switch (type) {
       case FaultType::kLidarBlackout:
-        f.choice("sensor", lidar,
-                 {{"lidar2d", FaultLidar::kLidar2d}, {"lidar3d", FaultLidar::kLidar3d}});
+        f("sensor", sensor, sensor_choices);
         break;
       case FaultType::kImuSpikes:
         f("probability", probability, Range::closed(0.0, 1.0));
@@ -97,12 +108,12 @@ struct Fault {
       case FaultType::kTotalStationOcclusion:
         break;
       case FaultType::kDelay:
-        streamField(f);
+        f("stream", sensor, sensor_choices);
         f("delay", delay, Range::closed(0.0, 60.0));
         f("jitter", jitter, Range::closed(0.0, 60.0));
         break;
       case FaultType::kDrop:
-        streamField(f);
+        f("stream", sensor, sensor_choices);
         f("probability", probability, Range::closed(0.0, 1.0));
         break;
     }
@@ -118,13 +129,6 @@ struct Fault {
               {"rear_left", FaultWheel::kRearLeft},
               {"rear_right", FaultWheel::kRearRight}});
   }
-  template <class Fields>
-  void streamField(Fields& f) {
-    f.choice("stream", stream,
-             {{"encoders", FaultStream::kEncoders},
-              {"imu", FaultStream::kImu},
-              {"lidar2d", FaultStream::kLidar2d}});
-  }
 };
 
 // The `faults:` section: every fault in file order.
@@ -138,8 +142,9 @@ struct FaultPlan {
 };
 
 // Reads and validates `faults:`: each fault's type and keys, its interval inside the run's
-// `duration`, and that the sensor it acts on is enabled. Throws config::ConfigError.
+// `duration`, and that the sensor it acts on (one of `targets`) is enabled. Throws
+// config::ConfigError.
 FaultPlan readFaultPlan(const config::ConfigNode& section, double duration,
-                        const SensorsConfig& sensors);
+                        const std::vector<FaultTarget>& targets);
 
 }  // namespace slamsim::harness

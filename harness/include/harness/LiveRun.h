@@ -23,7 +23,6 @@
 #include "sim/Scene.h"
 #include "sim/TwistSchedule.h"
 #include "slam_core/messages/TotalStationObservation.h"
-#include "slam_core/odometry/WheelOdometry.h"
 #include "slam_core/pipelines/SlamPipeline.h"
 
 namespace slamsim::harness {
@@ -96,15 +95,13 @@ class LiveRun : public SensorWiring {
   void atEnd(std::function<void()> fn) override { at_end_.push_back(std::move(fn)); }
   SensorRecorder* recorder() override { return recorder_.get(); }
   FaultInjector& faults() override { return faults_; }
-  void wheelEncoders(double time, const core::WheelEncoderSample& sample) override;
-  void imu(const core::ImuSample& sample) override;
+  const sim::RobotDescription& robot() const override { return robot_; }
+  core::Pose2 start() const override { return config_.start; }
+  void startMessage(core::SlamMessage message) override;
+  void publish(core::SlamMessage message, const MessageTruth& truth, double sent) override;
   void scanStarts() override { truth_at_scan_start_ = scene_.basePose2(); }
-  void scanCompleted(const core::LidarScan& scan, const core::Pose2& laser_in_base) override;
-  void cloudCompleted(const core::PointCloud& cloud,
-                      const Eigen::Isometry3d& sensor_in_base) override;
-  void totalStation(const core::TotalStationObservation& o,
-                    const Eigen::Vector3d& station_position) override;
-  core::Pose2 truthAtScanStart() const override { return truth_at_scan_start_; }
+  MessageTruth scanCompleted(double start, double end) override;
+  MessageTruth truthNow() const override;
 
  private:
   void createPipeline();
@@ -113,8 +110,8 @@ class LiveRun : public SensorWiring {
   void addObservers();
   void assessFaults();
   void scoreRoute();
-  // Hands a message sent at `now` to the pipeline when the transport faults let it arrive.
-  void deliver(FaultStream stream, double now, std::function<void()> to_pipeline);
+  // Keeps what a window shows of a message.
+  void show(const core::SlamMessage& message);
 
   const ScenarioConfig& config_;
   RunOptions options_;
@@ -128,11 +125,11 @@ class LiveRun : public SensorWiring {
   std::vector<sim::TimedTwist> drive_log_;
   sim::LockstepScheduler clock_;
   std::int64_t total_steps_ = 0;
-  core::WheelOdometry odometry_;
   std::unique_ptr<SensorRecorder> recorder_;
   std::unique_ptr<sensors::RayCaster> rays_;
   std::unique_ptr<SlamInputLogWriter> input_log_;  // sensors/slam_inputs.bin when recording
   std::unique_ptr<SlamFeed> feed_;
+  core::MessageKinds passed_on_;  // the kinds the SLAM side is handed
   FaultInjector faults_;
   DeliveryQueue delivery_;
   RunResult result_;

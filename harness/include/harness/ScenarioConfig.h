@@ -9,12 +9,7 @@
 #include <vector>
 
 #include "harness/FaultPlan.h"
-#include "sensors_sim/ImuSensor.h"
-#include "sensors_sim/Lidar2dSensor.h"
-#include "sensors_sim/Lidar3dSensor.h"
-#include "sensors_sim/RgbdCamera.h"
-#include "sensors_sim/TotalStationSensor.h"
-#include "sensors_sim/WheelEncoderSensor.h"
+#include "harness/SensorsConfig.h"
 #include "sim/ResourceLocator.h"
 #include "sim/RouteFollower.h"
 #include "sim/Scene.h"
@@ -28,23 +23,6 @@ class ConfigNode;
 
 namespace slamsim::harness {
 
-// The enabled sensors of `sensors:`. Each member belongs to one SensorRegistry entry, which
-// reads it and echoes it (harness/SensorRegistry.h).
-struct SensorsConfig {
-  std::optional<sensors::Lidar2dConfig> lidar2d;
-  std::optional<sensors::Lidar3dConfig> lidar3d;
-  std::optional<sensors::RgbdConfig> rgbd;
-  std::optional<sensors::ImuConfig> imu;
-  std::optional<sensors::WheelEncoderConfig> encoders;
-  std::optional<sensors::TotalStationConfig> total_station;
-  std::string survey_yaml;  // the world's survey.yaml, when a total station is enabled
-  // `sensors.raycaster`: how the lidars and the total station cast rays (same distances).
-  sensors::RayCasterBackend raycaster = sensors::RayCasterBackend::kEmbree;
-
-  // Every enabled sensor's echo, in registry order.
-  nlohmann::ordered_json toJson() const;
-};
-
 struct ExpectConfig {
   std::optional<double> route_end_error_max;  // m, final ground-truth position vs route goal
   std::optional<bool> route_complete;         // the follower reached the goal in time
@@ -56,6 +34,15 @@ struct ExpectConfig {
   std::optional<double> ate_3d_rmse_max;
   std::optional<double> error_rate_max;
   std::optional<double> map_cloud_mean_max;
+};
+
+// The scenario's SLAM pipeline, resolved once from `slam.pipeline`: its registry entry and its
+// settings (the pipeline's own keys of `slam:`, read by the entry).
+struct SlamChoice {
+  const core::PipelineEntry* entry = nullptr;
+  std::shared_ptr<const core::PipelineSettings> settings;
+
+  const std::string& name() const { return entry->name; }
 };
 
 // The validated, fully defaulted content of a scenario file after `--set` overrides.
@@ -80,10 +67,8 @@ struct ScenarioConfig {
   double control_rate = 100.0;
   double ground_truth_rate = 50.0;
   SensorsConfig sensors;
-  std::string slam_pipeline = "none";
-  // The pipeline's own keys of `slam:`, read by its registry entry (null without a pipeline).
-  std::shared_ptr<const core::PipelineSettings> slam_settings;
-  FaultPlan faults;  // empty without a `faults:` section
+  std::optional<SlamChoice> slam;  // empty when no pipeline runs
+  FaultPlan faults;                // empty without a `faults:` section
   ExpectConfig expect;
 
   nlohmann::ordered_json toJson() const;
@@ -96,7 +81,8 @@ constexpr double kMaxDriveYawRate = 10.0;  // rad/s
 // Largest `seed` a scenario accepts (integers up to it are exact as doubles).
 constexpr double kMaxScenarioSeed = 9.0e15;
 
-// Pipeline names `slam.pipeline` accepts (sensor names are SensorRegistry::names()).
+// Pipeline names `slam.pipeline` accepts: "none" and the registry's (sensor names are
+// SensorRegistry::names()).
 const std::vector<std::string>& knownPipelineNames();
 
 // Loads and validates a scenario file. Throws config::ConfigError naming file, line and key.

@@ -8,8 +8,9 @@
 
 #include "config/ConfigFields.h"
 #include "config/NamedRegistry.h"
-#include "harness/ScenarioConfig.h"
+#include "harness/FaultPlan.h"
 #include "harness/SensorWiring.h"
+#include "harness/SensorsConfig.h"
 
 namespace slamsim::harness {
 
@@ -33,6 +34,14 @@ struct SensorEntry {
   // The sensor's keys and values for run.json; nothing when it is not enabled. Reading the echo
   // back gives the same config.
   std::function<std::optional<nlohmann::ordered_json>(const SensorsConfig& enabled)> echo;
+  // Whether the scenario enables it.
+  std::function<bool(const SensorsConfig& sensors)> enabled;
+  // What it contributes to a run: the SLAM message its readings become (none for a sensor that
+  // is only recorded), whether a pipeline may be handed that message (a scenario's pipeline may
+  // need it, transport faults may act on it), and the sensor faults that act on it.
+  std::optional<core::MessageKind> message;
+  bool pipeline_input = false;
+  std::vector<FaultType> faults;
   // Observers of lower rank run first within a physics step (encoders before the lidar, so a
   // scan sees the odometry of its own step).
   int lockstep_rank = 0;
@@ -46,6 +55,13 @@ class SensorRegistry : public config::NamedRegistry<SensorEntry> {
  public:
   SensorRegistry() : NamedRegistry("sensor") {}
   static const SensorRegistry& instance();
+
+  // The sensor whose readings become messages of `kind` for pipelines, or null.
+  const SensorEntry* emitterOf(core::MessageKind kind) const;
+  // The message kinds the scenario's enabled sensors hand the SLAM side.
+  core::MessageKinds pipelineInputs(const SensorsConfig& sensors) const;
+  // Every sensor as faults see it in a scenario with `sensors`.
+  std::vector<FaultTarget> faultTargets(const SensorsConfig& sensors) const;
 };
 
 // Reads one sensor's keys: Config's fields(), then its validate() (checks across keys and the
@@ -68,6 +84,7 @@ SensorEntry makeSensorEntry(std::string name, std::optional<Config> SensorsConfi
   SensorEntry entry;
   entry.name = name;
   entry.lockstep_rank = lockstep_rank;
+  entry.enabled = [slot](const SensorsConfig& sensors) { return (sensors.*slot).has_value(); };
   entry.attach = [slot, attach](const SensorsConfig& enabled, SensorWiring& run) {
     if (enabled.*slot) attach(*(enabled.*slot), run);
   };

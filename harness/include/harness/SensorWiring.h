@@ -1,20 +1,17 @@
 #pragma once
 
-#include <Eigen/Geometry>
 #include <cstdint>
 #include <functional>
 #include <string>
 
 #include "harness/FaultInjector.h"
 #include "harness/SensorRecorder.h"
+#include "harness/SlamInputSink.h"
 #include "sensors_sim/RayCaster.h"
+#include "sim/RobotDescription.h"
 #include "sim/Scene.h"
 #include "slam_core/geometry/Pose2.h"
-#include "slam_core/messages/ImuSample.h"
-#include "slam_core/messages/LidarScan.h"
-#include "slam_core/messages/PointCloud.h"
-#include "slam_core/messages/TotalStationObservation.h"
-#include "slam_core/messages/WheelEncoderSample.h"
+#include "slam_core/messages/SlamMessage.h"
 
 namespace slamsim::harness {
 
@@ -42,20 +39,25 @@ class SensorWiring {
   // The scenario's sensor faults, applied to each measurement before it is recorded or used.
   virtual FaultInjector& faults() = 0;
 
-  // The run's use of the measurements, beyond recording them.
-  virtual void wheelEncoders(double time, const core::WheelEncoderSample& sample) = 0;
-  virtual void imu(const core::ImuSample& sample) = 0;
+  // The robot as the scenario builds it, and its start pose (wheel odometry integrates from
+  // there).
+  virtual const sim::RobotDescription& robot() const = 0;
+  virtual core::Pose2 start() const = 0;
+
+  // The run's use of the measurements, beyond recording them: the SLAM side. A message given
+  // before the first step reaches it at once, untouched by transport faults (wheel odometry's
+  // origin).
+  virtual void startMessage(core::SlamMessage message) = 0;
+  // A measurement became a message, complete at `sent`; it goes through the transport faults to
+  // the SLAM side with its truth, as far as the run passes messages of its kind on.
+  virtual void publish(core::SlamMessage message, const MessageTruth& truth, double sent) = 0;
   // A 2D scan's first beam was measured in this step (its ground truth is taken now).
   virtual void scanStarts() = 0;
-  virtual void scanCompleted(const core::LidarScan& scan, const core::Pose2& laser_in_base) = 0;
-  // A 3D scan completed in this step, from a lidar at `sensor_in_base`.
-  virtual void cloudCompleted(const core::PointCloud& cloud,
-                              const Eigen::Isometry3d& sensor_in_base) = 0;
-  // The total station sighted the robot's prism from a station at `station_position`.
-  virtual void totalStation(const core::TotalStationObservation& o,
-                            const Eigen::Vector3d& station_position) = 0;
-  // The true base pose of the step that measured the current scan's first beam.
-  virtual core::Pose2 truthAtScanStart() const = 0;
+  // A 2D scan, from its first beam at `start` to its last at `end`, completed in this step: its
+  // truth, which is also kept for scoring whether or not the scan reaches the pipeline.
+  virtual MessageTruth scanCompleted(double start, double end) = 0;
+  // The true base pose of this step, in the plane and in 3D.
+  virtual MessageTruth truthNow() const = 0;
 };
 
 }  // namespace slamsim::harness

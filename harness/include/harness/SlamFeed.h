@@ -30,19 +30,15 @@ std::vector<Eigen::Vector3f> referenceSurfaces(const mjModel* model, const mjDat
 // same figures for the same messages. Every call is also written to `log` when there is one.
 class SlamFeed : public SlamInputSink {
  public:
-  // `pipeline` may be null (a run without SLAM that is recorded); `log` may be null.
-  SlamFeed(std::unique_ptr<core::SlamPipeline> pipeline, const core::PipelineInputs& needs,
+  // `pipeline` may be null (a run without SLAM that is recorded); it is handed the kinds of
+  // `inputs` only. `log` may be null.
+  SlamFeed(std::unique_ptr<core::SlamPipeline> pipeline, const core::PipelineInputs& inputs,
            SlamInputSink* log);
 
   void start3d(const Eigen::Isometry3d& base_at_start) override;
-  void odometry(const core::OdometryReading& reading) override;
-  void imu(const core::ImuSample& sample) override;
   void scanTruth(double start, const core::Pose2& at_start, double end,
                  const core::Pose2& at_end) override;
-  void scan(const core::LidarScan& scan, const core::Pose2& laser_in_base,
-            const core::Pose2& truth_at_start) override;
-  void cloud(const core::PointCloud& cloud, const Eigen::Isometry3d& sensor_in_base,
-             const core::StampedPose3& truth, const core::Pose2& truth2d) override;
+  void message(const core::SlamMessage& message, const MessageTruth& truth) override;
 
   // The pipeline's final answers into `result`, scored: trajectories against the truth of
   // their instants, the 2D map against `floorplan_yaml` (when the file exists), a 3D map
@@ -56,11 +52,14 @@ class SlamFeed : public SlamInputSink {
   const std::vector<core::PosePair>& onlinePairs() const { return online_pairs_; }
 
  private:
+  void keepOnline2d(const core::PoseEstimate& estimate, const MessageTruth& truth);
+  void keepOnline3d(const core::StampedPose3& estimate, const MessageTruth& truth);
   void scoreTrajectory3d(RunResult& result) const;
   void scoreMapCloud(RunResult& result, const SurfaceSampler& sample) const;
 
   std::unique_ptr<core::SlamPipeline> pipeline_;
-  core::PipelineInputs needs_;
+  core::PipelineInputs inputs_;
+  core::MessageKinds used_;
   SlamInputSink* log_;
   std::vector<core::PoseEstimate> online_;
   std::vector<core::StampedPose3> online3d_;

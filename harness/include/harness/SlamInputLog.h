@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -14,6 +15,8 @@ namespace slamsim::harness {
 // with every number exactly as it was (doubles and floats as stored in memory, little-endian),
 // so that `slamsim replay` hands a pipeline the very same messages as the live run. One header
 // line "slamsim slam inputs 1\n", then records: a tag byte and the fields (docs/RECORDING.md).
+// A message's record is its kind's log tag, the fields its type lists (`fields()`), then the
+// truths its kind is scored against (TruthShape).
 class SlamInputLogWriter : public SlamInputSink {
  public:
   // Throws core::IoError when the file cannot be created.
@@ -23,14 +26,9 @@ class SlamInputLogWriter : public SlamInputSink {
   SlamInputLogWriter& operator=(const SlamInputLogWriter&) = delete;
 
   void start3d(const Eigen::Isometry3d& base_at_start) override;
-  void odometry(const core::OdometryReading& reading) override;
-  void imu(const core::ImuSample& sample) override;
   void scanTruth(double start, const core::Pose2& at_start, double end,
                  const core::Pose2& at_end) override;
-  void scan(const core::LidarScan& scan, const core::Pose2& laser_in_base,
-            const core::Pose2& truth_at_start) override;
-  void cloud(const core::PointCloud& cloud, const Eigen::Isometry3d& sensor_in_base,
-             const core::StampedPose3& truth, const core::Pose2& truth2d) override;
+  void message(const core::SlamMessage& message, const MessageTruth& truth) override;
 
   // Flushes and closes; throws core::IoError when a write failed.
   void close();
@@ -41,17 +39,17 @@ class SlamInputLogWriter : public SlamInputSink {
   void put(const T& value) {
     put(&value, sizeof value);
   }
-  void putPose(const core::Pose2& p);
-  void putIsometry(const Eigen::Isometry3d& t);
 
   std::string path_;
   std::FILE* file_ = nullptr;
   bool failed_ = false;
 };
 
-// What a recording holds, counted while it is read.
+// What a recording holds, counted while it is read: its messages of each kind.
 struct SlamInputCounts {
-  std::int64_t odometry = 0, imu = 0, scans = 0, clouds = 0;
+  std::array<std::int64_t, core::kMessageKindCount> messages{};
+
+  std::int64_t of(core::MessageKind kind) const { return messages[static_cast<size_t>(kind)]; }
 };
 
 // A recording, read from its file once: checked and counted on loading (what a replay can

@@ -1,37 +1,51 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <optional>
 
 #include "slam_core/geometry/Pose2.h"
 #include "slam_core/geometry/StampedPose3.h"
-#include "slam_core/messages/ImuSample.h"
-#include "slam_core/messages/LidarScan.h"
-#include "slam_core/messages/PointCloud.h"
-#include "slam_core/pipelines/SlamPipeline.h"
+#include "slam_core/messages/SlamMessage.h"
 
 namespace slamsim::harness {
 
+// The ground truth a message is scored against, carried beside it (never to the pipeline) so
+// that it arrives with the message, late or not at all as the transport faults decide.
+struct MessageTruth {
+  // 2D scans: the base at the scan's first beam; 3D scans: the base of the step that completed
+  // the scan, in the plane.
+  std::optional<core::Pose2> base2d;
+  // 3D scans: the base of the step that completed the scan.
+  std::optional<core::StampedPose3> base3d;
+};
+
+// Which truths a message of `kind` carries: what the SLAM feed scores each kind against, and so
+// what the SLAM input log stores beside it.
+struct TruthShape {
+  bool base3d = false;
+  bool base2d = false;
+};
+inline TruthShape truthShapeOf(core::MessageKind kind) {
+  if (kind == core::MessageKind::kLidar2d) return {false, true};
+  if (kind == core::MessageKind::kLidar3d) return {true, true};
+  return {};
+}
+
 // What the SLAM side of a run receives, in the order it receives it: each message as the
-// pipeline is handed it (after transport faults), and the ground truth each scan and 3D scan
-// is scored against. A run feeds it from the simulation; a recording of it (SlamInputLog) feeds
-// a replay the same calls in the same order.
+// pipeline is handed it (after transport faults) with its truth, and the ground truth of each
+// 2D scan's beams. A run feeds it from the simulation; a recording of it (SlamInputLog) feeds a
+// replay the same calls in the same order.
 class SlamInputSink {
  public:
   virtual ~SlamInputSink() = default;
 
   // The robot's base pose at the start, in the world (3D pipelines start their map there).
   virtual void start3d(const Eigen::Isometry3d& base_at_start) = 0;
-  virtual void odometry(const core::OdometryReading& reading) = 0;
-  virtual void imu(const core::ImuSample& sample) = 0;
   // A 2D scan was completed: the true base poses at its first and its last beam.
   virtual void scanTruth(double start, const core::Pose2& at_start, double end,
                          const core::Pose2& at_end) = 0;
-  // A 2D scan reaches the pipeline, with the true base pose at its first beam.
-  virtual void scan(const core::LidarScan& scan, const core::Pose2& laser_in_base,
-                    const core::Pose2& truth_at_start) = 0;
-  // A 3D scan reaches the pipeline, with the true base pose of the step that completed it.
-  virtual void cloud(const core::PointCloud& cloud, const Eigen::Isometry3d& sensor_in_base,
-                     const core::StampedPose3& truth, const core::Pose2& truth2d) = 0;
+  // A message reaches the SLAM side.
+  virtual void message(const core::SlamMessage& message, const MessageTruth& truth) = 0;
 };
 
 }  // namespace slamsim::harness

@@ -11,19 +11,23 @@ namespace {
 
 PipelineRegistry makeRegistry() {
   PipelineRegistry r;
-  // One line per pipeline: name, what it is, the inputs it needs, how it is built.
+  // One line per pipeline: name, what it is, the messages it needs and those it also uses, how
+  // it is built.
   r.add(makePipelineEntry<LidarOdometrySettings>(
       "lidar_odom", "scan-to-local-map ICP, predicted by wheel odometry when present",
-      {false, false, true}, [](const LidarOdometrySettings& s, const Pose2& origin, std::uint64_t) {
+      {{MessageKind::kLidar2d}, {MessageKind::kOdometry}},
+      [](const LidarOdometrySettings& s, const Pose2& origin, std::uint64_t) {
         return std::make_unique<LidarOdometryPipeline>(s, origin);
       }));
   r.add(makePipelineEntry<EkfLeSettings>(
-      "ekf_le", "EKF of wheel odometry and scan matches", {true, false, true},
+      "ekf_le", "EKF of wheel odometry and scan matches",
+      {{MessageKind::kOdometry, MessageKind::kLidar2d}, {}},
       [](const EkfLeSettings&, const Pose2& origin, std::uint64_t) {
         return std::make_unique<EkfOdometryPipeline>(EkfOdometrySettings{}, origin);
       }));
   r.add(makePipelineEntry<EkfLeiSettings>(
-      "ekf_lei", "EKF of IMU, wheel odometry and scan matches", {true, true, true},
+      "ekf_lei", "EKF of IMU, wheel odometry and scan matches",
+      {{MessageKind::kOdometry, MessageKind::kImu, MessageKind::kLidar2d}, {}},
       [](const EkfLeiSettings& s, const Pose2& origin, std::uint64_t) {
         EkfOdometrySettings settings;
         settings.use_imu = true;
@@ -32,18 +36,20 @@ PipelineRegistry makeRegistry() {
       }));
   r.add(makePipelineEntry<GraphSlamSettings>(
       "graph", "pose graph of scan-matched keyframes with loop closure (Ceres)",
-      {false, false, true}, [](const GraphSlamSettings& s, const Pose2& origin, std::uint64_t) {
+      {{MessageKind::kLidar2d}, {MessageKind::kOdometry}},
+      [](const GraphSlamSettings& s, const Pose2& origin, std::uint64_t) {
         return std::make_unique<GraphSlamPipeline>(s, origin);
       }));
   r.add(makePipelineEntry<GmappingSettings>(
       "gmapping",
       "Rao-Blackwellized particle filter with the improved proposal, selective resampling",
-      {true, false, true}, [](const GmappingSettings& s, const Pose2& origin, std::uint64_t seed) {
+      {{MessageKind::kOdometry, MessageKind::kLidar2d}, {}},
+      [](const GmappingSettings& s, const Pose2& origin, std::uint64_t seed) {
         return std::make_unique<GmappingPipeline>(s, origin, seed);
       }));
   r.add(makePipelineEntry<GmappingImprovedSettings>(
       "gmapping_improved", "gmapping with selective resampling and KLD-sampling alternated",
-      {true, false, true},
+      {{MessageKind::kOdometry, MessageKind::kLidar2d}, {}},
       [](const GmappingImprovedSettings& s, const Pose2& origin, std::uint64_t seed) {
         GmappingSettings settings = s.gmapping;
         settings.filter.scheme = s.kld.schedule;
@@ -55,7 +61,7 @@ PipelineRegistry makeRegistry() {
       }));
   r.add(makePipelineEntry<LidarOdometry3dSettings>(
       "lidar_odom_3d", "3D scan-to-local-map ICP on a voxel hash map, KISS-ICP style",
-      {false, false, false, true},
+      {{MessageKind::kLidar3d}, {MessageKind::kOdometry}},
       [](const LidarOdometry3dSettings& s, const Pose2& origin, std::uint64_t) {
         return std::make_unique<LidarOdometry3dPipeline>(s, origin);
       }));

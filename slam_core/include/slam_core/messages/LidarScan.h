@@ -18,6 +18,18 @@ struct LidarScan {
   std::vector<double> beam_time;  // s, offset of each beam from `time`
 
   static constexpr double kNoReturn = std::numeric_limits<double>::infinity();
+
+  // Every member, in the order the SLAM input log stores them.
+  template <class Self, class Visit>
+  static void fields(Self& s, Visit& visit) {
+    visit(s.time);
+    visit(s.angle_min);
+    visit(s.angle_increment);
+    visit(s.range_min);
+    visit(s.range_max);
+    visit(s.ranges);
+    visit(s.beam_time);
+  }
 };
 
 }  // namespace slamsim::core

@@ -16,6 +16,18 @@ struct TotalStationObservation {
   double vertical_angle = 0.0;
   double slope_distance = 0.0;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world frame, from the noisy polar values
+
+  // Every member, in the order the SLAM input log stores them.
+  template <class Self, class Visit>
+  static void fields(Self& s, Visit& visit) {
+    visit(s.time);
+    visit(s.station);
+    visit(s.target);
+    visit(s.horizontal_angle);
+    visit(s.vertical_angle);
+    visit(s.slope_distance);
+    visit(s.position);
+  }
 };
 
 }  // namespace slamsim::core

@@ -23,13 +23,14 @@ class PipelineSettings {
   virtual nlohmann::ordered_json echo() const = 0;
 };
 
-// One registered pipeline: its name, the inputs it cannot work without, its settings reader and
-// its factory. `create` receives the settings `read` returned, the map frame's origin and the
-// run's seed (a pipeline that draws random numbers seeds them from it).
+// One registered pipeline: its name, the messages it takes in (those it cannot work without and
+// those it also uses), its settings reader and its factory. `create` receives the settings `read`
+// returned, the map frame's origin and the run's seed (a pipeline that draws random numbers seeds
+// them from it).
 struct PipelineEntry {
   std::string name;
   std::string description;
-  PipelineInputs needs;
+  PipelineInputs inputs;
   std::function<std::shared_ptr<const PipelineSettings>(const config::ConfigNode& slam)> read;
   std::function<std::unique_ptr<SlamPipeline>(const PipelineSettings& settings, const Pose2& origin,
                                               std::uint64_t seed)>
@@ -62,12 +63,12 @@ struct HasValidate<Settings, std::void_t<decltype(std::declval<const Settings&>(
 // An entry for a pipeline configured by `Settings` (a struct with fields()) and built by
 // `factory(const Settings&, const Pose2& origin, std::uint64_t seed)`.
 template <class Settings, class Factory>
-PipelineEntry makePipelineEntry(std::string name, std::string description, PipelineInputs needs,
+PipelineEntry makePipelineEntry(std::string name, std::string description, PipelineInputs inputs,
                                 Factory factory) {
   PipelineEntry entry;
   entry.name = std::move(name);
   entry.description = std::move(description);
-  entry.needs = needs;
+  entry.inputs = inputs;
   entry.read = [](const config::ConfigNode& slam) -> std::shared_ptr<const PipelineSettings> {
     Settings settings;
     config::readFields(slam, settings);

@@ -3,24 +3,15 @@
 #include <Eigen/Geometry>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "slam_core/geometry/Pose2.h"
 #include "slam_core/geometry/StampedPose3.h"
 #include "slam_core/mapping/OccupancyRaster.h"
-#include "slam_core/messages/ImuSample.h"
-#include "slam_core/messages/LidarScan.h"
-#include "slam_core/messages/PointCloud.h"
+#include "slam_core/messages/SlamMessage.h"
 
 namespace slamsim::core {
-
-// The robot's wheel odometry at `time`: its integrated pose in the odometry frame (any frame;
-// pipelines use increments only) and, when the source knows it, its body velocity.
-struct OdometryReading {
-  double time = 0.0;
-  Pose2 pose;
-  std::optional<Twist2> velocity;
-};
 
 // A base pose in the pipeline's map frame at `time`.
 struct PoseEstimate {
@@ -28,12 +19,15 @@ struct PoseEstimate {
   Pose2 pose;
 };
 
-// The message streams an input offers, or a pipeline needs.
+// The messages a pipeline takes in: the kinds it cannot work without, and the kinds it also
+// uses when a run offers them. Runners hand a pipeline these kinds only.
 struct PipelineInputs {
-  bool wheel_odometry = false;
-  bool imu = false;
-  bool lidar2d = false;
-  bool lidar3d = false;
+  MessageKinds required;
+  MessageKinds optional;
+
+  MessageKinds used() const { return required | optional; }
+  // The pipeline estimates in 3D (it works on 3D scans).
+  bool in3d() const { return required.contains(MessageKind::kLidar3d); }
 };
 
 // One figure a pipeline reports in metrics.json. Timing counters measure the wall clock, so they
@@ -68,15 +62,17 @@ class SlamPipeline {
  public:
   virtual ~SlamPipeline() = default;
 
+  // One method per message kind; a runner calls only those of the kinds the pipeline's
+  // registry entry lists (PipelineInputs), so the others are never reached.
   virtual void addOdometry(const OdometryReading& reading) { (void)reading; }
   virtual void addImu(const ImuSample& sample) { (void)sample; }
   // A complete 2D scan taken by a laser at `laser_in_base` on the robot. Returns the online
-  // estimate: what a robot acting on the pipeline would use at this scan. Runners give scans
-  // only to pipelines that need lidar2d.
+  // estimate: what a robot acting on the pipeline would use at this scan.
   virtual PoseEstimate addScan(const LidarScan& scan, const Pose2& laser_in_base);
-  // A complete 3D scan from a lidar at `sensor_in_base`, for pipelines that need lidar3d.
-  // Returns the online estimate in 3D.
+  // A complete 3D scan from a lidar at `sensor_in_base`. Returns the online estimate in 3D.
   virtual StampedPose3 addCloud(const PointCloud& cloud, const Eigen::Isometry3d& sensor_in_base);
+  virtual void addTotalStation(const TotalStationMessage& message) { (void)message; }
+  virtual void addRgbd(const RgbdFrame& frame) { (void)frame; }
   // The base's true 3D pose at the start, for pipelines that estimate in 3D: the map frame's
   // origin is its planar part (the origin the pipeline was created with) at this height and
   // attitude. Given before the first message.
@@ -101,5 +97,11 @@ class SlamPipeline {
   // A particle filter's particles now, for a live view; none for other pipelines.
   virtual std::vector<Pose2> particlePoses() const { return {}; }
 };
+
+// What a message gave online: a 2D scan's estimate, a 3D scan's, or nothing.
+using OnlineEstimate = std::variant<std::monostate, PoseEstimate, StampedPose3>;
+
+// Hands `message` to the pipeline's method for its kind.
+OnlineEstimate dispatch(SlamPipeline& pipeline, const SlamMessage& message);
 
 }  // namespace slamsim::core

@@ -1,0 +1,70 @@
+#include "slam_core/messages/SlamMessage.h"
+
+#include <array>
+#include <utility>
+
+namespace slamsim::core {
+namespace {
+
+struct KindTraits {
+  const char* name;
+  const char* description;
+  char log_tag;
+};
+
+// Each alternative's traits, indexed by MessageKind.
+template <size_t... I>
+constexpr std::array<KindTraits, sizeof...(I)> traitsOf(std::index_sequence<I...>) {
+  return {{{std::variant_alternative_t<I, SlamMessage>::kKindName,
+            std::variant_alternative_t<I, SlamMessage>::kKindDescription,
+            std::variant_alternative_t<I, SlamMessage>::kLogTag}...}};
+}
+constexpr auto kTraits = traitsOf(std::make_index_sequence<kMessageKindCount>());
+
+const KindTraits& traits(MessageKind kind) { return kTraits.at(static_cast<size_t>(kind)); }
+
+// The stamp of each alternative.
+struct Stamp {
+  double operator()(const OdometryReading& m) const { return m.time; }
+  double operator()(const ImuSample& m) const { return m.time; }
+  double operator()(const ScanMessage& m) const { return m.scan.time; }
+  double operator()(const CloudMessage& m) const { return m.cloud.time; }
+  double operator()(const TotalStationMessage& m) const { return m.observation.time; }
+  double operator()(const RgbdFrame& m) const { return m.time; }
+};
+
+}  // namespace
+
+const char* messageKindName(MessageKind kind) { return traits(kind).name; }
+
+const char* messageKindDescription(MessageKind kind) { return traits(kind).description; }
+
+char logTagOf(MessageKind kind) { return traits(kind).log_tag; }
+
+std::optional<MessageKind> messageKindOfLogTag(char tag) {
+  for (MessageKind k : allMessageKinds()) {
+    if (logTagOf(k) == tag) return k;
+  }
+  return std::nullopt;
+}
+
+const std::vector<MessageKind>& allMessageKinds() {
+  static const std::vector<MessageKind> kinds = [] {
+    std::vector<MessageKind> out;
+    for (int i = 0; i < kMessageKindCount; ++i) out.push_back(static_cast<MessageKind>(i));
+    return out;
+  }();
+  return kinds;
+}
+
+double stampOf(const SlamMessage& message) { return std::visit(Stamp{}, message); }
+
+std::vector<MessageKind> MessageKinds::list() const {
+  std::vector<MessageKind> out;
+  for (MessageKind k : allMessageKinds()) {
+    if (contains(k)) out.push_back(k);
+  }
+  return out;
+}
+
+}  // namespace slamsim::core
