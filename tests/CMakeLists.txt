@@ -29,6 +29,7 @@ slamsim_test(slam_core_tests
     slam_core/LoopClosureLabelsTest.cpp
     slam_core/OdometryBufferTest.cpp
     slam_core/PipelineRegistryTest.cpp
+    slam_core/SlamMessageTest.cpp
     slam_core/ScanArchiveTest.cpp
     slam_core/PoseGraph2dTest.cpp
     slam_core/MapServerFormatTest.cpp
@@ -106,6 +107,7 @@ if(SLAMSIM_WITH_SIM)
       harness/FaultPlanTest.cpp
       harness/FaultReportTest.cpp
       harness/LiveRunTest.cpp
+      harness/MessagePathTest.cpp
       harness/RunMetricsTest.cpp
       harness/ScenarioConfigTest.cpp
       harness/ScenarioRunTest.cpp

@@ -1,0 +1,139 @@
+// The one message path of a run: a pipeline is handed exactly the kinds its entry declares, the
+// total station's observations reach the SLAM side, and transport faults act on any stream a
+// pipeline may consume.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "TestPaths.h"
+#include "harness/LiveRun.h"
+#include "harness/ScenarioConfig.h"
+#include "harness/SensorRegistry.h"
+#include "slam_core/pipelines/PipelineRegistry.h"
+
+namespace slamsim::harness {
+namespace {
+
+const sim::ResourceLocator kResources(test::sourceDir());
+
+// Counts every message it is handed, by kind, and the total-station targets it sees.
+struct CountingPipeline : core::SlamPipeline {
+  std::map<core::MessageKind, int>* counts;
+  std::map<std::string, int>* targets;
+
+  void addOdometry(const core::OdometryReading&) override {
+    ++(*counts)[core::MessageKind::kOdometry];
+  }
+  void addImu(const core::ImuSample&) override { ++(*counts)[core::MessageKind::kImu]; }
+  core::PoseEstimate addScan(const core::LidarScan& scan, const core::Pose2&) override {
+    ++(*counts)[core::MessageKind::kLidar2d];
+    poses.push_back({scan.time, {}});
+    return poses.back();
+  }
+  void addTotalStation(const core::TotalStationMessage& m) override {
+    ++(*counts)[core::MessageKind::kTotalStation];
+    ++(*targets)[m.observation.target];
+    EXPECT_GT((m.observation.position - m.station_position).norm(), 0.1);
+  }
+  std::vector<core::PoseEstimate> trajectory() const override { return poses; }
+  core::OccupancyRaster map() const override { return {}; }
+
+  std::vector<core::PoseEstimate> poses;
+};
+
+struct Counted {
+  std::map<core::MessageKind, int> kinds;
+  std::map<std::string, int> targets;
+  RunResult result;
+};
+
+// Three seconds of the living room with the total station, through a pipeline that declares
+// `inputs`.
+Counted runWith(const core::PipelineInputs& inputs, const std::vector<std::string>& overrides) {
+  Counted counted;
+  core::PipelineEntry entry;
+  entry.name = "counting";
+  entry.inputs = inputs;
+  entry.create = [&counted](const core::PipelineSettings&, const core::Pose2&, std::uint64_t) {
+    auto p = std::make_unique<CountingPipeline>();
+    p->counts = &counted.kinds;
+    p->targets = &counted.targets;
+    return p;
+  };
+  std::vector<std::string> set = {"duration=3", "faults={}", "expect={}"};
+  set.insert(set.end(), overrides.begin(), overrides.end());
+  ScenarioConfig config =
+      loadScenario(test::sourceDir() + "/scenarios/living_room_faults.yaml", set, kResources);
+  config.slam = SlamChoice{&entry, config.slam->settings};
+  LiveRun run(config, {});
+  while (!run.reachedEnd()) run.advance(500);
+  counted.result = run.finish();
+  return counted;
+}
+
+using K = core::MessageKind;
+
+TEST(MessagePathTest, APipelineIsHandedTheKindsItDeclaresOnly) {
+  const Counted scans_only = runWith({{K::kLidar2d}, {}}, {});
+  EXPECT_EQ(scans_only.kinds.size(), 1u);
+  EXPECT_EQ(scans_only.kinds.at(K::kLidar2d), scans_only.result.sensor_counts.at("lidar2d_scans"));
+  const Counted all = runWith({{K::kLidar2d}, {K::kOdometry, K::kImu, K::kTotalStation}}, {});
+  // The encoders' samples and the odometry's origin at t = 0.
+  EXPECT_EQ(all.kinds.at(K::kOdometry), all.result.sensor_counts.at("encoder_samples") + 1);
+  EXPECT_EQ(all.kinds.at(K::kImu), all.result.sensor_counts.at("imu_samples"));
+}
+
+TEST(MessagePathTest, TotalStationObservationsReachAPipelineThatTakesThem) {
+  const Counted c = runWith({{K::kLidar2d, K::kTotalStation}, {}}, {});
+  const int prism = static_cast<int>(c.result.sensor_counts.at("total_station_prism"));
+  EXPECT_GT(prism, 20);  // 10 Hz for 3 s, less the lost ones
+  EXPECT_EQ(c.targets.at("prism"), prism);
+  EXPECT_EQ(c.kinds.at(K::kTotalStation),
+            prism + c.result.sensor_counts.at("total_station_control_points"));
+}
+
+TEST(MessagePathTest, TransportFaultsActOnTheTotalStationStream) {
+  const std::vector<std::string> drop = {"faults.gone.type=drop", "faults.gone.start=1",
+                                         "faults.gone.end=2", "faults.gone.stream=total_station",
+                                         "faults.gone.probability=1"};
+  const Counted quiet = runWith({{K::kLidar2d, K::kTotalStation}, {}}, {});
+  const Counted dropped = runWith({{K::kLidar2d, K::kTotalStation}, {}}, drop);
+  // A second of a 10 Hz prism track is gone; the sensor still measured it.
+  EXPECT_EQ(dropped.result.sensor_counts.at("total_station_prism"),
+            quiet.result.sensor_counts.at("total_station_prism"));
+  EXPECT_NEAR(quiet.targets.at("prism") - dropped.targets.at("prism"), 10, 1);
+  EXPECT_EQ(dropped.kinds.at(K::kLidar2d), quiet.kinds.at(K::kLidar2d));
+  ASSERT_EQ(dropped.result.faults.size(), 1u);
+}
+
+// Each kind a pipeline may consume comes from one sensor; the camera's frames are recorded only.
+TEST(MessagePathTest, EveryConsumableKindHasOneSensorAndFaultTypesOneOwner) {
+  const SensorRegistry& registry = SensorRegistry::instance();
+  for (K kind : core::allMessageKinds()) {
+    int emitters = 0;
+    for (const SensorEntry& e : registry.entries()) {
+      if (e.pipeline_input && e.message == kind) ++emitters;
+    }
+    EXPECT_LE(emitters, 1) << core::messageKindName(kind);
+    if (kind != K::kRgbd)
+      EXPECT_NE(registry.emitterOf(kind), nullptr) << core::messageKindName(kind);
+  }
+  EXPECT_EQ(registry.emitterOf(K::kRgbd), nullptr);  // recorded, not yet handed on
+  EXPECT_EQ(registry.emitterOf(K::kTotalStation)->name, "total_station");
+  // Each sensor fault acts on the sensors that declare it: one, or the two lidars a blackout
+  // chooses between.
+  std::map<FaultType, int> owners;
+  for (const SensorEntry& e : registry.entries()) {
+    for (FaultType t : e.faults) ++owners[t];
+  }
+  for (FaultType t : {FaultType::kImuSpikes, FaultType::kImuSaturation, FaultType::kEncoderSlip,
+                      FaultType::kEncoderStuck, FaultType::kTotalStationOutliers,
+                      FaultType::kTotalStationOcclusion}) {
+    EXPECT_EQ(owners[t], 1) << static_cast<int>(t);
+  }
+  EXPECT_EQ(owners[FaultType::kLidarBlackout], 2);
+  EXPECT_EQ(owners.count(FaultType::kDelay) + owners.count(FaultType::kDrop), 0u);
+}
+
+}  // namespace
+}  // namespace slamsim::harness
