@@ -2,8 +2,8 @@
 
 #include <string>
 
-#include "harness/ScenarioConfig.h"
-#include "harness/ScenarioRunner.h"
+#include "harness/run/ScenarioRunner.h"
+#include "harness/scenario/ScenarioConfig.h"
 
 namespace slamsim::app {
 

@@ -10,11 +10,11 @@
 #include <thread>
 
 #include "config/ConfigNode.h"
-#include "harness/SlurmArray.h"
-#include "harness/StudySpec.h"
-#include "harness/SweepPlan.h"
-#include "harness/SweepReport.h"
-#include "harness/SweepRunner.h"
+#include "harness/sweep/SlurmArray.h"
+#include "harness/sweep/StudySpec.h"
+#include "harness/sweep/SweepPlan.h"
+#include "harness/sweep/SweepReport.h"
+#include "harness/sweep/SweepRunner.h"
 #include "slam_core/io/AtomicFile.h"
 
 namespace slamsim::app {

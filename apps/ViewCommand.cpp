@@ -7,9 +7,9 @@
 
 #include "RunSummary.h"
 #include "config/ConfigNode.h"
-#include "harness/OutputStaging.h"
-#include "harness/ScenarioConfig.h"
-#include "harness/ScenarioRunner.h"
+#include "harness/outputs/OutputStaging.h"
+#include "harness/run/ScenarioRunner.h"
+#include "harness/scenario/ScenarioConfig.h"
 #include "sim/ResourceLocator.h"
 #include "slam_core/io/AtomicFile.h"
 #include "viewer/SessionScenario.h"

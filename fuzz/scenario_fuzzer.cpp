@@ -6,7 +6,7 @@
 #include <string>
 
 #include "config/ConfigNode.h"
-#include "harness/ScenarioConfig.h"
+#include "harness/scenario/ScenarioConfig.h"
 #include "sim/MujocoModel.h"
 #include "sim/ResourceLocator.h"
 #include "slam_core/io/AtomicFile.h"

@@ -70,7 +70,6 @@ slamsim_test(harness_report_tests
     harness/LinePlotTest.cpp
     harness/ProgressMeterTest.cpp
     harness/SampleSummaryTest.cpp
-    harness/SlurmArrayTest.cpp
   LIBS slamsim_report)
 
 if(SLAMSIM_WITH_SIM)
@@ -114,6 +113,7 @@ if(SLAMSIM_WITH_SIM)
       harness/SensorRegistryTest.cpp
       harness/SensorRecorderTest.cpp
       harness/SlamInputLogTest.cpp
+      harness/SlurmArrayTest.cpp
       harness/SweepResultsTest.cpp
     LIBS slamsim_harness)
   slamsim_test(viewer_tests

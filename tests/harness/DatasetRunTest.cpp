@@ -9,7 +9,7 @@
 
 #include "TestPaths.h"
 #include "config/ConfigNode.h"
-#include "harness/DatasetRun.h"
+#include "harness/dataset/DatasetRun.h"
 #include "slam_core/SyntheticRoom.h"
 #include "slam_core/geometry/TrajectoryInterpolation.h"
 #include "slam_core/pipelines/PipelineRegistry.h"

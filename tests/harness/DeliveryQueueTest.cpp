@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "harness/DeliveryQueue.h"
+#include "harness/faults/DeliveryQueue.h"
 
 namespace slamsim::harness {
 namespace {

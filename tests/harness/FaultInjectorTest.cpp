@@ -3,7 +3,7 @@
 #include <cmath>
 #include <set>
 
-#include "harness/FaultInjector.h"
+#include "harness/faults/FaultInjector.h"
 
 namespace slamsim::harness {
 namespace {

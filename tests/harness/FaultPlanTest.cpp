@@ -2,8 +2,8 @@
 
 #include "TestPaths.h"
 #include "config/ConfigNode.h"
-#include "harness/FaultPlan.h"
-#include "harness/ScenarioConfig.h"
+#include "harness/faults/FaultPlan.h"
+#include "harness/scenario/ScenarioConfig.h"
 
 namespace slamsim::harness {
 namespace {

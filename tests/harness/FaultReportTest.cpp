@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "harness/FaultReport.h"
+#include "harness/faults/FaultReport.h"
 
 namespace slamsim::harness {
 namespace {

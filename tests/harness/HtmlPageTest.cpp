@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/HtmlPage.h"
+#include "harness/report/HtmlPage.h"
 #include "slam_core/io/PngImage.h"
 
 namespace slamsim::harness {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/LinePlot.h"
+#include "harness/report/LinePlot.h"
 #include "slam_core/io/PngImage.h"
 
 namespace slamsim::harness {

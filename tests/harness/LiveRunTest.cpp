@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "TestPaths.h"
-#include "harness/LiveRun.h"
-#include "harness/ScenarioConfig.h"
-#include "harness/ScenarioRunner.h"
+#include "harness/run/LiveRun.h"
+#include "harness/run/ScenarioRunner.h"
+#include "harness/scenario/ScenarioConfig.h"
 
 namespace slamsim::harness {
 namespace {

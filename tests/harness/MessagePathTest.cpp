@@ -6,9 +6,9 @@
 #include <map>
 
 #include "TestPaths.h"
-#include "harness/LiveRun.h"
-#include "harness/ScenarioConfig.h"
-#include "harness/SensorRegistry.h"
+#include "harness/run/LiveRun.h"
+#include "harness/scenario/ScenarioConfig.h"
+#include "harness/scenario/SensorRegistry.h"
 #include "slam_core/pipelines/PipelineRegistry.h"
 
 namespace slamsim::harness {

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "config/ConfigNode.h"
-#include "harness/OutputStaging.h"
+#include "harness/outputs/OutputStaging.h"
 #include "slam_core/io/AtomicFile.h"
 
 namespace slamsim::harness {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/ProgressMeter.h"
+#include "harness/report/ProgressMeter.h"
 
 namespace slamsim::harness {
 namespace {

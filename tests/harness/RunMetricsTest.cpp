@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "harness/RunMetrics.h"
+#include "harness/run/RunMetrics.h"
 
 namespace slamsim::harness {
 namespace {

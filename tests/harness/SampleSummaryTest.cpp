@@ -7,7 +7,7 @@
 #include <limits>
 #include <vector>
 
-#include "harness/SampleSummary.h"
+#include "harness/report/SampleSummary.h"
 
 namespace slamsim::harness {
 namespace {

@@ -4,8 +4,8 @@
 
 #include "TestPaths.h"
 #include "config/ConfigNode.h"
-#include "harness/ScenarioConfig.h"
-#include "harness/SensorRegistry.h"
+#include "harness/scenario/ScenarioConfig.h"
+#include "harness/scenario/SensorRegistry.h"
 #include "slam_core/fusion/InertialOdometryEkf2d.h"
 
 namespace slamsim::harness {

@@ -5,8 +5,8 @@
 #include <cstdio>
 
 #include "TestPaths.h"
-#include "harness/ScenarioConfig.h"
-#include "harness/ScenarioRunner.h"
+#include "harness/run/ScenarioRunner.h"
+#include "harness/scenario/ScenarioConfig.h"
 
 namespace slamsim::harness {
 namespace {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/SensorRecorder.h"
+#include "harness/recording/SensorRecorder.h"
 #include "slam_core/io/AtomicFile.h"
 #include "slam_core/io/PcdFile.h"
 #include "slam_core/io/PngImage.h"

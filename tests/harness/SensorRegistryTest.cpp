@@ -3,7 +3,7 @@
 #include <map>
 
 #include "TestPaths.h"
-#include "harness/SensorRegistry.h"
+#include "harness/scenario/SensorRegistry.h"
 #include "sim/ResourceLocator.h"
 
 namespace slamsim::harness {

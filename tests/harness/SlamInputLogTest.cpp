@@ -7,7 +7,7 @@
 #include <limits>
 #include <sstream>
 
-#include "harness/SlamInputLog.h"
+#include "harness/recording/SlamInputLog.h"
 #include "slam_core/io/AtomicFile.h"
 
 namespace slamsim::harness {

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/SlurmArray.h"
+#include "harness/sweep/SlurmArray.h"
 
 namespace slamsim::harness {
 namespace {

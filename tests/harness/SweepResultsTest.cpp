@@ -16,11 +16,11 @@
 #include <vector>
 
 #include "config/ConfigNode.h"
-#include "harness/HtmlPage.h"
-#include "harness/SweepPlan.h"
-#include "harness/SweepReport.h"
-#include "harness/SweepResults.h"
-#include "harness/SweepRunner.h"
+#include "harness/report/HtmlPage.h"
+#include "harness/sweep/SweepPlan.h"
+#include "harness/sweep/SweepReport.h"
+#include "harness/sweep/SweepResults.h"
+#include "harness/sweep/SweepRunner.h"
 #include "slam_core/io/PngImage.h"
 
 namespace slamsim::harness {

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "TestPaths.h"
-#include "harness/ScenarioConfig.h"
+#include "harness/scenario/ScenarioConfig.h"
 #include "viewer/OverlayScene.h"
 
 namespace slamsim::viewer {

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "harness/LiveRun.h"
+#include "harness/run/LiveRun.h"
 #include "slam_core/geometry/Pose2.h"
 #include "slam_core/mapping/OccupancyRaster.h"
 #include "slam_core/pipelines/SlamPipeline.h"

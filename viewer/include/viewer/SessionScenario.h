@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "config/ConfigNode.h"
-#include "harness/ScenarioConfig.h"
-#include "harness/ScenarioRunner.h"
+#include "harness/run/ScenarioRunner.h"
+#include "harness/scenario/ScenarioConfig.h"
 #include "sim/TwistSchedule.h"
 
 namespace slamsim::viewer {

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "config/ConfigNode.h"
-#include "harness/LiveRun.h"
-#include "harness/ScenarioConfig.h"
+#include "harness/run/LiveRun.h"
+#include "harness/scenario/ScenarioConfig.h"
 #include "viewer/OverlayScene.h"
 #include "viewer/TeleopInput.h"
 #include "viewer/ViewerScript.h"

@@ -1,0 +1,131 @@
+#include "harness/run/ScenarioRunner.h"
+
+#include <limits>
+
+#include "harness/faults/FaultReport.h"
+#include "harness/outputs/ProcessUsage.h"
+#include "harness/report/RunReport.h"
+#include "harness/run/LiveRun.h"
+#include "slam_core/io/AtomicFile.h"
+#include "slam_core/io/MapImage.h"
+#include "slam_core/io/MapServerFormat.h"
+#include "slam_core/io/PcdFile.h"
+#include "slam_core/io/TumTrajectory.h"
+
+#ifndef SLAMSIM_VERSION
+#define SLAMSIM_VERSION "unknown"
+#endif
+#ifndef SLAMSIM_GIT_REVISION
+#define SLAMSIM_GIT_REVISION "unknown"
+#endif
+
+namespace slamsim::harness {
+
+void evaluateExpectations(const ScenarioConfig& config, RunResult& result) {
+  if (config.expect.route_end_error_max) {
+    const double limit = *config.expect.route_end_error_max;
+    result.expectations.push_back(
+        {"route_end_error_max", result.route_end_error, limit, result.route_end_error <= limit});
+  }
+  if (config.expect.ate_rmse_max && result.trajectory_errors) {
+    const double v = result.trajectory_errors->ate_rmse;
+    result.expectations.push_back(
+        {"ate_rmse_max", v, *config.expect.ate_rmse_max, v <= *config.expect.ate_rmse_max});
+  }
+  if (config.expect.map_iou_min && result.map_agreement) {
+    const double v = result.map_agreement->iou;
+    result.expectations.push_back(
+        {"map_iou_min", v, *config.expect.map_iou_min, v >= *config.expect.map_iou_min});
+  }
+  if (config.expect.map_precision_min && result.map_agreement) {
+    const double v = result.map_agreement->precision;
+    result.expectations.push_back({"map_precision_min", v, *config.expect.map_precision_min,
+                                   v >= *config.expect.map_precision_min});
+  }
+  if (config.expect.ate_3d_rmse_max && result.trajectory3d_errors) {
+    const double v = result.trajectory3d_errors->ate_rmse;
+    result.expectations.push_back({"ate_3d_rmse_max", v, *config.expect.ate_3d_rmse_max,
+                                   v <= *config.expect.ate_3d_rmse_max});
+  }
+  if (config.expect.error_rate_max && result.trajectory3d_errors) {
+    const double v = result.trajectory3d_errors->error_rate;
+    result.expectations.push_back(
+        {"error_rate_max", v, *config.expect.error_rate_max, v <= *config.expect.error_rate_max});
+  }
+  if (config.expect.map_cloud_mean_max) {
+    // No map, or none that could be scored: the expectation fails rather than vanishing.
+    const double v = result.map_cloud_distance ? result.map_cloud_distance->mean
+                                               : std::numeric_limits<double>::infinity();
+    result.expectations.push_back({"map_cloud_mean_max", v, *config.expect.map_cloud_mean_max,
+                                   v <= *config.expect.map_cloud_mean_max});
+  }
+  if (config.expect.route_complete) {
+    const bool wanted = *config.expect.route_complete;
+    result.expectations.push_back({"route_complete", result.route_completed ? 1.0 : 0.0,
+                                   wanted ? 1.0 : 0.0, result.route_completed == wanted});
+  }
+}
+
+RunResult runScenario(const ScenarioConfig& config, const RunOptions& options) {
+  LiveRun run(config, options);
+  const std::int64_t steps_per_report = std::max<std::int64_t>(1, run.stepsFor(1.0));
+  while (!run.reachedEnd()) {
+    run.advance(steps_per_report);
+    if (options.progress) options.progress(run.time(), config.duration, run.wallTime());
+  }
+  RunResult result = run.finish();
+  evaluateExpectations(config, result);
+  result.wall_time = run.wallTime();
+  return result;
+}
+
+nlohmann::ordered_json versionsJson() {
+  return {{"slamsim", SLAMSIM_VERSION},
+          {"git", SLAMSIM_GIT_REVISION},
+          {"mujoco", mj_version()},
+          {"compiler", __VERSION__}};
+}
+
+nlohmann::ordered_json runJson(const ScenarioConfig& config) {
+  nlohmann::ordered_json j;
+  j["scenario"] = config.source;
+  j["seed"] = config.seed;
+  j["config"] = config.toJson();
+  j["versions"] = versionsJson();
+  return j;
+}
+
+void writeRunOutputs(const std::string& dir, const ScenarioConfig& config,
+                     const RunResult& result) {
+  core::writeTum(dir + "/gt.tum", result.ground_truth);
+  const nlohmann::ordered_json run = runJson(config);
+  core::writeFileAtomically(dir + "/run.json", run.dump(2) + "\n");
+  const nlohmann::ordered_json metrics = result.metricsJson();
+  core::writeFileAtomically(dir + "/metrics.json", metrics.dump(2) + "\n");
+  if (!result.estimate.empty()) {
+    core::writeTum(dir + "/estimate.tum", result.estimate);
+    core::writeTum(dir + "/estimate_online.tum", result.estimate_online);
+  }
+  if (!result.map_cloud.empty()) {
+    core::writeFileAtomically(dir + "/map.pcd", core::encodePcdPoints(result.map_cloud));
+  }
+  for (const core::PipelineFile& f : result.slam_files) {
+    core::writeFileAtomically(dir + "/" + f.name, f.content);
+  }
+  std::string overlay;
+  if (result.map) {
+    core::writeMapServer(dir + "/map", *result.map);
+    core::writeFileAtomically(dir + "/map.png", core::encodeMapPng(*result.map));
+    if (result.floor_plan) {
+      overlay = core::encodeOverlayPng(*result.map, *result.floor_plan);
+      core::writeFileAtomically(dir + "/overlay.png", overlay);
+    }
+  }
+  RunReportInput report{
+      config.name, result.ground_truth, result.estimate, result.estimate_online, overlay, metrics,
+      run};
+  report.metrics.erase("timing");  // the page stays the same bytes for the same run
+  core::writeFileAtomically(dir + "/report.html", runReportHtml(report));
+}
+
+}  // namespace slamsim::harness

@@ -1,0 +1,95 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "harness/faults/FaultPlan.h"
+#include "harness/scenario/SensorsConfig.h"
+#include "sim/ResourceLocator.h"
+#include "sim/RouteFollower.h"
+#include "sim/Scene.h"
+#include "sim/TwistSchedule.h"
+#include "slam_core/geometry/Pose2.h"
+#include "slam_core/pipelines/PipelineRegistry.h"
+
+namespace slamsim::config {
+class ConfigNode;
+}
+
+namespace slamsim::harness {
+
+struct ExpectConfig {
+  std::optional<double> route_end_error_max;  // m, final ground-truth position vs route goal
+  std::optional<bool> route_complete;         // the follower reached the goal in time
+  std::optional<double> ate_rmse_max;         // m, SLAM estimate vs ground truth (no alignment)
+  std::optional<double> map_iou_min;          // estimated map vs the floor plan
+  std::optional<double> map_precision_min;
+  // 3D pipelines: the 3D ATE (no alignment), the end-point error per distance travelled, and
+  // the 3D map's mean distance to the cloud sampled from the world's geometry.
+  std::optional<double> ate_3d_rmse_max;
+  std::optional<double> error_rate_max;
+  std::optional<double> map_cloud_mean_max;
+};
+
+// The scenario's SLAM pipeline, resolved once from `slam.pipeline`: its registry entry and its
+// settings (the pipeline's own keys of `slam:`, read by the entry).
+struct SlamChoice {
+  const core::PipelineEntry* entry = nullptr;
+  std::shared_ptr<const core::PipelineSettings> settings;
+
+  const std::string& name() const { return entry->name; }
+};
+
+// The validated, fully defaulted content of a scenario file after `--set` overrides.
+struct ScenarioConfig {
+  std::string source;  // path of the scenario file
+  std::string name;
+  std::string description;
+  std::string world;
+  std::string world_xml;  // resolved path
+  std::string robot;
+  std::string robot_yaml;      // resolved path
+  std::string floorplan_yaml;  // the world's ground-truth floor plan (may be missing)
+  std::uint64_t seed = 0;
+  double duration = 0.0;
+  sim::PhysicsSettings physics;
+  core::Pose2 start;
+  sim::RouteSpec route;  // no waypoints in a scenario driven by commands alone
+  // `drive.commands`: body twists held from their times, as a hand-driven session recorded
+  // them; with a route too, the route is followed until the first command.
+  std::vector<sim::TimedTwist> drive;
+  std::string heading_name;  // as written, for run.json
+  double control_rate = 100.0;
+  double ground_truth_rate = 50.0;
+  SensorsConfig sensors;
+  std::optional<SlamChoice> slam;  // empty when no pipeline runs
+  FaultPlan faults;                // empty without a `faults:` section
+  ExpectConfig expect;
+
+  nlohmann::ordered_json toJson() const;
+};
+
+// Bounds of a drive command: twice the robot's top speed, and a turn a robot cannot reach.
+constexpr double kMaxDriveSpeed = 2.0;     // m/s
+constexpr double kMaxDriveYawRate = 10.0;  // rad/s
+
+// Largest `seed` a scenario accepts (integers up to it are exact as doubles).
+constexpr double kMaxScenarioSeed = 9.0e15;
+
+// Pipeline names `slam.pipeline` accepts: "none" and the registry's (sensor names are
+// SensorRegistry::names()).
+const std::vector<std::string>& knownPipelineNames();
+
+// Loads and validates a scenario file. Throws config::ConfigError naming file, line and key.
+ScenarioConfig loadScenario(const std::string& path, const std::vector<std::string>& overrides,
+                            const sim::ResourceLocator& resources);
+// The same from a parsed tree (`source` names it in run.json), e.g. from text in memory.
+ScenarioConfig loadScenario(const config::ConfigNode& root, const std::string& source,
+                            const sim::ResourceLocator& resources);
+
+}  // namespace slamsim::harness

@@ -1,0 +1,356 @@
+#include "harness/scenario/ScenarioConfig.h"
+
+#include <cmath>
+
+#include "config/ConfigFields.h"
+#include "config/ConfigNode.h"
+#include "harness/scenario/SensorRegistry.h"
+#include "sim/StartPoseCheck.h"
+
+namespace slamsim::harness {
+namespace {
+
+using config::ConfigNode;
+using config::formatNumber;
+using config::Range;
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out.empty() ? "none" : out;
+}
+
+void readPhysics(const ConfigNode& node, sim::PhysicsSettings& physics) {
+  physics.dt = node.getDouble("dt", physics.dt, {0.0, 0.01, true, false});
+  physics.implicit = node.getString("integrator", "euler", {"euler", "implicit"}) == "implicit";
+  physics.solver_iterations =
+      static_cast<int>(node.getInt("solver_iterations", physics.solver_iterations, {1, 1000}));
+  physics.solver = node.getString("solver", physics.solver, {"newton", "cg", "pgs"});
+  physics.tolerance = node.getDouble("tolerance", physics.tolerance, {0.0, 1e-2, true, false});
+  physics.elliptic_cones = node.getString("cone", physics.elliptic_cones ? "elliptic" : "pyramidal",
+                                          {"pyramidal", "elliptic"}) == "elliptic";
+  physics.floor_friction =
+      node.getDouble("floor_friction", physics.floor_friction, Range::closed(0.0, 10.0));
+  physics.prune_contact_pairs = node.getBool("prune_contact_pairs", physics.prune_contact_pairs);
+  physics.jacobian = node.getString("jacobian", physics.jacobian, {"sparse", "dense", "auto"});
+  node.done();
+}
+
+void readRoute(const ConfigNode& node, ScenarioConfig& config) {
+  sim::RouteSpec& route = config.route;
+  for (const auto& p : node.requirePoints("waypoints")) route.waypoints.emplace_back(p[0], p[1]);
+  route.closed = node.getBool("closed", route.closed);
+  if (node.has("checkpoints")) {
+    const long long last = static_cast<long long>(route.waypoints.size()) - 1;
+    for (const ConfigNode& c : node.requireSectionList("checkpoints")) {
+      sim::RouteCheckpoint checkpoint;
+      checkpoint.waypoint =
+          static_cast<int>(c.requireInt("waypoint", Range::closed(0.0, double(last))));
+      checkpoint.dwell = c.getDouble("dwell", checkpoint.dwell, {0.0, 3600.0, true, false});
+      c.done();
+      route.checkpoints.push_back(checkpoint);
+    }
+  }
+  route.laps = static_cast<int>(node.getInt("laps", route.laps, {1, 1000}));
+  if (route.laps > 1 && !route.closed) node.fail("laps", "more than one lap needs closed: true");
+  route.speed = node.getDouble("speed", route.speed, {0.0, 2.0, true, false});
+  route.acceleration = node.getDouble("acceleration", route.acceleration, {0.0, 10.0, true, false});
+  route.yaw_rate = node.getDouble("yaw_rate", route.yaw_rate, {0.0, 10.0, true, false});
+  route.lookahead = node.getDouble("lookahead", route.lookahead, {0.0, 5.0, true, false});
+  route.goal_tolerance =
+      node.getDouble("goal_tolerance", route.goal_tolerance, {0.0, 1.0, true, false});
+  config.heading_name = node.getString("heading", "along_path", {"along_path", "fixed"});
+  route.heading =
+      config.heading_name == "fixed" ? sim::HeadingMode::kFixed : sim::HeadingMode::kAlongPath;
+  if (node.has("fixed_yaw")) {
+    if (route.heading != sim::HeadingMode::kFixed) {
+      node.fail("fixed_yaw", "only applies with heading: fixed");
+    }
+    route.has_fixed_yaw = true;
+    route.fixed_yaw = node.getDouble("fixed_yaw", 0.0, Range::closed(-M_PI, M_PI));
+  }
+  config.control_rate =
+      node.getDouble("control_rate", config.control_rate, {0.0, 1.0 / config.physics.dt, true});
+  node.done();
+}
+
+// `drive:`, a scenario driven by recorded commands instead of a route.
+void readDrive(const ConfigNode& node, ScenarioConfig& config) {
+  const std::vector<std::vector<double>> rows = node.requireRows("commands", "[t, vx, vy, wz]", 4);
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const std::vector<double>& r = rows[i];
+    const std::string item = "commands[" + std::to_string(i) + "]";
+    if (r[0] < 0.0 || r[0] > config.duration) {
+      node.fail(item, "time " + formatNumber(r[0]) + " s lies outside the run (0 to duration)");
+    }
+    if (i > 0 && !(r[0] > config.drive[i - 1].time)) {
+      node.fail(item, "time " + formatNumber(r[0]) + " s is not later than the command before");
+    }
+    if (std::abs(r[1]) > kMaxDriveSpeed || std::abs(r[2]) > kMaxDriveSpeed) {
+      node.fail(item, "speeds must lie within +-" + formatNumber(kMaxDriveSpeed) + " m/s");
+    }
+    if (std::abs(r[3]) > kMaxDriveYawRate) {
+      node.fail(item, "yaw rate must lie within +-" + formatNumber(kMaxDriveYawRate) + " rad/s");
+    }
+    config.drive.push_back({r[0], {r[1], r[2], r[3]}});
+  }
+  // With a route, the route's control_rate holds for both.
+  if (!config.route.waypoints.empty() && node.has("control_rate")) {
+    node.fail("control_rate", "with a route, route.control_rate sets the rate for both");
+  }
+  if (config.route.waypoints.empty()) {
+    config.control_rate =
+        node.getDouble("control_rate", config.control_rate, {0.0, 1.0 / config.physics.dt, true});
+  }
+  node.done();
+}
+
+void readSensors(const ConfigNode& node, ScenarioConfig& config,
+                 const sim::ResourceLocator& resources) {
+  const SensorRegistry& registry = SensorRegistry::instance();
+  const SensorReadContext context{1.0 / config.physics.dt, config.world,
+                                  resources.worldDir(config.world)};
+  for (const std::string& name : node.keys()) {
+    if (name == "raycaster") continue;
+    if (!registry.has(name)) {
+      node.fail(name, "unknown sensor (expected one of: " + joined(registry.names()) + ")");
+    }
+    registry.find(name).read(node, context, config.sensors);
+  }
+  config::FieldReader(node).choice("raycaster", config.sensors.raycaster,
+                                   sensors::rayCasterBackendNames());
+  node.done();
+}
+
+// The messages a pipeline cannot work without must come from an enabled sensor that hands them
+// to pipelines.
+void checkPipelineInputs(const ConfigNode& slam, const SlamChoice& choice,
+                         const SensorsConfig& sensors) {
+  const SensorRegistry& registry = SensorRegistry::instance();
+  const core::MessageKinds offered = registry.pipelineInputs(sensors);
+  for (core::MessageKind kind : choice.entry->inputs.required.list()) {
+    if (offered.contains(kind)) continue;
+    const SensorEntry* sensor = registry.emitterOf(kind);
+    slam.fail("pipeline", choice.name() + " needs " +
+                              (sensor ? "sensors." + sensor->name
+                                      : std::string(core::messageKindDescription(kind)) +
+                                            ", which no sensor gives pipelines"));
+  }
+}
+
+// An expectation the pipeline can never be scored on would pass by being left out: 3D scores
+// need a 3D pipeline, occupancy-map scores a pipeline that makes an occupancy map.
+void checkExpectationsApply(const ConfigNode& expect, const ExpectConfig& e,
+                            const SlamChoice& choice) {
+  const bool in_3d = choice.entry->inputs.in3d();
+  const std::pair<bool, const char*> scores_3d[] = {
+      {e.ate_3d_rmse_max.has_value(), "ate_3d_rmse_max"},
+      {e.error_rate_max.has_value(), "error_rate_max"},
+      {e.map_cloud_mean_max.has_value(), "map_cloud_mean_max"}};
+  for (const auto& [set, key] : scores_3d) {
+    if (set && !in_3d)
+      expect.fail(key, choice.name() + " estimates in 2D; this scores a 3D pipeline");
+  }
+  const std::pair<bool, const char*> scores_map[] = {
+      {e.map_iou_min.has_value(), "map_iou_min"},
+      {e.map_precision_min.has_value(), "map_precision_min"}};
+  for (const auto& [set, key] : scores_map) {
+    if (set && in_3d)
+      expect.fail(key,
+                  choice.name() +
+                      " makes a 3D map (map.pcd), not an occupancy map; see map_cloud_mean_max");
+  }
+}
+
+// `slam:`: the pipeline by name, resolved into its entry and its settings; none without one.
+std::optional<SlamChoice> readSlam(const ConfigNode& slam) {
+  const std::string name = slam.getString("pipeline", "none", knownPipelineNames());
+  std::optional<SlamChoice> choice;
+  if (name != "none") {
+    const core::PipelineEntry& entry = core::PipelineRegistry::instance().find(name);
+    choice = SlamChoice{&entry, entry.read(slam)};
+  }
+  slam.done();
+  return choice;
+}
+
+void readExpect(const ConfigNode& node, ExpectConfig& expect) {
+  if (node.has("route_end_error_max")) {
+    expect.route_end_error_max = node.getDouble("route_end_error_max", 0.0, Range::positive());
+  }
+  if (node.has("route_complete")) expect.route_complete = node.getBool("route_complete", true);
+  if (node.has("ate_rmse_max"))
+    expect.ate_rmse_max = node.getDouble("ate_rmse_max", 0.0, Range::positive());
+  if (node.has("map_iou_min"))
+    expect.map_iou_min = node.getDouble("map_iou_min", 0.0, Range::closed(0.0, 1.0));
+  if (node.has("map_precision_min")) {
+    expect.map_precision_min = node.getDouble("map_precision_min", 0.0, Range::closed(0.0, 1.0));
+  }
+  if (node.has("ate_3d_rmse_max")) {
+    expect.ate_3d_rmse_max = node.getDouble("ate_3d_rmse_max", 0.0, Range::positive());
+  }
+  if (node.has("error_rate_max")) {
+    expect.error_rate_max = node.getDouble("error_rate_max", 0.0, Range::positive());
+  }
+  if (node.has("map_cloud_mean_max")) {
+    expect.map_cloud_mean_max = node.getDouble("map_cloud_mean_max", 0.0, Range::positive());
+  }
+  node.done();
+}
+
+}  // namespace
+
+const std::vector<std::string>& knownPipelineNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> all = {"none"};
+    for (const std::string& n : core::PipelineRegistry::instance().names()) all.push_back(n);
+    return all;
+  }();
+  return names;
+}
+
+ScenarioConfig loadScenario(const std::string& path, const std::vector<std::string>& overrides,
+                            const sim::ResourceLocator& resources) {
+  return loadScenario(ConfigNode::loadFile(path, overrides), path, resources);
+}
+
+ScenarioConfig loadScenario(const ConfigNode& root, const std::string& source,
+                            const sim::ResourceLocator& resources) {
+  ScenarioConfig config;
+  config.source = source;
+  config.name = root.requireString("name");
+  config.description = root.getString("description", "");
+  config.world = root.requireString("world");
+  config.world_xml = resources.worldXml(config.world);
+  if (!sim::fileExists(config.world_xml)) {
+    root.fail("world", "unknown world '" + config.world +
+                           "' (available: " + joined(resources.worlds()) + ")");
+  }
+  config.robot = root.getString("robot", "mecanum");
+  config.robot_yaml = resources.robotYaml(config.robot);
+  if (!sim::fileExists(config.robot_yaml)) {
+    root.fail("robot", "unknown robot '" + config.robot +
+                           "' (available: " + joined(resources.robots()) + ")");
+  }
+  config.seed = static_cast<std::uint64_t>(root.getInt("seed", 0, {0.0, kMaxScenarioSeed}));
+  config.duration = root.requireDouble("duration", {0.0, 86400.0, true, false});
+  readPhysics(root.child("physics"), config.physics);
+
+  const ConfigNode start = root.requireChild("start");
+  config.start.x = start.requireDouble("x");
+  config.start.y = start.requireDouble("y");
+  config.start.yaw = start.getDouble("yaw", 0.0, Range::closed(-M_PI, M_PI));
+  start.done();
+  // Checked here, not when the run starts: a robot on an obstacle only shows once it is stuck.
+  const std::string start_problem =
+      sim::startPoseProblem(config.world_xml, resources.worldDir(config.world) + "/floorplan.yaml",
+                            sim::RobotDescription::load(config.robot_yaml), config.start);
+  if (!start_problem.empty()) start.fail("x", start_problem);
+
+  // A route, drive commands, or both: the route is followed until the commands start.
+  if (root.has("route") || !root.has("drive")) readRoute(root.requireChild("route"), config);
+  if (root.has("drive")) readDrive(root.child("drive"), config);
+  const ConfigNode gt = root.child("ground_truth");
+  config.ground_truth_rate =
+      gt.getDouble("rate", config.ground_truth_rate, {0.0, 1.0 / config.physics.dt, true, false});
+  gt.done();
+  readSensors(root.child("sensors"), config, resources);
+  config.faults = readFaultPlan(root.child("faults"), config.duration,
+                                SensorRegistry::instance().faultTargets(config.sensors));
+  const ConfigNode slam = root.child("slam");
+  config.slam = readSlam(slam);
+  const ConfigNode expect = root.child("expect");
+  readExpect(expect, config.expect);
+  if (config.route.waypoints.empty() &&
+      (config.expect.route_complete || config.expect.route_end_error_max)) {
+    expect.fail(config.expect.route_complete ? "route_complete" : "route_end_error_max",
+                "needs a route; this scenario is driven by drive.commands");
+  }
+  const bool slam_expected = config.expect.ate_rmse_max || config.expect.map_iou_min ||
+                             config.expect.map_precision_min || config.expect.ate_3d_rmse_max ||
+                             config.expect.error_rate_max || config.expect.map_cloud_mean_max;
+  if (slam_expected && !config.slam) {
+    root.fail("expect", "SLAM expectations (ate_*, error_rate_max, map_*) need a slam.pipeline");
+  }
+  if (config.slam) {
+    checkPipelineInputs(slam, *config.slam, config.sensors);
+    checkExpectationsApply(expect, config.expect, *config.slam);
+  }
+  config.floorplan_yaml = resources.worldDir(config.world) + "/floorplan.yaml";
+  if ((config.expect.map_iou_min || config.expect.map_precision_min) &&
+      !sim::fileExists(config.floorplan_yaml)) {
+    expect.fail("map_iou_min", "world '" + config.world + "' has no floorplan.yaml");
+  }
+  root.done();
+  return config;
+}
+
+nlohmann::ordered_json ScenarioConfig::toJson() const {
+  nlohmann::ordered_json j;
+  j["name"] = name;
+  if (!description.empty()) j["description"] = description;
+  j["world"] = world;
+  j["robot"] = robot;
+  j["seed"] = seed;
+  j["duration"] = duration;
+  j["physics"] = {{"dt", physics.dt},
+                  {"integrator", physics.implicit ? "implicit" : "euler"},
+                  {"solver_iterations", physics.solver_iterations},
+                  {"solver", physics.solver},
+                  {"tolerance", physics.tolerance},
+                  {"cone", physics.elliptic_cones ? "elliptic" : "pyramidal"},
+                  {"prune_contact_pairs", physics.prune_contact_pairs},
+                  {"jacobian", physics.jacobian}};
+  // Only when set, so scenarios that keep the models' friction echo (and hash) as before.
+  if (physics.floor_friction > 0.0) j["physics"]["floor_friction"] = physics.floor_friction;
+  j["start"] = {{"x", start.x}, {"y", start.y}, {"yaw", start.yaw}};
+  if (!route.waypoints.empty()) {
+    nlohmann::ordered_json waypoints = nlohmann::ordered_json::array();
+    for (const auto& w : route.waypoints) waypoints.push_back({w.x(), w.y()});
+    j["route"] = {{"waypoints", waypoints},
+                  {"closed", route.closed},
+                  {"laps", route.laps},
+                  {"speed", route.speed},
+                  {"acceleration", route.acceleration},
+                  {"yaw_rate", route.yaw_rate},
+                  {"lookahead", route.lookahead},
+                  {"goal_tolerance", route.goal_tolerance},
+                  {"heading", heading_name},
+                  {"control_rate", control_rate}};
+    if (route.has_fixed_yaw) j["route"]["fixed_yaw"] = route.fixed_yaw;
+    // Only when set, so routes without checkpoints echo (and hash) as before.
+    if (!route.checkpoints.empty()) {
+      nlohmann::ordered_json checkpoints = nlohmann::ordered_json::array();
+      for (const sim::RouteCheckpoint& c : route.checkpoints) {
+        checkpoints.push_back({{"waypoint", c.waypoint}, {"dwell", c.dwell}});
+      }
+      j["route"]["checkpoints"] = checkpoints;
+    }
+  }
+  if (!drive.empty()) {
+    nlohmann::ordered_json commands = nlohmann::ordered_json::array();
+    for (const sim::TimedTwist& c : drive) {
+      commands.push_back({c.time, c.twist.vx, c.twist.vy, c.twist.wz});
+    }
+    j["drive"] = {{"commands", commands}};
+    if (route.waypoints.empty()) j["drive"]["control_rate"] = control_rate;
+  }
+  j["ground_truth"] = {{"rate", ground_truth_rate}};
+  j["sensors"] = sensors.toJson();
+  if (!faults.empty()) j["faults"] = faults.toJson();
+  j["slam"] = {{"pipeline", slam ? slam->name() : "none"}};
+  if (slam) j["slam"].update(slam->settings->echo());
+  nlohmann::ordered_json expect_json = nlohmann::ordered_json::object();
+  if (expect.route_end_error_max) expect_json["route_end_error_max"] = *expect.route_end_error_max;
+  if (expect.route_complete) expect_json["route_complete"] = *expect.route_complete;
+  if (expect.ate_rmse_max) expect_json["ate_rmse_max"] = *expect.ate_rmse_max;
+  if (expect.map_iou_min) expect_json["map_iou_min"] = *expect.map_iou_min;
+  if (expect.map_precision_min) expect_json["map_precision_min"] = *expect.map_precision_min;
+  if (expect.ate_3d_rmse_max) expect_json["ate_3d_rmse_max"] = *expect.ate_3d_rmse_max;
+  if (expect.error_rate_max) expect_json["error_rate_max"] = *expect.error_rate_max;
+  if (expect.map_cloud_mean_max) expect_json["map_cloud_mean_max"] = *expect.map_cloud_mean_max;
+  j["expect"] = expect_json;
+  return j;
+}
+
+}  // namespace slamsim::harness
