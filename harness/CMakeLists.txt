@@ -1,10 +1,11 @@
-# The harness in rooms, one CMake target each (docs/ARCHITECTURE.md). The first four need no
+# The harness in rooms, one CMake target each (docs/ARCHITECTURE.md). The first six need no
 # simulator, so a SLAM developer builds `slamsim dataset` and its reports without MuJoCo.
 add_subdirectory(outputs)    # slamsim_outputs: output staging, process usage
 add_subdirectory(dataset)    # slamsim_dataset: CARMEN logs through any pipeline
 add_subdirectory(report)     # slamsim_report: plots, HTML pages, summaries
 add_subdirectory(faults)     # slamsim_faults: fault plans, the injector, delivery, assessment
 add_subdirectory(recording)  # slamsim_recording: sensor recordings and the SLAM input log
+add_subdirectory(results)    # slamsim_results: what a run produced, what a scenario expects
 if(SLAMSIM_WITH_SIM)
   add_subdirectory(scenario)  # slamsim_scenario: scenario files, the sensor registry
   add_subdirectory(run)       # slamsim_run: live runs, the SLAM feed, replays, run outputs

@@ -66,11 +66,12 @@ slamsim_test(dataset_tests
 
 slamsim_test(harness_report_tests
   SOURCES
+    harness/ExpectationsTest.cpp
     harness/HtmlPageTest.cpp
     harness/LinePlotTest.cpp
     harness/ProgressMeterTest.cpp
     harness/SampleSummaryTest.cpp
-  LIBS slamsim_report)
+  LIBS slamsim_report slamsim_results)
 
 if(SLAMSIM_WITH_SIM)
   slamsim_test(sim_tests

@@ -23,8 +23,8 @@ TEST(ScenarioConfigTest, DefaultScenarioLoadsWithItsValues) {
   EXPECT_DOUBLE_EQ(c.physics.dt, 0.002);
   EXPECT_EQ(c.route.laps, 2);
   EXPECT_EQ(c.route.waypoints.size(), 5u);
-  ASSERT_TRUE(c.expect.route_end_error_max.has_value());
-  EXPECT_DOUBLE_EQ(*c.expect.route_end_error_max, 0.05);
+  ASSERT_TRUE(c.expect.threshold("route_end_error_max").has_value());
+  EXPECT_DOUBLE_EQ(*c.expect.threshold("route_end_error_max"), 0.05);
 }
 
 TEST(ScenarioConfigTest, OverridesReachTheEffectiveConfig) {

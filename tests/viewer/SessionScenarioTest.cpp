@@ -48,9 +48,9 @@ TEST(SessionScenarioTest, ASessionAfterTheRouteKeepsItAndExpectsItsOwnFigures) {
   EXPECT_EQ(back.slam.has_value(), config.slam.has_value());
   if (config.slam) EXPECT_EQ(back.slam->name(), config.slam->name());
   // 1.25 x 0.04 m; 0.9 x 0.9; the scenario's own route expectations are gone.
-  EXPECT_DOUBLE_EQ(*back.expect.ate_rmse_max, 0.05);
-  EXPECT_DOUBLE_EQ(*back.expect.map_iou_min, 0.81);
-  EXPECT_FALSE(back.expect.route_complete.has_value());
+  EXPECT_DOUBLE_EQ(*back.expect.threshold("ate_rmse_max"), 0.05);
+  EXPECT_DOUBLE_EQ(*back.expect.threshold("map_iou_min"), 0.81);
+  EXPECT_FALSE(back.expect.threshold("route_complete").has_value());
 }
 
 TEST(SessionScenarioTest, ASessionDrivenFromItsFirstTickNeedsNoRoute) {
@@ -61,14 +61,14 @@ TEST(SessionScenarioTest, ASessionDrivenFromItsFirstTickNeedsNoRoute) {
   const harness::ScenarioConfig back = reload(sessionScenarioYaml(session));
   EXPECT_TRUE(back.route.waypoints.empty());
   EXPECT_EQ(back.control_rate, 50.0);                  // carried over from the dropped route
-  EXPECT_FALSE(back.expect.ate_rmse_max.has_value());  // no figures, no expectations
+  EXPECT_FALSE(back.expect.threshold("ate_rmse_max").has_value());  // no figures, no expectations
   // A small ATE gets the 5 mm floor, not 1.25 x.
   harness::RunResult result;
   result.trajectory_errors = core::TrajectoryErrors{};
   result.trajectory_errors->poses = 3;
   result.trajectory_errors->ate_rmse = 0.002;
   session.result = &result;
-  EXPECT_DOUBLE_EQ(*reload(sessionScenarioYaml(session)).expect.ate_rmse_max, 0.007);
+  EXPECT_DOUBLE_EQ(*reload(sessionScenarioYaml(session)).expect.threshold("ate_rmse_max"), 0.007);
 }
 
 // A scenario driven by commands alone, its session ended before the first one: still a

@@ -1,7 +1,5 @@
 #include "harness/run/ScenarioRunner.h"
 
-#include <limits>
-
 #include "harness/faults/FaultReport.h"
 #include "harness/outputs/ProcessUsage.h"
 #include "harness/report/RunReport.h"
@@ -22,48 +20,7 @@
 namespace slamsim::harness {
 
 void evaluateExpectations(const ScenarioConfig& config, RunResult& result) {
-  if (config.expect.route_end_error_max) {
-    const double limit = *config.expect.route_end_error_max;
-    result.expectations.push_back(
-        {"route_end_error_max", result.route_end_error, limit, result.route_end_error <= limit});
-  }
-  if (config.expect.ate_rmse_max && result.trajectory_errors) {
-    const double v = result.trajectory_errors->ate_rmse;
-    result.expectations.push_back(
-        {"ate_rmse_max", v, *config.expect.ate_rmse_max, v <= *config.expect.ate_rmse_max});
-  }
-  if (config.expect.map_iou_min && result.map_agreement) {
-    const double v = result.map_agreement->iou;
-    result.expectations.push_back(
-        {"map_iou_min", v, *config.expect.map_iou_min, v >= *config.expect.map_iou_min});
-  }
-  if (config.expect.map_precision_min && result.map_agreement) {
-    const double v = result.map_agreement->precision;
-    result.expectations.push_back({"map_precision_min", v, *config.expect.map_precision_min,
-                                   v >= *config.expect.map_precision_min});
-  }
-  if (config.expect.ate_3d_rmse_max && result.trajectory3d_errors) {
-    const double v = result.trajectory3d_errors->ate_rmse;
-    result.expectations.push_back({"ate_3d_rmse_max", v, *config.expect.ate_3d_rmse_max,
-                                   v <= *config.expect.ate_3d_rmse_max});
-  }
-  if (config.expect.error_rate_max && result.trajectory3d_errors) {
-    const double v = result.trajectory3d_errors->error_rate;
-    result.expectations.push_back(
-        {"error_rate_max", v, *config.expect.error_rate_max, v <= *config.expect.error_rate_max});
-  }
-  if (config.expect.map_cloud_mean_max) {
-    // No map, or none that could be scored: the expectation fails rather than vanishing.
-    const double v = result.map_cloud_distance ? result.map_cloud_distance->mean
-                                               : std::numeric_limits<double>::infinity();
-    result.expectations.push_back({"map_cloud_mean_max", v, *config.expect.map_cloud_mean_max,
-                                   v <= *config.expect.map_cloud_mean_max});
-  }
-  if (config.expect.route_complete) {
-    const bool wanted = *config.expect.route_complete;
-    result.expectations.push_back({"route_complete", result.route_completed ? 1.0 : 0.0,
-                                   wanted ? 1.0 : 0.0, result.route_completed == wanted});
-  }
+  result.expectations = config.expect.evaluate(result);
 }
 
 RunResult runScenario(const ScenarioConfig& config, const RunOptions& options) {

@@ -138,27 +138,40 @@ void checkPipelineInputs(const ConfigNode& slam, const SlamChoice& choice,
   }
 }
 
-// An expectation the pipeline can never be scored on would pass by being left out: 3D scores
-// need a 3D pipeline, occupancy-map scores a pipeline that makes an occupancy map.
-void checkExpectationsApply(const ConfigNode& expect, const ExpectConfig& e,
-                            const SlamChoice& choice) {
-  const bool in_3d = choice.entry->inputs.in3d();
-  const std::pair<bool, const char*> scores_3d[] = {
-      {e.ate_3d_rmse_max.has_value(), "ate_3d_rmse_max"},
-      {e.error_rate_max.has_value(), "error_rate_max"},
-      {e.map_cloud_mean_max.has_value(), "map_cloud_mean_max"}};
-  for (const auto& [set, key] : scores_3d) {
-    if (set && !in_3d)
-      expect.fail(key, choice.name() + " estimates in 2D; this scores a 3D pipeline");
+// An expectation the run can never be scored on would pass by being left out: route scores need
+// a route, SLAM scores a pipeline, 3D scores a 3D pipeline, occupancy-map scores a pipeline that
+// makes an occupancy map in a world with a floor plan.
+void checkExpectationsApply(const ConfigNode& root, const ConfigNode& expect,
+                            const ScenarioConfig& config) {
+  using N = ExpectationNeeds;
+  const ExpectConfig& e = config.expect;
+  if (config.route.waypoints.empty()) {
+    if (const auto key = e.firstNeeding(N::kRoute)) {
+      expect.fail(*key, "needs a route; this scenario is driven by drive.commands");
+    }
   }
-  const std::pair<bool, const char*> scores_map[] = {
-      {e.map_iou_min.has_value(), "map_iou_min"},
-      {e.map_precision_min.has_value(), "map_precision_min"}};
-  for (const auto& [set, key] : scores_map) {
-    if (set && in_3d)
-      expect.fail(key,
-                  choice.name() +
-                      " makes a 3D map (map.pcd), not an occupancy map; see map_cloud_mean_max");
+  const bool slam_expected =
+      e.firstNeeding(N::kSlam) || e.firstNeeding(N::kOccupancyMap) || e.firstNeeding(N::kSlam3d);
+  if (slam_expected && !config.slam) {
+    root.fail("expect", "SLAM expectations (ate_*, error_rate_max, map_*) need a slam.pipeline");
+  }
+  if (!config.slam) return;
+  const bool in_3d = config.slam->entry->inputs.in3d();
+  if (const auto key = e.firstNeeding(N::kSlam3d); key && !in_3d) {
+    expect.fail(*key, config.slam->name() + " estimates in 2D; this scores a 3D pipeline");
+  }
+  if (const auto key = e.firstNeeding(N::kOccupancyMap); key && in_3d) {
+    expect.fail(*key,
+                config.slam->name() +
+                    " makes a 3D map (map.pcd), not an occupancy map; see map_cloud_mean_max");
+  }
+}
+
+// Occupancy-map scores compare against the world's floor plan, which must exist.
+void checkFloorPlanExists(const ConfigNode& expect, const ScenarioConfig& config) {
+  const auto key = config.expect.firstNeeding(ExpectationNeeds::kOccupancyMap);
+  if (key && !sim::fileExists(config.floorplan_yaml)) {
+    expect.fail(*key, "world '" + config.world + "' has no floorplan.yaml");
   }
 }
 
@@ -172,30 +185,6 @@ std::optional<SlamChoice> readSlam(const ConfigNode& slam) {
   }
   slam.done();
   return choice;
-}
-
-void readExpect(const ConfigNode& node, ExpectConfig& expect) {
-  if (node.has("route_end_error_max")) {
-    expect.route_end_error_max = node.getDouble("route_end_error_max", 0.0, Range::positive());
-  }
-  if (node.has("route_complete")) expect.route_complete = node.getBool("route_complete", true);
-  if (node.has("ate_rmse_max"))
-    expect.ate_rmse_max = node.getDouble("ate_rmse_max", 0.0, Range::positive());
-  if (node.has("map_iou_min"))
-    expect.map_iou_min = node.getDouble("map_iou_min", 0.0, Range::closed(0.0, 1.0));
-  if (node.has("map_precision_min")) {
-    expect.map_precision_min = node.getDouble("map_precision_min", 0.0, Range::closed(0.0, 1.0));
-  }
-  if (node.has("ate_3d_rmse_max")) {
-    expect.ate_3d_rmse_max = node.getDouble("ate_3d_rmse_max", 0.0, Range::positive());
-  }
-  if (node.has("error_rate_max")) {
-    expect.error_rate_max = node.getDouble("error_rate_max", 0.0, Range::positive());
-  }
-  if (node.has("map_cloud_mean_max")) {
-    expect.map_cloud_mean_max = node.getDouble("map_cloud_mean_max", 0.0, Range::positive());
-  }
-  node.done();
 }
 
 }  // namespace
@@ -260,27 +249,11 @@ ScenarioConfig loadScenario(const ConfigNode& root, const std::string& source,
   const ConfigNode slam = root.child("slam");
   config.slam = readSlam(slam);
   const ConfigNode expect = root.child("expect");
-  readExpect(expect, config.expect);
-  if (config.route.waypoints.empty() &&
-      (config.expect.route_complete || config.expect.route_end_error_max)) {
-    expect.fail(config.expect.route_complete ? "route_complete" : "route_end_error_max",
-                "needs a route; this scenario is driven by drive.commands");
-  }
-  const bool slam_expected = config.expect.ate_rmse_max || config.expect.map_iou_min ||
-                             config.expect.map_precision_min || config.expect.ate_3d_rmse_max ||
-                             config.expect.error_rate_max || config.expect.map_cloud_mean_max;
-  if (slam_expected && !config.slam) {
-    root.fail("expect", "SLAM expectations (ate_*, error_rate_max, map_*) need a slam.pipeline");
-  }
-  if (config.slam) {
-    checkPipelineInputs(slam, *config.slam, config.sensors);
-    checkExpectationsApply(expect, config.expect, *config.slam);
-  }
+  config.expect = ExpectConfig::read(expect);
+  if (config.slam) checkPipelineInputs(slam, *config.slam, config.sensors);
   config.floorplan_yaml = resources.worldDir(config.world) + "/floorplan.yaml";
-  if ((config.expect.map_iou_min || config.expect.map_precision_min) &&
-      !sim::fileExists(config.floorplan_yaml)) {
-    expect.fail("map_iou_min", "world '" + config.world + "' has no floorplan.yaml");
-  }
+  checkExpectationsApply(root, expect, config);
+  checkFloorPlanExists(expect, config);
   root.done();
   return config;
 }
@@ -340,16 +313,7 @@ nlohmann::ordered_json ScenarioConfig::toJson() const {
   if (!faults.empty()) j["faults"] = faults.toJson();
   j["slam"] = {{"pipeline", slam ? slam->name() : "none"}};
   if (slam) j["slam"].update(slam->settings->echo());
-  nlohmann::ordered_json expect_json = nlohmann::ordered_json::object();
-  if (expect.route_end_error_max) expect_json["route_end_error_max"] = *expect.route_end_error_max;
-  if (expect.route_complete) expect_json["route_complete"] = *expect.route_complete;
-  if (expect.ate_rmse_max) expect_json["ate_rmse_max"] = *expect.ate_rmse_max;
-  if (expect.map_iou_min) expect_json["map_iou_min"] = *expect.map_iou_min;
-  if (expect.map_precision_min) expect_json["map_precision_min"] = *expect.map_precision_min;
-  if (expect.ate_3d_rmse_max) expect_json["ate_3d_rmse_max"] = *expect.ate_3d_rmse_max;
-  if (expect.error_rate_max) expect_json["error_rate_max"] = *expect.error_rate_max;
-  if (expect.map_cloud_mean_max) expect_json["map_cloud_mean_max"] = *expect.map_cloud_mean_max;
-  j["expect"] = expect_json;
+  j["expect"] = expect.toJson();
   return j;
 }
 

@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "harness/run/RunResult.h"
+#include "harness/results/RunResult.h"
 #include "harness/scenario/ScenarioConfig.h"
 
 namespace slamsim::harness {

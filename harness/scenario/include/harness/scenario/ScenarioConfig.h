@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "harness/faults/FaultPlan.h"
+#include "harness/results/Expectations.h"
 #include "harness/scenario/SensorsConfig.h"
 #include "sim/ResourceLocator.h"
 #include "sim/RouteFollower.h"
@@ -23,18 +24,6 @@ class ConfigNode;
 
 namespace slamsim::harness {
 
-struct ExpectConfig {
-  std::optional<double> route_end_error_max;  // m, final ground-truth position vs route goal
-  std::optional<bool> route_complete;         // the follower reached the goal in time
-  std::optional<double> ate_rmse_max;         // m, SLAM estimate vs ground truth (no alignment)
-  std::optional<double> map_iou_min;          // estimated map vs the floor plan
-  std::optional<double> map_precision_min;
-  // 3D pipelines: the 3D ATE (no alignment), the end-point error per distance travelled, and
-  // the 3D map's mean distance to the cloud sampled from the world's geometry.
-  std::optional<double> ate_3d_rmse_max;
-  std::optional<double> error_rate_max;
-  std::optional<double> map_cloud_mean_max;
-};
 
 // The scenario's SLAM pipeline, resolved once from `slam.pipeline`: its registry entry and its
 // settings (the pipeline's own keys of `slam:`, read by the entry).

@@ -1,4 +1,4 @@
-#include "harness/run/RunResult.h"
+#include "harness/results/RunResult.h"
 
 #include "harness/outputs/ProcessUsage.h"
 
