@@ -26,6 +26,7 @@ add_library(slam_core
   src/lidar3d/VoxelMapIcp3d.cpp
   src/lidar3d/VoxelCentroidMap.cpp
   src/lidar3d/VoxelHashMap.cpp
+  src/loop_closure/LoopClosureSearch.cpp
   src/mapping/OccupancyGrid.cpp
   src/mapping/OccupancyRaster.cpp
   src/mapping/ScanArchive.cpp

@@ -27,6 +27,7 @@ slamsim_test(slam_core_tests
     slam_core/GraphSlamPipelineTest.cpp
     slam_core/LidarOdometry3dTest.cpp
     slam_core/LoopClosureLabelsTest.cpp
+    slam_core/LoopClosureSearchTest.cpp
     slam_core/OdometryBufferTest.cpp
     slam_core/PipelineRegistryTest.cpp
     slam_core/ScanArchiveTest.cpp

@@ -11,27 +11,6 @@
 namespace slamsim::core {
 namespace {
 
-std::vector<Eigen::Vector2d> sensorPoints(const LidarScan& scan) {
-  std::vector<Eigen::Vector2d> points;
-  for (size_t i = 0; i < scan.ranges.size(); ++i) {
-    const double range = scan.ranges[i];
-    if (!std::isfinite(range)) continue;
-    const double angle = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
-    points.emplace_back(range * std::cos(angle), range * std::sin(angle));
-  }
-  return points;
-}
-
-std::vector<Eigen::Vector2d> inMapFrame(const std::vector<Eigen::Vector2d>& points,
-                                        const Pose2& pose) {
-  std::vector<Eigen::Vector2d> out;
-  for (const Eigen::Vector2d& p : points) {
-    const Pose2 q = pose.compose({p.x(), p.y(), 0.0});
-    out.emplace_back(q.x, q.y);
-  }
-  return out;
-}
-
 double maxRange(const std::vector<Eigen::Vector2d>& points) {
   double range = 0.0;
   for (const Eigen::Vector2d& p : points) range = std::max(range, p.norm());
@@ -65,11 +44,11 @@ const Pose2 kMapPose{2.0, 2.0, 0.0};
 const Pose2 kTruth{2.8, 2.6, M_PI / 6};
 
 std::vector<Eigen::Vector2d> roomMapPoints() {
-  return inMapFrame(sensorPoints(test::roomScanAt(kMapPose, 360)), kMapPose);
+  return test::inMapFrame(test::sensorPoints(test::roomScanAt(kMapPose, 360)), kMapPose);
 }
 
 std::vector<Eigen::Vector2d> roomScan(const Pose2& pose) {
-  return sensorPoints(test::roomScanAt(pose, 180));
+  return test::sensorPoints(test::roomScanAt(pose, 180));
 }
 
 void expectWithinOneStep(const Pose2& found, const Pose2& truth, double resolution,

@@ -1,9 +1,11 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <vector>
 
 #include "slam_core/geometry/Pose2.h"
 #include "slam_core/messages/LidarScan.h"
@@ -57,6 +59,29 @@ inline LidarScan roomScanAt(const Pose2& pose, int beams = 360) {
   LidarScan scan = timedRoomScan([&](int) { return pose; }, 0.0, 0.0, beams);
   scan.beam_time.clear();
   return scan;
+}
+
+// The scan's returns as points in the sensor frame.
+inline std::vector<Eigen::Vector2d> sensorPoints(const LidarScan& scan) {
+  std::vector<Eigen::Vector2d> points;
+  for (size_t i = 0; i < scan.ranges.size(); ++i) {
+    const double range = scan.ranges[i];
+    if (!std::isfinite(range)) continue;
+    const double angle = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    points.emplace_back(range * std::cos(angle), range * std::sin(angle));
+  }
+  return points;
+}
+
+// Points seen from `pose`, in the frame `pose` is given in.
+inline std::vector<Eigen::Vector2d> inMapFrame(const std::vector<Eigen::Vector2d>& points,
+                                               const Pose2& pose) {
+  std::vector<Eigen::Vector2d> out;
+  for (const Eigen::Vector2d& p : points) {
+    const Pose2 q = pose.compose({p.x(), p.y(), 0.0});
+    out.emplace_back(q.x, q.y);
+  }
+  return out;
 }
 
 }  // namespace slamsim::core::test

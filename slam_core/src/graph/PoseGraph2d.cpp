@@ -164,6 +164,13 @@ std::string notAVertex(const char* what, int id, std::size_t count) {
 
 }  // namespace
 
+Eigen::Matrix3d diagonalInformation(double sigma_translation, double sigma_rotation) {
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+  information(0, 0) = information(1, 1) = 1.0 / (sigma_translation * sigma_translation);
+  information(2, 2) = 1.0 / (sigma_rotation * sigma_rotation);
+  return information;
+}
+
 int PoseGraph2d::addVertex(const Pose2& pose) {
   vertices_.push_back(pose);
   return static_cast<int>(vertices_.size()) - 1;

@@ -5,20 +5,13 @@
 #include <cmath>
 
 #include "slam_core/io/G2oFile.h"
-#include "slam_core/scan_matching/PointToLineIcp.h"
+#include "slam_core/scan_matching/LocalMap2d.h"
 
 namespace slamsim::core {
 namespace {
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-Eigen::Matrix3d diagonalInformation(double sigma_translation, double sigma_rotation) {
-  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
-  information(0, 0) = information(1, 1) = 1.0 / (sigma_translation * sigma_translation);
-  information(2, 2) = 1.0 / (sigma_rotation * sigma_rotation);
-  return information;
 }
 
 // Closures whose whitened error is within this many loss scales of the estimate are optimised
@@ -38,21 +31,10 @@ std::vector<Eigen::Vector2d> transformed(const std::vector<Eigen::Vector2d>& poi
 
 }  // namespace
 
-// A group of consecutive keyframes whose points, in the frame of its first keyframe (the
-// anchor), are what later keyframes are matched against to close loops.
-struct GraphSlamPipeline::Submap {
-  int anchor = 0;                                    // keyframe id
-  int last = 0;                                      // newest keyframe id in it
-  std::vector<Eigen::Vector2d> points;               // anchor frame
-  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // anchor frame
-  bool finished = false;
-  std::unique_ptr<BranchAndBoundMatcher> matcher;  // see matcherOf()
-  std::uint64_t matcher_used = 0;
-  std::unique_ptr<LocalMap2d> icp_map;
-};
-
 GraphSlamPipeline::GraphSlamPipeline(const GraphSlamSettings& settings, const Pose2& origin)
-    : settings_(settings), front_end_(settings.front_end) {
+    : settings_(settings),
+      front_end_(settings.front_end),
+      loop_closure_(settings.loop_closure, settings.submap_voxel) {
   front_end_.setInitialPose(origin);
 }
 
@@ -105,9 +87,13 @@ void GraphSlamPipeline::addKeyframe(const LidarScan& scan, const Pose2& front_en
   k.scan = front_end_of_scan_.size() - 1;
   k.front_end = front_end_pose;
   k.laser_in_base = laser_in_base;
+  LoopClosureQuery query;
   // De-skewed to the first beam like the front end's points, the instant the pose refers to.
-  k.points = front_end_.scanPoints(scan, velocity, laser_in_base);
+  query.points = front_end_.scanPoints(scan, velocity, laser_in_base);
+  query.sensor_in_node = laser_in_base;
+  query.travelled = travelled_;
   const int id = graph_.addVertex(correction_.compose(front_end_pose));
+  query.node = id;
   if (!keyframes_.empty()) {
     const Pose2 step = keyframes_.back().front_end.between(front_end_pose);
     PoseGraphEdge edge;
@@ -118,136 +104,43 @@ void GraphSlamPipeline::addKeyframe(const LidarScan& scan, const Pose2& front_en
     graph_.addEdge(edge);
   }
   keyframes_.push_back(std::move(k));
-  addToSubmap(id);
-  if (id % settings_.loop_closure.every_keyframes == 0) searchLoopClosures(id);
+  addToSubmap(id, query.points);
+  if (id % settings_.loop_closure.every_keyframes == 0) closeLoops(query);
   ++keyframes_since_optimization_;
   if (pending_closures_ > 0 && keyframes_since_optimization_ >= settings_.optimize_every) {
     optimize();
   }
 }
 
-void GraphSlamPipeline::addToSubmap(int keyframe) {
-  if (submaps_.empty() || submaps_.back()->finished) {
-    auto submap = std::make_unique<Submap>();
-    submap->anchor = keyframe;
-    submaps_.push_back(std::move(submap));
-  }
-  Submap& s = *submaps_.back();
+void GraphSlamPipeline::addToSubmap(int keyframe, const std::vector<Eigen::Vector2d>& points) {
+  if (!open_submap_) open_submap_ = OpenSubmap{keyframe, {}};
+  OpenSubmap& s = *open_submap_;
   const Keyframe& k = keyframes_[keyframe];
   // Within a submap the front end's relative poses are trusted as they are.
   const Pose2 sensor = keyframes_[s.anchor].front_end.between(k.front_end).compose(k.laser_in_base);
   // Far points are sparse and noisy, and they would stretch the submap's grids (memory grows
   // with the square of the extent); the search leaves them out of the query scans too.
-  std::vector<Eigen::Vector2d> near;
-  near.reserve(k.points.size());
-  for (const Eigen::Vector2d& p : k.points) {
-    if (p.norm() <= settings_.loop_closure.max_range) near.push_back(p);
-  }
-  const std::vector<Eigen::Vector2d> points = transformed(near, sensor);
-  s.points.insert(s.points.end(), points.begin(), points.end());
-  s.last = keyframe;
-  if (s.last - s.anchor + 1 < settings_.submap_keyframes) return;
-  s.points = voxelDownsample(s.points, settings_.submap_voxel);
-  s.centre.setZero();
-  for (const Eigen::Vector2d& p : s.points) s.centre += p;
-  if (!s.points.empty()) s.centre /= static_cast<double>(s.points.size());
-  s.icp_map = std::make_unique<LocalMap2d>(1, settings_.submap_voxel);
-  s.icp_map->addKeyScan(s.points);
-  s.finished = true;
+  const std::vector<Eigen::Vector2d> near =
+      transformed(pointsWithinRange(points, settings_.loop_closure.max_range), sensor);
+  s.points.insert(s.points.end(), near.begin(), near.end());
+  if (keyframe - s.anchor + 1 < settings_.submap_keyframes) return;
+  loop_closure_.addSubmap(s.anchor, keyframe, voxelDownsample(s.points, settings_.submap_voxel));
+  open_submap_.reset();
 }
 
-void GraphSlamPipeline::searchLoopClosures(int keyframe) {
-  const LoopClosureSettings& lc = settings_.loop_closure;
-  const auto start = std::chrono::steady_clock::now();
-  const double since_closure = travelled_ - travelled_at_closure_;
-  const double radius = lc.search_radius + lc.radius_growth * since_closure;
-  const double linear =
-      std::min(lc.max_linear_window, lc.linear_window + lc.window_growth * since_closure);
-  const double angular =
-      std::min(lc.max_angular_window, lc.angular_window + lc.window_growth * since_closure);
-  const Pose2 here = globalPose(keyframe);
-  std::vector<std::pair<double, Submap*>> candidates;
-  for (const auto& s : submaps_) {
-    if (!s->finished || keyframe - s->last < lc.min_keyframe_gap) continue;
-    const Pose2 anchor = globalPose(s->anchor);
-    const Pose2 centre = anchor.compose({s->centre.x(), s->centre.y(), 0.0});
-    const double d = here.distanceTo(centre);
-    if (d <= radius) candidates.emplace_back(d, s.get());
-  }
-  // Nearest first; ties (equal distances) in submap order, so the choice is deterministic.
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
-  if (candidates.size() > static_cast<size_t>(lc.max_candidates)) {
-    candidates.resize(lc.max_candidates);
-  }
-  if (!candidates.empty()) ++searches_;
-  for (const auto& [distance, submap] : candidates) {
-    if (tryClosure(keyframe, *submap, linear, angular)) break;
-  }
-  search_seconds_ += secondsSince(start);
-}
-
-const BranchAndBoundMatcher& GraphSlamPipeline::matcherOf(Submap& submap) {
-  // A living-room lap revisits a handful of places; 32 sets of grids cover several laps' worth
-  // of candidates (a 10 x 8 m submap's grids take about 0.4 MB).
-  constexpr int kKeptMatchers = 32;
-  submap.matcher_used = ++matcher_uses_;
-  if (submap.matcher) return *submap.matcher;
-  BranchAndBoundSettings bnb;
-  bnb.resolution = settings_.submap_voxel;
-  bnb.sigma = settings_.submap_voxel;
-  submap.matcher = std::make_unique<BranchAndBoundMatcher>(submap.points, bnb);
-  ++matcher_builds_;
-  if (++matchers_built_ > kKeptMatchers) {
-    Submap* oldest = nullptr;
-    for (const auto& s : submaps_) {
-      if (s->matcher && (oldest == nullptr || s->matcher_used < oldest->matcher_used)) {
-        oldest = s.get();
-      }
-    }
-    oldest->matcher.reset();
-    --matchers_built_;
-  }
-  return *submap.matcher;
-}
-
-bool GraphSlamPipeline::tryClosure(int keyframe, Submap& submap, double linear_window,
-                                   double angular_window) {
-  const LoopClosureSettings& lc = settings_.loop_closure;
-  const Keyframe& k = keyframes_[keyframe];
-  std::vector<Eigen::Vector2d> points;
-  points.reserve(k.points.size());
-  for (const Eigen::Vector2d& p : k.points) {
-    if (p.norm() <= lc.max_range) points.push_back(p);
-  }
-  if (points.size() < 20) return false;
-  // The guess: where the current estimates put the scan's sensor in the submap's frame.
-  const Pose2 guess =
-      globalPose(submap.anchor).between(globalPose(keyframe)).compose(k.laser_in_base);
-  Pose2 found;
-  double score = 0.0;
-  if (!matcherOf(submap).match(points, guess, linear_window, angular_window, lc.threshold, &found,
-                               &score)) {
-    return false;
-  }
-  ++candidates_found_;
-  const IcpResult refined = matchPointToLine(points, *submap.icp_map, found);
-  if (!refined.ok || refined.pose.distanceTo(found) > lc.max_refinement) {
-    ++refinements_rejected_;
-    return false;
-  }
+void GraphSlamPipeline::closeLoops(const LoopClosureQuery& query) {
+  const std::optional<LoopClosureConstraint> found = loop_closure_.search(query, graph_.vertices());
+  if (!found) return;
   PoseGraphEdge edge;
-  edge.from = submap.anchor;
-  edge.to = keyframe;
-  edge.measurement = refined.pose.compose(k.laser_in_base.inverse());
-  edge.information = diagonalInformation(lc.sigma_translation, lc.sigma_rotation);
+  edge.from = found->from;
+  edge.to = found->to;
+  edge.measurement = found->relative;
+  edge.information = found->information;
   edge.loop_closure = true;
   graph_.addEdge(edge);
   largest_pending_chi2_ = std::max(largest_pending_chi2_, whitenedSquaredError(edge));
-  closures_.push_back({keyframes_[submap.anchor].scan, k.scan, edge.measurement});
-  travelled_at_closure_ = travelled_;
+  closures_.push_back({keyframes_[edge.from].scan, keyframes_[edge.to].scan, edge.measurement});
   ++pending_closures_;
-  return true;
 }
 
 void GraphSlamPipeline::optimize() {
@@ -307,12 +200,14 @@ std::vector<PipelineCounter> GraphSlamPipeline::counters() const {
   for (const LoopClosureResidual& r : last_residuals_) {
     if (r.weight < 0.5) ++downweighted;
   }
+  const LoopClosureStats& search = loop_closure_.stats();
+  const size_t submaps = loop_closure_.submapCount() + (open_submap_ ? 1 : 0);
   return {{"keyframes", static_cast<double>(keyframes_.size())},
-          {"submaps", static_cast<double>(submaps_.size())},
-          {"submap_matcher_builds", static_cast<double>(matcher_builds_)},
-          {"loop_searches", static_cast<double>(searches_)},
-          {"closures_found", static_cast<double>(candidates_found_)},
-          {"closures_rejected_by_refinement", static_cast<double>(refinements_rejected_)},
+          {"submaps", static_cast<double>(submaps)},
+          {"submap_matcher_builds", static_cast<double>(search.matcher_builds)},
+          {"loop_searches", static_cast<double>(search.searches)},
+          {"closures_found", static_cast<double>(search.matches)},
+          {"closures_rejected_by_refinement", static_cast<double>(search.rejected_by_refinement)},
           {"closures_accepted", static_cast<double>(closures_.size())},
           {"closures_downweighted", static_cast<double>(downweighted)},
           {"optimizations", static_cast<double>(optimizations_)},
@@ -320,7 +215,7 @@ std::vector<PipelineCounter> GraphSlamPipeline::counters() const {
           {"front_end_failed_matches", static_cast<double>(front_end_.failedMatches())},
           {"optimization_time_s", optimization_seconds_, true},
           {"last_optimization_time_s", last_optimization_seconds_, true},
-          {"loop_search_time_s", search_seconds_, true}};
+          {"loop_search_time_s", search.seconds, true}};
 }
 
 std::vector<PipelineFile> GraphSlamPipeline::files() const {

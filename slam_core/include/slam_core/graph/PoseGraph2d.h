@@ -22,6 +22,10 @@ struct PoseGraphEdge {
   bool loop_closure = false;
 };
 
+// The information of an edge whose errors are independent: sigma_translation (m) on x and y,
+// sigma_rotation (rad) on yaw.
+Eigen::Matrix3d diagonalInformation(double sigma_translation, double sigma_rotation);
+
 enum class RobustLoss { kNone, kHuber, kCauchy };
 
 struct PoseGraphOptions {
