@@ -35,6 +35,7 @@ slamsim_test(slam_core_tests
     slam_core/MapServerFormatTest.cpp
     slam_core/MecanumKinematicsMathTest.cpp
     slam_core/OccupancyGridTest.cpp
+    slam_core/GridRayTest.cpp
     slam_core/PointToLineIcpTest.cpp
     slam_core/PoseEkf2dTest.cpp
     slam_core/InertialOdometryEkf2dTest.cpp

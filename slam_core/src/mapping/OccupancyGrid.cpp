@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "slam_core/mapping/GridRay.h"
+
 namespace slamsim::core {
 
 OccupancyGrid::OccupancyGrid() : OccupancyGrid(Settings{}) {}
@@ -54,23 +56,9 @@ void OccupancyGrid::insertRay(const Pose2& sensor, double angle, double range) {
   const int c1 = cellOf(sensor.x + length * std::cos(a)),
             r1 = cellOf(sensor.y + length * std::sin(a));
   ensure(c1, r1);
-  // Bresenham from the sensor cell to the end cell, end excluded.
-  int c = c0, r = r0;
-  const int dc = std::abs(c1 - c0), dr = -std::abs(r1 - r0);
-  const int sc = c0 < c1 ? 1 : -1, sr = r0 < r1 ? 1 : -1;
-  int err = dc + dr;
-  while (c != c1 || r != r1) {
-    float& v = cell(c, r);
+  for (GridRay ray(c0, r0, c1, r1); !ray.done(); ray.next()) {
+    float& v = cell(ray.col(), ray.row());
     v = std::max(-clamp, v + static_cast<float>(settings_.log_odds_miss));
-    const int e2 = 2 * err;
-    if (e2 >= dr) {
-      err += dr;
-      c += sc;
-    }
-    if (e2 <= dc) {
-      err += dc;
-      r += sr;
-    }
   }
   if (hit) {
     float& v = cell(c1, r1);

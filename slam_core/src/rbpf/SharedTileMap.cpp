@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
+
+#include "slam_core/mapping/GridRay.h"
 
 namespace slamsim::core {
 namespace {
@@ -66,22 +67,9 @@ HitCell& SharedTileMap::edit(int col, int row) {
 }
 
 void SharedTileMap::addBeam(double from_x, double from_y, double to_x, double to_y, bool hit) {
-  int x0 = cellOf(from_x), y0 = cellOf(from_y);
   const int x1 = cellOf(to_x), y1 = cellOf(to_y);
-  const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);
-  const int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
-  int err = dx + dy;
-  while (x0 != x1 || y0 != y1) {
-    ++edit(x0, y0).visits;
-    const int e2 = 2 * err;
-    if (e2 >= dy) {
-      err += dy;
-      x0 += sx;
-    }
-    if (e2 <= dx) {
-      err += dx;
-      y0 += sy;
-    }
+  for (GridRay ray(cellOf(from_x), cellOf(from_y), x1, y1); !ray.done(); ray.next()) {
+    ++edit(ray.col(), ray.row()).visits;
   }
   HitCell& end = edit(x1, y1);
   ++end.visits;
