@@ -12,6 +12,7 @@ add_library(slamsim_sensors
   src/TotalStationSensor.cpp
   src/WheelEncoderSensor.cpp
   src/WorldSurfaceSampler.cpp
+  src/noise/RangeNoise.cpp
   src/noise/ScalarNoise.cpp
 )
 target_include_directories(slamsim_sensors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

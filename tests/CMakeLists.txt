@@ -93,6 +93,7 @@ if(SLAMSIM_WITH_SIM)
       sensors/Lidar2dSensorTest.cpp
       sensors/Lidar3dSensorTest.cpp
       sensors/NoiseTest.cpp
+      sensors/RangeNoiseTest.cpp
       sensors/RgbdCameraTest.cpp
       sensors/TotalStationSensorTest.cpp
       sensors/WheelEncoderSensorTest.cpp

@@ -5,7 +5,6 @@
 
 #include "config/ConfigNode.h"
 #include "sensors_sim/SiteFrame.h"
-#include "sensors_sim/noise/ScalarNoise.h"
 
 namespace slamsim::sensors {
 
@@ -28,7 +27,15 @@ Lidar2dSensor::Lidar2dSensor(const Lidar2dConfig& config, const sim::Scene& scen
       rays_(std::move(rays)),
       rng_(seed, "lidar2d"),
       increment_(config.fov / config.beams) {
-  bias_ = config.bias_mean + config.bias_stddev * rng_.gaussian();
+  noise_.range_min = config.range_min;
+  noise_.range_max = config.range_max;
+  noise_.sigma = config.range_sigma;
+  noise_.sigma_per_m = config.range_sigma_per_m;
+  noise_.bias = config.bias_mean + config.bias_stddev * rng_.gaussian();
+  noise_.precision = config.precision;
+  noise_.dropout = config.dropout;
+  noise_.outlier = config.outlier;
+  noise_.clamp = true;  // a scan reports ranges within its limits
   startScan(0);
 }
 
@@ -68,24 +75,10 @@ std::vector<double> Lidar2dSensor::instantaneousRanges() const {
   return ranges;
 }
 
-double Lidar2dSensor::measured(double r) {
-  // No return (nothing hit, or out of range) is +inf and never gets noise.
-  if (r < config_.range_min || r > config_.range_max) return core::LidarScan::kNoReturn;
-  if (rng_.bernoulli(config_.dropout)) return core::LidarScan::kNoReturn;
-  if (rng_.bernoulli(config_.outlier)) {
-    return config_.range_min + rng_.uniform() * (r - config_.range_min);
-  }
-  const double sigma = config_.range_sigma + config_.range_sigma_per_m * r;
-  double value = r + bias_;
-  if (sigma > 0.0) value += sigma * rng_.gaussian();
-  value = quantize(value, config_.precision);
-  return std::max(config_.range_min, std::min(config_.range_max, value));
-}
-
 std::optional<core::LidarScan> Lidar2dSensor::update(double time) {
   const double eps = 1e-9;
   while (next_beam_ < config_.beams && scan_.time + scan_.beam_time[next_beam_] <= time + eps) {
-    scan_.ranges[next_beam_] = measured(trueRange(next_beam_));
+    scan_.ranges[next_beam_] = applyRangeNoise(noise_, trueRange(next_beam_), rng_);
     ++next_beam_;
   }
   if (next_beam_ < config_.beams) return std::nullopt;

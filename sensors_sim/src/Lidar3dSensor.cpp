@@ -37,7 +37,13 @@ Lidar3dSensor::Lidar3dSensor(const Lidar3dConfig& config, const sim::Scene& scen
       scene_(scene),
       site_(scene.mountSite(config.mount)),
       rays_(std::move(rays)),
-      rng_(seed, "lidar3d") {}
+      rng_(seed, "lidar3d") {
+  noise_.range_min = config.range_min;
+  noise_.range_max = config.range_max;
+  noise_.sigma = config.range_sigma;
+  noise_.sigma_per_m = config.range_sigma_per_m;
+  noise_.dropout = config.dropout;
+}
 
 double Lidar3dSensor::pointTime(std::int64_t n) const {
   if (config_.pattern == Lidar3dConfig::Pattern::kSpinning) {
@@ -96,11 +102,8 @@ std::optional<core::PointCloud> Lidar3dSensor::update(double time) {
     }
     rays_.castAll(frame.position, batch_dirs_, batch_ranges_);
     for (size_t i = 0; i < count; ++i) {
-      const double r = batch_ranges_[i];
-      if (r < config_.range_min || r > config_.range_max) continue;  // no return
-      if (rng_.bernoulli(config_.dropout)) continue;
-      const double sigma = config_.range_sigma + config_.range_sigma_per_m * r;
-      const double measured = sigma > 0.0 ? r + sigma * rng_.gaussian() : r;
+      const double measured = applyRangeNoise(noise_, batch_ranges_[i], rng_);
+      if (!std::isfinite(measured)) continue;  // no return, or dropped
       const Eigen::Vector3d p = measured * batch_local_[i];
       core::PointCloud::Point point;
       point.x = static_cast<float>(p.x());

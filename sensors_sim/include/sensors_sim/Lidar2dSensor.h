@@ -6,6 +6,7 @@
 
 #include "config/ConfigNode.h"
 #include "sensors_sim/RayCaster.h"
+#include "sensors_sim/noise/RangeNoise.h"
 #include "sim/Scene.h"
 #include "slam_core/messages/LidarScan.h"
 #include "slam_core/random/SeededRng.h"
@@ -78,7 +79,6 @@ class Lidar2dSensor {
  private:
   double beamAngle(int beam) const { return config_.angle_min + beam * increment_; }
   double trueRange(int beam) const;
-  double measured(double true_range);
   void startScan(std::int64_t index);
 
   Lidar2dConfig config_;
@@ -87,7 +87,7 @@ class Lidar2dSensor {
   RayCaster rays_;
   core::SeededRng rng_;
   double increment_;
-  double bias_;
+  RangeNoiseSpec noise_;  // with the turn-on bias drawn at construction
   std::int64_t scan_index_ = 0;
   int next_beam_ = 0;
   core::LidarScan scan_;

@@ -7,6 +7,7 @@
 
 #include "config/ConfigNode.h"
 #include "sensors_sim/RayCaster.h"
+#include "sensors_sim/noise/RangeNoise.h"
 #include "sim/Scene.h"
 #include "slam_core/messages/PointCloud.h"
 #include "slam_core/random/SeededRng.h"
@@ -87,6 +88,7 @@ class Lidar3dSensor {
   int site_;
   RayCaster rays_;
   core::SeededRng rng_;
+  RangeNoiseSpec noise_;
   std::int64_t next_point_ = 0;  // index of the next point overall
   core::PointCloud cloud_;
   // Per-step scratch, reused so the every-step call allocates nothing in steady state.
