@@ -5,6 +5,7 @@ add_library(slam_core
   src/eval/RelationsMetric.cpp
   src/eval/Trajectory3dMetrics.cpp
   src/eval/TrajectoryMetrics.cpp
+  src/fusion/EkfOdometry.cpp
   src/fusion/InertialOdometryEkf2d.cpp
   src/fusion/PoseEkf2d.cpp
   src/geometry/Pose2.cpp
@@ -33,11 +34,9 @@ add_library(slam_core
   src/odometry/MecanumKinematics.cpp
   src/odometry/OdometryBuffer.cpp
   src/odometry/WheelOdometry.cpp
-  src/pipelines/EkfOdometry.cpp
   src/pipelines/EkfOdometryPipeline.cpp
   src/pipelines/GmappingPipeline.cpp
   src/pipelines/GraphSlamPipeline.cpp
-  src/pipelines/LidarOdometry.cpp
   src/pipelines/LidarOdometry3dPipeline.cpp
   src/pipelines/LidarOdometryPipeline.cpp
   src/pipelines/PipelineRegistry.cpp
@@ -53,6 +52,7 @@ add_library(slam_core
   src/rbpf/SharedTileMap.cpp
   src/scan_matching/BranchAndBoundMatcher.cpp
   src/scan_matching/CorrelativeScanMatcher.cpp
+  src/scan_matching/LidarOdometry.cpp
   src/scan_matching/LocalMap2d.cpp
   src/scan_matching/PointToLineIcp.cpp
 )

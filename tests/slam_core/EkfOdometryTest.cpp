@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "SyntheticRoom.h"
-#include "slam_core/pipelines/EkfOdometry.h"
+#include "slam_core/fusion/EkfOdometry.h"
 
 namespace slamsim::core {
 namespace {

@@ -4,8 +4,8 @@
 #include <limits>
 
 #include "SyntheticRoom.h"
-#include "slam_core/pipelines/LidarOdometry.h"
 #include "slam_core/scan_matching/CorrelativeScanMatcher.h"
+#include "slam_core/scan_matching/LidarOdometry.h"
 #include "slam_core/scan_matching/PointToLineIcp.h"
 
 namespace slamsim::core {

@@ -2,8 +2,8 @@
 
 #include <optional>
 
+#include "slam_core/fusion/EkfOdometry.h"
 #include "slam_core/mapping/OccupancyGrid.h"
-#include "slam_core/pipelines/EkfOdometry.h"
 #include "slam_core/pipelines/SlamPipeline.h"
 
 namespace slamsim::core {

@@ -9,8 +9,8 @@
 #include "slam_core/loop_closure/LoopClosureSettings.h"
 #include "slam_core/mapping/ScanArchive.h"
 #include "slam_core/odometry/OdometryBuffer.h"
-#include "slam_core/pipelines/LidarOdometry.h"
 #include "slam_core/pipelines/SlamPipeline.h"
+#include "slam_core/scan_matching/LidarOdometry.h"
 
 namespace slamsim::core {
 

@@ -2,8 +2,8 @@
 
 #include "slam_core/mapping/OccupancyGrid.h"
 #include "slam_core/odometry/OdometryBuffer.h"
-#include "slam_core/pipelines/LidarOdometry.h"
 #include "slam_core/pipelines/SlamPipeline.h"
+#include "slam_core/scan_matching/LidarOdometry.h"
 
 namespace slamsim::core {
 

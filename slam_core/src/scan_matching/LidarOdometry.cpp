@@ -1,4 +1,4 @@
-#include "slam_core/pipelines/LidarOdometry.h"
+#include "slam_core/scan_matching/LidarOdometry.h"
 
 #include <cmath>
 

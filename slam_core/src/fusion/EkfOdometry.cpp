@@ -1,4 +1,4 @@
-#include "slam_core/pipelines/EkfOdometry.h"
+#include "slam_core/fusion/EkfOdometry.h"
 
 #include <cmath>
 

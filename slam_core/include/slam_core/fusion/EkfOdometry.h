@@ -8,7 +8,7 @@
 #include "slam_core/fusion/PoseEkf2d.h"
 #include "slam_core/messages/ImuSample.h"
 #include "slam_core/messages/LidarScan.h"
-#include "slam_core/pipelines/LidarOdometry.h"
+#include "slam_core/scan_matching/LidarOdometry.h"
 
 namespace slamsim::core {
 
