@@ -72,7 +72,8 @@ class LoopClosureSearch {
   // nearest first. node_poses[i] is node i's global pose.
   std::vector<int> candidates(const LoopClosureQuery& query,
                               const std::vector<Pose2>& node_poses) const;
-  // The three steps; the constraint of the first candidate accepted, if any.
+  // The three steps; the constraint of the first candidate accepted, if any. A query with
+  // fewer than 20 points within max_range says too little about the place: nothing is tried.
   std::optional<LoopClosureConstraint> search(const LoopClosureQuery& query,
                                               const std::vector<Pose2>& node_poses);
 
