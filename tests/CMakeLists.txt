@@ -27,6 +27,7 @@ slamsim_test(slam_core_tests
     slam_core/GraphSlamPipelineTest.cpp
     slam_core/LidarOdometry3dTest.cpp
     slam_core/LoopClosureLabelsTest.cpp
+    slam_core/LoopClosureSearchTest.cpp
     slam_core/OdometryBufferTest.cpp
     slam_core/PipelineRegistryTest.cpp
     slam_core/SlamMessageTest.cpp
@@ -35,6 +36,7 @@ slamsim_test(slam_core_tests
     slam_core/MapServerFormatTest.cpp
     slam_core/MecanumKinematicsMathTest.cpp
     slam_core/OccupancyGridTest.cpp
+    slam_core/GridRayTest.cpp
     slam_core/PointToLineIcpTest.cpp
     slam_core/PoseEkf2dTest.cpp
     slam_core/InertialOdometryEkf2dTest.cpp
@@ -92,6 +94,7 @@ if(SLAMSIM_WITH_SIM)
       sensors/Lidar2dSensorTest.cpp
       sensors/Lidar3dSensorTest.cpp
       sensors/NoiseTest.cpp
+      sensors/RangeNoiseTest.cpp
       sensors/RgbdCameraTest.cpp
       sensors/TotalStationSensorTest.cpp
       sensors/WheelEncoderSensorTest.cpp
