@@ -2,6 +2,7 @@
 add_library(slamsim_outputs
   src/OutputStaging.cpp
   src/ProcessUsage.cpp
+  src/SlamOutputs.cpp
 )
 target_include_directories(slamsim_outputs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(slamsim_outputs PUBLIC slam_core nlohmann_json::nlohmann_json)

@@ -6,13 +6,10 @@
 #include <map>
 
 #include "config/ConfigNode.h"
-#include "harness/outputs/ProcessUsage.h"
+#include "harness/outputs/SlamOutputs.h"
 #include "slam_core/geometry/TrajectoryInterpolation.h"
 #include "slam_core/io/AtomicFile.h"
 #include "slam_core/io/CarmenLogReader.h"
-#include "slam_core/io/MapImage.h"
-#include "slam_core/io/MapServerFormat.h"
-#include "slam_core/io/TumTrajectory.h"
 #include "slam_core/pipelines/PipelineRegistry.h"
 
 namespace slamsim::harness {
@@ -83,25 +80,14 @@ nlohmann::ordered_json DatasetResult::metricsJson(const DatasetOptions& options)
   j["scans"] = scans;
   j["no_return_range_m"] = no_return_range;
   j["data_duration_s"] = data_duration;
-  nlohmann::ordered_json counter_json = nlohmann::ordered_json::object();
-  for (const core::PipelineCounter& c : counters) {
-    if (!c.timing) counter_json[c.name] = c.value;
-  }
-  j["counters"] = counter_json;
+  j["counters"] = countersJson(counters);
   if (relations) {
     j["relations_file"] = relations_path;
     j["relations"] = relationsJson(*relations);
     j["relations_online"] = relationsJson(*online_relations);
     j["relations_raw_odometry"] = relationsJson(*odometry_relations);
   }
-  j["timing"] = {{"wall_time_s", wall_time},
-                 {"real_time_factor", wall_time > 0.0 ? data_duration / wall_time : 0.0}};
-  const ProcessUsage usage = ProcessUsage::now();
-  j["timing"]["cpu_time_s"] = usage.cpu_time_s;
-  j["timing"]["peak_rss_mb"] = usage.peak_rss_mb;
-  for (const core::PipelineCounter& c : counters) {
-    if (c.timing) j["timing"][c.name] = c.value;
-  }
+  j["timing"] = timingJson(wall_time, data_duration, counters, "");
   return j;
 }
 
@@ -169,13 +155,9 @@ DatasetResult runDataset(const DatasetOptions& options) {
 
 void writeDatasetOutputs(const std::string& dir, const DatasetOptions& options,
                          const DatasetResult& result) {
-  core::writeTum(dir + "/estimate.tum", result.estimate);
-  core::writeTum(dir + "/estimate_online.tum", result.estimate_online);
-  core::writeMapServer(dir + "/map", result.map);
-  core::writeFileAtomically(dir + "/map.png", core::encodeMapPng(result.map));
-  for (const core::PipelineFile& f : result.files) {
-    core::writeFileAtomically(dir + "/" + f.name, f.content);
-  }
+  const std::vector<Eigen::Vector3f> no_cloud;
+  writeSlamOutputs(
+      dir, {result.estimate, result.estimate_online, &result.map, nullptr, no_cloud, result.files});
   core::writeFileAtomically(dir + "/metrics.json", result.metricsJson(options).dump(2) + "\n");
 }
 

@@ -1,6 +1,6 @@
 #include "harness/results/RunResult.h"
 
-#include "harness/outputs/ProcessUsage.h"
+#include "harness/outputs/SlamOutputs.h"
 
 namespace slamsim::harness {
 namespace {
@@ -84,11 +84,7 @@ nlohmann::ordered_json RunResult::metricsJson() const {
                                     {"false", loop_closures->false_closures},
                                     {"precision", loop_closures->precision}};
     }
-    nlohmann::ordered_json counters = nlohmann::ordered_json::object();
-    for (const core::PipelineCounter& c : slam_counters) {
-      if (!c.timing) counters[c.name] = c.value;
-    }
-    j["slam"]["pipeline"] = counters;
+    j["slam"]["pipeline"] = countersJson(slam_counters);
   }
   if (!faults.empty()) {
     nlohmann::ordered_json by_name = nlohmann::ordered_json::object();
@@ -97,14 +93,7 @@ nlohmann::ordered_json RunResult::metricsJson() const {
   }
   j["expectations"] = list;
   j["passed"] = allExpectationsPassed();
-  j["timing"] = {{"wall_time_s", wall_time},
-                 {"real_time_factor", wall_time > 0.0 ? sim_duration / wall_time : 0.0}};
-  const ProcessUsage usage = ProcessUsage::now();
-  j["timing"]["cpu_time_s"] = usage.cpu_time_s;
-  j["timing"]["peak_rss_mb"] = usage.peak_rss_mb;
-  for (const core::PipelineCounter& c : slam_counters) {
-    if (c.timing) j["timing"]["slam_" + c.name] = c.value;
-  }
+  j["timing"] = timingJson(wall_time, sim_duration, slam_counters, "slam_");
   return j;
 }
 

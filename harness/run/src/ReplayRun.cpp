@@ -5,14 +5,10 @@
 #include <sstream>
 
 #include "config/ConfigNode.h"
-#include "harness/outputs/ProcessUsage.h"
+#include "harness/outputs/SlamOutputs.h"
 #include "harness/run/SlamFeed.h"
 #include "sim/MujocoModel.h"
 #include "slam_core/io/AtomicFile.h"
-#include "slam_core/io/MapImage.h"
-#include "slam_core/io/MapServerFormat.h"
-#include "slam_core/io/PcdFile.h"
-#include "slam_core/io/TumTrajectory.h"
 #include "slam_core/pipelines/PipelineRegistry.h"
 
 namespace slamsim::harness {
@@ -144,34 +140,15 @@ void writeReplayOutputs(const std::string& dir, const ReplayOptions& options,
     bytes << in.rdbuf();
     core::writeFileAtomically(dir + "/gt.tum", bytes.str());
   }
-  core::writeTum(dir + "/estimate.tum", r.estimate);
-  core::writeTum(dir + "/estimate_online.tum", r.estimate_online);
-  if (r.map) {
-    core::writeMapServer(dir + "/map", *r.map);
-    core::writeFileAtomically(dir + "/map.png", core::encodeMapPng(*r.map));
-    if (r.floor_plan) {
-      core::writeFileAtomically(dir + "/overlay.png",
-                                core::encodeOverlayPng(*r.map, *r.floor_plan));
-    }
-  }
-  if (!r.map_cloud.empty()) {
-    core::writeFileAtomically(dir + "/map.pcd", core::encodePcdPoints(r.map_cloud));
-  }
-  for (const core::PipelineFile& f : r.slam_files) {
-    core::writeFileAtomically(dir + "/" + f.name, f.content);
-  }
+  writeSlamOutputs(dir, {r.estimate, r.estimate_online, r.map ? &*r.map : nullptr,
+                         r.floor_plan ? &*r.floor_plan : nullptr, r.map_cloud, r.slam_files});
   nlohmann::ordered_json metrics;
   metrics["replay_of"] = options.run_dir;
   metrics["inputs"] = inputsJson(replay.inputs);
   // The same slam object as the live run's metrics.json, and its timing apart.
   const nlohmann::ordered_json full = r.metricsJson();
   if (full.contains("slam")) metrics["slam"] = full["slam"];
-  metrics["timing"] = {{"wall_time_s", replay.wall_time},
-                       {"cpu_time_s", ProcessUsage::now().cpu_time_s},
-                       {"peak_rss_mb", ProcessUsage::now().peak_rss_mb}};
-  for (const core::PipelineCounter& c : r.slam_counters) {
-    if (c.timing) metrics["timing"]["slam_" + c.name] = c.value;
-  }
+  metrics["timing"] = timingJson(replay.wall_time, std::nullopt, r.slam_counters, "slam_");
   core::writeFileAtomically(dir + "/metrics.json", metrics.dump(2) + "\n");
   nlohmann::ordered_json run;
   run["replay_of"] = options.run_dir;

@@ -2,12 +2,10 @@
 
 #include "harness/faults/FaultReport.h"
 #include "harness/outputs/ProcessUsage.h"
+#include "harness/outputs/SlamOutputs.h"
 #include "harness/report/RunReport.h"
 #include "harness/run/LiveRun.h"
 #include "slam_core/io/AtomicFile.h"
-#include "slam_core/io/MapImage.h"
-#include "slam_core/io/MapServerFormat.h"
-#include "slam_core/io/PcdFile.h"
 #include "slam_core/io/TumTrajectory.h"
 
 #ifndef SLAMSIM_VERSION
@@ -59,24 +57,12 @@ void writeRunOutputs(const std::string& dir, const ScenarioConfig& config,
   core::writeFileAtomically(dir + "/run.json", run.dump(2) + "\n");
   const nlohmann::ordered_json metrics = result.metricsJson();
   core::writeFileAtomically(dir + "/metrics.json", metrics.dump(2) + "\n");
-  if (!result.estimate.empty()) {
-    core::writeTum(dir + "/estimate.tum", result.estimate);
-    core::writeTum(dir + "/estimate_online.tum", result.estimate_online);
-  }
-  if (!result.map_cloud.empty()) {
-    core::writeFileAtomically(dir + "/map.pcd", core::encodePcdPoints(result.map_cloud));
-  }
-  for (const core::PipelineFile& f : result.slam_files) {
-    core::writeFileAtomically(dir + "/" + f.name, f.content);
-  }
   std::string overlay;
-  if (result.map) {
-    core::writeMapServer(dir + "/map", *result.map);
-    core::writeFileAtomically(dir + "/map.png", core::encodeMapPng(*result.map));
-    if (result.floor_plan) {
-      overlay = core::encodeOverlayPng(*result.map, *result.floor_plan);
-      core::writeFileAtomically(dir + "/overlay.png", overlay);
-    }
+  if (config.slam) {
+    overlay = writeSlamOutputs(
+        dir,
+        {result.estimate, result.estimate_online, result.map ? &*result.map : nullptr,
+         result.floor_plan ? &*result.floor_plan : nullptr, result.map_cloud, result.slam_files});
   }
   RunReportInput report{
       config.name, result.ground_truth, result.estimate, result.estimate_online, overlay, metrics,
