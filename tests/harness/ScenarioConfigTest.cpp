@@ -94,6 +94,34 @@ TEST(ScenarioConfigTest, EveryShippedScenarioReadsBackItsEchoedSensors) {
   EXPECT_EQ(used, std::set<std::string>(names.begin(), names.end()));
 }
 
+// physics: and expect: read back from their echo, with defaults and with every key changed; a
+// floor friction of 0 (the models' own) is not echoed.
+TEST(ScenarioConfigTest, PhysicsAndExpectReadBackFromTheirEcho) {
+  const auto roundTrip = [](const std::vector<std::string>& overrides) {
+    const ScenarioConfig c = loadScenario(scenarioPath(), overrides, kResources);
+    const nlohmann::ordered_json echo = c.toJson();
+    std::vector<std::string> again = {"physics=" + echo["physics"].dump(),
+                                      "expect=" + echo["expect"].dump()};
+    const ScenarioConfig back = loadScenario(scenarioPath(), again, kResources);
+    EXPECT_EQ(back.toJson()["physics"], echo["physics"]);
+    EXPECT_EQ(back.toJson()["expect"], echo["expect"]);
+    return echo;
+  };
+  const nlohmann::ordered_json defaults = roundTrip({});
+  EXPECT_FALSE(defaults["physics"].contains("floor_friction"));
+  EXPECT_EQ(defaults["physics"]["integrator"], "euler");
+  const nlohmann::ordered_json changed = roundTrip(
+      {"physics.dt=0.001", "physics.integrator=implicit", "physics.solver_iterations=20",
+       "physics.solver=cg", "physics.tolerance=1e-6", "physics.cone=elliptic",
+       "physics.prune_contact_pairs=false", "physics.jacobian=dense", "physics.floor_friction=0.4",
+       "expect.route_complete=false", "expect.route_end_error_max=0.2"});
+  EXPECT_EQ(changed["physics"]["integrator"], "implicit");
+  EXPECT_EQ(changed["physics"]["cone"], "elliptic");
+  EXPECT_EQ(changed["physics"]["floor_friction"], 0.4);
+  EXPECT_EQ(changed["expect"]["route_complete"], false);
+  EXPECT_EQ(changed["expect"]["route_end_error_max"], 0.2);
+}
+
 TEST(ScenarioConfigTest, RaycasterDefaultsToEmbreeAndEchoesTheChoice) {
   const std::string path = test::sourceDir() + "/scenarios/living_room_slam.yaml";
   const ScenarioConfig embree = loadScenario(path, {}, kResources);

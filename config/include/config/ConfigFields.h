@@ -43,6 +43,13 @@ class FieldReader {
   void operator()(const char* key, std::string& value, const std::vector<std::string>& allowed) {
     value = node_.getString(key, value, allowed);
   }
+  // A key echoed only when its value is not `unset` (FieldEcho), so configurations written
+  // before the key existed keep their echo, and the hash sweeps name their runs by.
+  template <class T, class... Validation>
+  void echoedWhenSet(const char* key, T& value, const T& unset, const Validation&... validation) {
+    (void)unset;
+    (*this)(key, value, validation...);
+  }
   template <class Enum>
   void choice(const char* key, Enum& value,
               const std::vector<std::pair<std::string, Enum>>& options) {
@@ -85,6 +92,10 @@ class FieldEcho {
   template <class T, class... Validation>
   void operator()(const char* key, const T& value, const Validation&...) {
     out_[key] = value;
+  }
+  template <class T, class... Validation>
+  void echoedWhenSet(const char* key, const T& value, const T& unset, const Validation&...) {
+    if (!(value == unset)) out_[key] = value;
   }
   template <class Enum>
   void choice(const char* key, const Enum& value,

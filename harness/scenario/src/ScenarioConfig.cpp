@@ -21,18 +21,7 @@ std::string joined(const std::vector<std::string>& names) {
 }
 
 void readPhysics(const ConfigNode& node, sim::PhysicsSettings& physics) {
-  physics.dt = node.getDouble("dt", physics.dt, {0.0, 0.01, true, false});
-  physics.implicit = node.getString("integrator", "euler", {"euler", "implicit"}) == "implicit";
-  physics.solver_iterations =
-      static_cast<int>(node.getInt("solver_iterations", physics.solver_iterations, {1, 1000}));
-  physics.solver = node.getString("solver", physics.solver, {"newton", "cg", "pgs"});
-  physics.tolerance = node.getDouble("tolerance", physics.tolerance, {0.0, 1e-2, true, false});
-  physics.elliptic_cones = node.getString("cone", physics.elliptic_cones ? "elliptic" : "pyramidal",
-                                          {"pyramidal", "elliptic"}) == "elliptic";
-  physics.floor_friction =
-      node.getDouble("floor_friction", physics.floor_friction, Range::closed(0.0, 10.0));
-  physics.prune_contact_pairs = node.getBool("prune_contact_pairs", physics.prune_contact_pairs);
-  physics.jacobian = node.getString("jacobian", physics.jacobian, {"sparse", "dense", "auto"});
+  config::readFields(node, physics);
   node.done();
 }
 
@@ -266,16 +255,7 @@ nlohmann::ordered_json ScenarioConfig::toJson() const {
   j["robot"] = robot;
   j["seed"] = seed;
   j["duration"] = duration;
-  j["physics"] = {{"dt", physics.dt},
-                  {"integrator", physics.implicit ? "implicit" : "euler"},
-                  {"solver_iterations", physics.solver_iterations},
-                  {"solver", physics.solver},
-                  {"tolerance", physics.tolerance},
-                  {"cone", physics.elliptic_cones ? "elliptic" : "pyramidal"},
-                  {"prune_contact_pairs", physics.prune_contact_pairs},
-                  {"jacobian", physics.jacobian}};
-  // Only when set, so scenarios that keep the models' friction echo (and hash) as before.
-  if (physics.floor_friction > 0.0) j["physics"]["floor_friction"] = physics.floor_friction;
+  j["physics"] = config::echoFields(physics);
   j["start"] = {{"x", start.x}, {"y", start.y}, {"yaw", start.yaw}};
   if (!route.waypoints.empty()) {
     nlohmann::ordered_json waypoints = nlohmann::ordered_json::array();

@@ -2,7 +2,9 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
+#include "config/ConfigFields.h"
 #include "sim/MujocoModel.h"
 #include "sim/RobotDescription.h"
 #include "slam_core/geometry/Pose2.h"
@@ -28,6 +30,22 @@ struct PhysicsSettings {
   // Constraint Jacobian: MuJoCo's "auto" takes dense below 60 DoFs, but the robot's 46 DoFs
   // are a shallow tree (36 rollers on 4 hubs) whose Jacobian is mostly zeros.
   std::string jacobian = "sparse";  // sparse | dense | auto
+
+  // The keys of a scenario's `physics:` section, in run.json's order. settle_time is not one.
+  template <class Fields>
+  void fields(Fields& f) {
+    using config::Range;
+    f("dt", dt, Range{0.0, 0.01, true, false});
+    f.choice("integrator", implicit, {{"euler", false}, {"implicit", true}});
+    f("solver_iterations", solver_iterations, Range::closed(1, 1000));
+    f("solver", solver, std::vector<std::string>{"newton", "cg", "pgs"});
+    f("tolerance", tolerance, Range{0.0, 1e-2, true, false});
+    f.choice("cone", elliptic_cones, {{"pyramidal", false}, {"elliptic", true}});
+    f("prune_contact_pairs", prune_contact_pairs);
+    f("jacobian", jacobian, std::vector<std::string>{"sparse", "dense", "auto"});
+    // Only when set, so scenarios that keep the models' friction echo (and hash) as before.
+    f.echoedWhenSet("floor_friction", floor_friction, 0.0, Range::closed(0.0, 10.0));
+  }
 };
 
 // Geom group of every robot geom, so sensors' ray casts can leave the robot out.
