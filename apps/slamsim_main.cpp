@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "config/ConfigNode.h"
 #include "harness/dataset/DatasetRun.h"
@@ -73,10 +74,20 @@ int runCommand(const RunArgs& args) {
   return result.allExpectationsPassed() ? kExitOk : kExitExpectationFailed;
 }
 
+struct ReplayArgs {
+  harness::ReplayOptions options;
+  std::string out;
+  bool force = false;
+  long long seed = -1;  // -1: the recorded run's seed (options.seed is unsigned)
+};
+
 // A recorded run's SLAM inputs through a pipeline again, without physics.
-int replayCommand(const harness::ReplayOptions& options, const std::string& out, bool force) {
+int replayCommand(ReplayArgs& args) {
+  if (args.seed >= 0) args.options.seed = static_cast<std::uint64_t>(args.seed);
+  const harness::ReplayOptions& options = args.options;
+  const std::string& out = args.out;
   const sim::ResourceLocator resources;
-  harness::OutputStaging staging(out, force);
+  harness::OutputStaging staging(out, args.force);
   const harness::ReplayResult replay = harness::runReplay(options, resources);
   harness::writeReplayOutputs(staging.path(), options, replay);
   staging.commit();
@@ -171,8 +182,18 @@ void printRelations(const char* label, const core::RelationsResult& r) {
               r.rot_std * 180 / M_PI);
 }
 
-int datasetCommand(const harness::DatasetOptions& options, const std::string& out, bool force) {
-  harness::OutputStaging staging(out, force);
+struct DatasetArgs {
+  harness::DatasetOptions options;
+  std::string matcher;  // joins options.overrides once parsed, as the last of them
+  std::string out;
+  bool force = false;
+};
+
+int datasetCommand(DatasetArgs& args) {
+  if (!args.matcher.empty()) args.options.overrides.push_back("matcher=" + args.matcher);
+  const harness::DatasetOptions& options = args.options;
+  const std::string& out = args.out;
+  harness::OutputStaging staging(out, args.force);
   const harness::DatasetResult result = harness::runDataset(options);
   harness::writeDatasetOutputs(staging.path(), options, result);
   staging.commit();
@@ -214,171 +235,226 @@ void printError(const char* what) {
   std::fprintf(stderr, "error: %s\n", text.c_str());
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"slamsim: a deterministic MuJoCo test harness for multi-sensor SLAM"};
-  app.require_subcommand(1);
-
 #ifdef SLAMSIM_WITH_SIM
-  RunArgs run_args;
-  CLI::App* run = app.add_subcommand("run", "run a scenario in lockstep and write its outputs");
-  run->add_option("scenario", run_args.scenario,
+CLI::App* addRunCommand(CLI::App& cli, RunArgs& args) {
+  CLI::App* run = cli.add_subcommand("run", "run a scenario in lockstep and write its outputs");
+  run->add_option("scenario", args.scenario,
                   "scenario YAML file, or a shipped scenario's name (see slamsim list)")
       ->required();
-  run->add_flag("--force", run_args.force, "replace an existing output directory");
-  run->add_option("--out", run_args.out, "output directory")->required();
-  run->add_option("--seed", run_args.seed, "override the scenario's seed")
+  run->add_flag("--force", args.force, "replace an existing output directory");
+  run->add_option("--out", args.out, "output directory")->required();
+  run->add_option("--seed", args.seed, "override the scenario's seed")
       ->check(CLI::NonNegativeNumber);
-  run->add_option("--set", run_args.overrides, "override a key: key.path=value (repeatable)");
-  run->add_flag("--record-sensors", run_args.record_sensors,
+  run->add_option("--set", args.overrides, "override a key: key.path=value (repeatable)");
+  run->add_flag("--record-sensors", args.record_sensors,
                 "write every sensor stream to DIR/sensors/ (CARMEN log, CSV, PCD, PNG)");
-
+  return run;
+}
 #endif
-  harness::DatasetOptions dataset_options;
-  std::string matcher;
-  bool dataset_force = false;
-  std::string dataset_out;
-  CLI::App* dataset = app.add_subcommand(
+
+CLI::App* addDatasetCommand(CLI::App& cli, DatasetArgs& args) {
+  CLI::App* dataset = cli.add_subcommand(
       "dataset", "run a SLAM pipeline on a CARMEN log (.clf or .clf.bz2) without physics");
-  dataset->add_option("log", dataset_options.log_path, "CARMEN log")->required();
-  dataset->add_option("--relations", dataset_options.relations_path,
+  dataset->add_option("log", args.options.log_path, "CARMEN log")->required();
+  dataset->add_option("--relations", args.options.relations_path,
                       "ground-truth relations file (t1 t2 x y z roll pitch yaw)");
-  dataset->add_option("--pipeline", dataset_options.pipeline,
+  dataset->add_option("--pipeline", args.options.pipeline,
                       "SLAM pipeline: " + pipelineList() + " (default lidar_odom)");
-  dataset->add_option("--set", dataset_options.overrides,
+  dataset->add_option("--set", args.options.overrides,
                       "override a key of the pipeline's slam: settings: key=value (repeatable)");
-  dataset->add_option("--matcher", matcher,
+  dataset->add_option("--matcher", args.matcher,
                       "short for --set matcher=VALUE: icp or correlative (search, then ICP)");
-  dataset->add_option("--seed", dataset_options.seed,
+  dataset->add_option("--seed", args.options.seed,
                       "seed of the pipeline's random draws (particle filters)");
-  dataset->add_option("--out", dataset_out, "output directory")->required();
-  dataset->add_flag("--force", dataset_force, "replace an existing output directory");
+  dataset->add_option("--out", args.out, "output directory")->required();
+  dataset->add_flag("--force", args.force, "replace an existing output directory");
+  return dataset;
+}
 
 #ifdef SLAMSIM_WITH_SIM
-  app.add_subcommand("list", "list scenarios, worlds and robots");
-
-  harness::ReplayOptions replay_options;
-  std::string replay_out;
-  bool replay_force = false;
-  long long replay_seed = -1;
-  CLI::App* replay = app.add_subcommand(
+CLI::App* addReplayCommand(CLI::App& cli, ReplayArgs& args) {
+  CLI::App* replay = cli.add_subcommand(
       "replay",
       "hand a recorded run's SLAM inputs (--record-sensors) to a pipeline again, "
       "without physics");
-  replay->add_option("dir", replay_options.run_dir, "output directory of a recorded run")
-      ->required();
-  replay->add_option("--out", replay_out, "output directory")->required();
-  replay->add_option("--pipeline", replay_options.pipeline,
+  replay->add_option("dir", args.options.run_dir, "output directory of a recorded run")->required();
+  replay->add_option("--out", args.out, "output directory")->required();
+  replay->add_option("--pipeline", args.options.pipeline,
                      "SLAM pipeline: " + pipelineList() + " (default: the recorded run's)");
-  replay->add_option("--set", replay_options.overrides,
+  replay->add_option("--set", args.options.overrides,
                      "override a key of the pipeline's slam: settings: key=value (repeatable)");
-  replay->add_option("--seed", replay_seed, "seed of the pipeline's random draws")
+  replay->add_option("--seed", args.seed, "seed of the pipeline's random draws")
       ->check(CLI::NonNegativeNumber);
-  replay->add_flag("--force", replay_force, "replace an existing output directory");
+  replay->add_flag("--force", args.force, "replace an existing output directory");
+  return replay;
+}
 
-  slamsim::app::ViewArgs view_args;
-  CLI::App* view = app.add_subcommand(
+CLI::App* addViewCommand(CLI::App& cli, slamsim::app::ViewArgs& args) {
+  CLI::App* view = cli.add_subcommand(
       "view",
       "run a scenario in a window: overlays, teleop, and a hand-driven session saved "
       "as a scenario (docs/SANDBOX.md)");
-  view->add_option("scenario", view_args.scenario, "scenario YAML file or shipped name")
-      ->required();
-  view->add_option("--set", view_args.overrides, "override a key: key.path=value (repeatable)");
-  view->add_option("--seed", view_args.seed, "override the scenario's seed")
+  view->add_option("scenario", args.scenario, "scenario YAML file or shipped name")->required();
+  view->add_option("--set", args.overrides, "override a key: key.path=value (repeatable)");
+  view->add_option("--seed", args.seed, "override the scenario's seed")
       ->check(CLI::NonNegativeNumber);
-  view->add_option("--script", view_args.script,
+  view->add_option("--script", args.script,
                    "timed key events to play (TIME press|release|tap KEY, screenshot FILE, quit)");
-  view->add_option("--save-session", view_args.save_session,
+  view->add_option("--save-session", args.save_session,
                    "write the session as a scenario that slamsim run replays");
-  view->add_option("--out", view_args.out, "write the session's run outputs here, like run");
-  view->add_flag("--force", view_args.force, "replace an existing --out or --save-session");
-  view->add_option("--speed", view_args.speed,
-                   "simulated seconds per wall second (default 1), or max");
-  view->add_option("--width", view_args.width, "window width (px)")->check(CLI::Range(320, 8192));
-  view->add_option("--height", view_args.height, "window height (px)")
-      ->check(CLI::Range(240, 8192));
-  view->add_flag("--paused", view_args.paused, "start paused (Space runs)");
-  view->add_flag("--free-camera", view_args.free_camera,
+  view->add_option("--out", args.out, "write the session's run outputs here, like run");
+  view->add_flag("--force", args.force, "replace an existing --out or --save-session");
+  view->add_option("--speed", args.speed, "simulated seconds per wall second (default 1), or max");
+  view->add_option("--width", args.width, "window width (px)")->check(CLI::Range(320, 8192));
+  view->add_option("--height", args.height, "window height (px)")->check(CLI::Range(240, 8192));
+  view->add_flag("--paused", args.paused, "start paused (Space runs)");
+  view->add_flag("--free-camera", args.free_camera,
                  "start with the free camera instead of following the robot");
-  view->add_option("--screenshot-dir", view_args.screenshot_dir,
+  view->add_option("--screenshot-dir", args.screenshot_dir,
                    "where the screenshot key saves slamsim_NNN.png (default .)");
+  return view;
+}
 
-  slamsim::app::SweepArgs sweep_args;
-  CLI::App* sweep = app.add_subcommand(
+CLI::App* addSweepCommand(CLI::App& cli, slamsim::app::SweepArgs& args) {
+  CLI::App* sweep = cli.add_subcommand(
       "sweep",
       "run a study (parameters x seeds) on worker processes, resumably, and write results.csv, "
       "summary.csv, plots and report.html");
-  sweep->add_option("study", sweep_args.target,
+  sweep->add_option("study", args.target,
                     "study file or shipped study name; with --vary, a scenario");
-  sweep->add_option("--out", sweep_args.out, "sweep folder (resumes what is already there)");
-  sweep->add_option("--jobs,-j", sweep_args.jobs, "worker processes (default: number of cores)")
+  sweep->add_option("--out", args.out, "sweep folder (resumes what is already there)");
+  sweep->add_option("--jobs,-j", args.jobs, "worker processes (default: number of cores)")
       ->check(CLI::Range(1, 1024));
-  sweep->add_option("--vary", sweep_args.vary,
+  sweep->add_option("--vary", args.vary,
                     "with a scenario: key=v1,v2,... or key=start:stop:step (repeatable)");
-  sweep->add_option("--set", sweep_args.overrides,
+  sweep->add_option("--set", args.overrides,
                     "override a key of every run: key.path=value (repeatable)");
-  sweep->add_option("--seeds", sweep_args.seeds, "with --vary: seeds 1..N (default 3)")
+  sweep->add_option("--seeds", args.seeds, "with --vary: seeds 1..N (default 3)")
       ->check(CLI::Range(1, 100000));
-  sweep->add_option("--shard", sweep_args.shard, "run only shard K of N (K/N, from 0)");
-  sweep->add_flag("--emit-slurm", sweep_args.emit_slurm,
+  sweep->add_option("--shard", args.shard, "run only shard K of N (K/N, from 0)");
+  sweep->add_flag("--emit-slurm", args.emit_slurm,
                   "write DIR/sweep.json and DIR/slurm/sweep.sbatch (a job array of shards)");
   sweep
-      ->add_option("--shards", sweep_args.shards,
+      ->add_option("--shards", args.shards,
                    "with --emit-slurm: array tasks (default: one per run, at most 1000)")
       ->check(CLI::Range(1, 1000));
-  sweep->add_option("--collect", sweep_args.collect,
+  sweep->add_option("--collect", args.collect,
                     "merge the finished runs in DIR into results, plots and report");
+  return sweep;
+}
 
+struct FloorplanArgs {
   std::string world;
   std::string out_stem;
-  slamsim::sim::FloorPlanSettings settings;
-  CLI::App* floorplan = app.add_subcommand(
+  sim::FloorPlanSettings settings;
+};
+
+CLI::App* addFloorplanCommand(CLI::App& cli, FloorplanArgs& args) {
+  CLI::App* floorplan = cli.add_subcommand(
       "floorplan", "rasterise a world's MJCF into a ground-truth floor plan (map_server PGM+YAML)");
-  floorplan->add_option("world", world, "world name (worlds/<name>/world.xml)")->required();
-  floorplan->add_option("--out", out_stem,
+  floorplan->add_option("world", args.world, "world name (worlds/<name>/world.xml)")->required();
+  floorplan->add_option("--out", args.out_stem,
                         "output path without extension (default: "
                         "worlds/<name>/floorplan)");
-  floorplan->add_option("--resolution", settings.resolution, "cell size in m")
+  floorplan->add_option("--resolution", args.settings.resolution, "cell size in m")
       ->check(CLI::PositiveNumber);
-  floorplan->add_option("--height", settings.height, "slice height in m");
-  std::string truth_world;
-  std::string truth_out;
-  double truth_spacing = 0.05;
-  CLI::App* truthcloud = app.add_subcommand(
-      "truthcloud", "sample a world's surfaces into a point cloud (PCD), the reference of 3D maps");
-  truthcloud->add_option("world", truth_world, "world name (worlds/<name>/world.xml)")->required();
-  truthcloud->add_option("--out", truth_out, "output PCD file")->required();
-  truthcloud->add_option("--spacing", truth_spacing, "grid cell on each face, m (default 0.05)")
-      ->check(CLI::Range(0.005, 10.0));
-#endif
+  floorplan->add_option("--height", args.settings.height, "slice height in m");
+  return floorplan;
+}
 
+struct TruthCloudArgs {
+  std::string world;
+  std::string out;
+  double spacing = 0.05;
+};
+
+CLI::App* addTruthCloudCommand(CLI::App& cli, TruthCloudArgs& args) {
+  CLI::App* truthcloud = cli.add_subcommand(
+      "truthcloud", "sample a world's surfaces into a point cloud (PCD), the reference of 3D maps");
+  truthcloud->add_option("world", args.world, "world name (worlds/<name>/world.xml)")->required();
+  truthcloud->add_option("--out", args.out, "output PCD file")->required();
+  truthcloud->add_option("--spacing", args.spacing, "grid cell on each face, m (default 0.05)")
+      ->check(CLI::Range(0.005, 10.0));
+  return truthcloud;
+}
+#endif  // SLAMSIM_WITH_SIM
+
+// Every subcommand's arguments, which CLI11 fills in place, and the subcommand that holds them.
+struct Commands {
+  DatasetArgs dataset_args;
+  CLI::App* dataset = nullptr;
+#ifdef SLAMSIM_WITH_SIM
+  RunArgs run_args;
+  CLI::App* run = nullptr;
+  ReplayArgs replay_args;
+  CLI::App* replay = nullptr;
+  slamsim::app::ViewArgs view_args;
+  CLI::App* view = nullptr;
+  slamsim::app::SweepArgs sweep_args;
+  CLI::App* sweep = nullptr;
+  FloorplanArgs floorplan_args;
+  CLI::App* floorplan = nullptr;
+  TruthCloudArgs truth_args;
+  CLI::App* truthcloud = nullptr;
+#endif
+};
+
+// In the order `slamsim --help` lists them.
+void addCommands(CLI::App& cli, Commands& commands) {
+#ifdef SLAMSIM_WITH_SIM
+  commands.run = addRunCommand(cli, commands.run_args);
+#endif
+  commands.dataset = addDatasetCommand(cli, commands.dataset_args);
+#ifdef SLAMSIM_WITH_SIM
+  cli.add_subcommand("list", "list scenarios, worlds and robots");
+  commands.replay = addReplayCommand(cli, commands.replay_args);
+  commands.view = addViewCommand(cli, commands.view_args);
+  commands.sweep = addSweepCommand(cli, commands.sweep_args);
+  commands.floorplan = addFloorplanCommand(cli, commands.floorplan_args);
+  commands.truthcloud = addTruthCloudCommand(cli, commands.truth_args);
+#endif
+}
+
+// The exit code when the command line asked for help or does not parse; nothing when it parsed.
+std::optional<int> parseCommandLine(CLI::App& cli, int argc, char** argv) {
   try {
-    app.parse(argc, argv);
+    cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return cli.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return cli.exit(e);
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "error: %s (see slamsim --help)\n", e.what());
     return kExitBadInput;
   }
+  return std::nullopt;
+}
 
-  try {
-    if (!matcher.empty()) dataset_options.overrides.push_back("matcher=" + matcher);
-    if (*dataset) return datasetCommand(dataset_options, dataset_out, dataset_force);
+int runChosenCommand(const CLI::App& cli, Commands& commands) {
+  if (*commands.dataset) return datasetCommand(commands.dataset_args);
 #ifdef SLAMSIM_WITH_SIM
-    if (*run) return runCommand(run_args);
-    if (app.got_subcommand("list")) return listCommand();
-    if (*view) return slamsim::app::viewCommand(view_args);
-    if (*replay) {
-      if (replay_seed >= 0) replay_options.seed = static_cast<std::uint64_t>(replay_seed);
-      return replayCommand(replay_options, replay_out, replay_force);
-    }
-    if (*sweep) return slamsim::app::sweepCommand(sweep_args);
-    if (*floorplan) return floorplanCommand(world, out_stem, settings);
-    if (*truthcloud) return truthCloudCommand(truth_world, truth_out, truth_spacing);
+  if (*commands.run) return runCommand(commands.run_args);
+  if (cli.got_subcommand("list")) return listCommand();
+  if (*commands.view) return slamsim::app::viewCommand(commands.view_args);
+  if (*commands.replay) return replayCommand(commands.replay_args);
+  if (*commands.sweep) return slamsim::app::sweepCommand(commands.sweep_args);
+  if (*commands.floorplan) {
+    const FloorplanArgs& a = commands.floorplan_args;
+    return floorplanCommand(a.world, a.out_stem, a.settings);
+  }
+  if (*commands.truthcloud) {
+    const TruthCloudArgs& a = commands.truth_args;
+    return truthCloudCommand(a.world, a.out, a.spacing);
+  }
+#else
+  (void)cli;
 #endif
+  return kExitBadInput;
+}
+
+int runReportingErrors(const CLI::App& cli, Commands& commands) {
+  try {
+    return runChosenCommand(cli, commands);
   } catch (const slamsim::config::ConfigError& e) {
     printError(e.what());
     return kExitBadInput;
@@ -401,5 +477,15 @@ int main(int argc, char** argv) {
     printError(e.what());
     return kExitBadInput;
   }
-  return kExitBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"slamsim: a deterministic MuJoCo test harness for multi-sensor SLAM"};
+  cli.require_subcommand(1);
+  Commands commands;
+  addCommands(cli, commands);
+  if (const std::optional<int> exit_code = parseCommandLine(cli, argc, argv)) return *exit_code;
+  return runReportingErrors(cli, commands);
 }

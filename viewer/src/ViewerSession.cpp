@@ -7,7 +7,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <thread>
+#include <utility>
 
 #include "slam_core/io/AtomicFile.h"
 #include "slam_core/io/PngImage.h"
@@ -46,6 +48,35 @@ const char* kHelpActions =
     "reset the run\nfollow the robot / free camera\nshadows\nscreenshot\n"
     "2D scan, 3D scan, truth, estimate\nmap panel, particles, loop closures, sight line\n"
     "this help\nquit\nleft orbit, right pan, wheel zoom (shift: horizontal)\n";
+
+// The overlay a number key shows or hides, or none.
+bool* overlayOfKey(OverlaySet& overlays, int key) {
+  static constexpr std::pair<int, bool OverlaySet::*> kOverlayKeys[] = {
+      {GLFW_KEY_1, &OverlaySet::lidar2d},       {GLFW_KEY_2, &OverlaySet::lidar3d},
+      {GLFW_KEY_3, &OverlaySet::truth},         {GLFW_KEY_4, &OverlaySet::estimate},
+      {GLFW_KEY_5, &OverlaySet::map},           {GLFW_KEY_6, &OverlaySet::particles},
+      {GLFW_KEY_7, &OverlaySet::loop_closures}, {GLFW_KEY_8, &OverlaySet::total_station}};
+  for (const auto& [overlay_key, shown] : kOverlayKeys) {
+    if (overlay_key == key) return &(overlays.*shown);
+  }
+  return nullptr;
+}
+
+// The speed a speed key sets (0: as fast as it goes), or none for other keys.
+std::optional<double> speedAfterKey(int key, double speed) {
+  switch (key) {
+    case GLFW_KEY_EQUAL:
+    case GLFW_KEY_KP_ADD:
+      return std::min(kMaxSpeed, speed > 0.0 ? 2.0 * speed : 1.0);
+    case GLFW_KEY_MINUS:
+    case GLFW_KEY_KP_SUBTRACT:
+      return std::max(kMinSpeed, speed > 0.0 ? 0.5 * speed : 1.0);
+    case GLFW_KEY_0:
+      return speed > 0.0 ? 0.0 : 1.0;
+    default:
+      return std::nullopt;
+  }
+}
 
 }  // namespace
 
@@ -125,6 +156,16 @@ void ViewerSession::handleKey(int key, bool pressed) {
     return;
   }
   held_.insert(key);
+  if (bool* shown = overlayOfKey(overlays_, key)) {
+    *shown = !*shown;
+  } else if (const std::optional<double> speed = speedAfterKey(key, speed_)) {
+    speed_ = *speed;
+  } else {
+    handleSessionKey(key);
+  }
+}
+
+void ViewerSession::handleSessionKey(int key) {
   switch (key) {
     case GLFW_KEY_SPACE:
       paused_ = !paused_;
@@ -132,17 +173,6 @@ void ViewerSession::handleKey(int key, bool pressed) {
     case GLFW_KEY_PERIOD:
       step_once_ = true;
       paused_ = true;
-      break;
-    case GLFW_KEY_EQUAL:
-    case GLFW_KEY_KP_ADD:
-      speed_ = std::min(kMaxSpeed, speed_ > 0.0 ? 2.0 * speed_ : 1.0);
-      break;
-    case GLFW_KEY_MINUS:
-    case GLFW_KEY_KP_SUBTRACT:
-      speed_ = std::max(kMinSpeed, speed_ > 0.0 ? 0.5 * speed_ : 1.0);
-      break;
-    case GLFW_KEY_0:
-      speed_ = speed_ > 0.0 ? 0.0 : 1.0;
       break;
     case GLFW_KEY_BACKSPACE:
       startRun();
@@ -175,30 +205,6 @@ void ViewerSession::handleKey(int key, bool pressed) {
       break;
     case GLFW_KEY_L:
       window_->toggleShadows();
-      break;
-    case GLFW_KEY_1:
-      overlays_.lidar2d = !overlays_.lidar2d;
-      break;
-    case GLFW_KEY_2:
-      overlays_.lidar3d = !overlays_.lidar3d;
-      break;
-    case GLFW_KEY_3:
-      overlays_.truth = !overlays_.truth;
-      break;
-    case GLFW_KEY_4:
-      overlays_.estimate = !overlays_.estimate;
-      break;
-    case GLFW_KEY_5:
-      overlays_.map = !overlays_.map;
-      break;
-    case GLFW_KEY_6:
-      overlays_.particles = !overlays_.particles;
-      break;
-    case GLFW_KEY_7:
-      overlays_.loop_closures = !overlays_.loop_closures;
-      break;
-    case GLFW_KEY_8:
-      overlays_.total_station = !overlays_.total_station;
       break;
     default:
       break;

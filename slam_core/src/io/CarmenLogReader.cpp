@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <optional>
 
 #include "slam_core/io/AtomicFile.h"
 
@@ -130,86 +131,81 @@ void checkTimeAdvances(const CarmenLog& log, const std::string& source_name) {
   }
 }
 
-}  // namespace
+// Each reader fills `m` from its line's fields and returns the index of the line's timestamp.
+size_t readOdom(const LineParser& f, const std::string& where, CarmenMessage& m) {
+  if (f.size() < 10) throw IoError(where + ": ODOM needs 9 fields");
+  m.kind = CarmenMessage::Kind::kOdometry;
+  m.odometry = f.pose(1);
+  m.velocity = {f.number(4), 0.0, f.number(5)};
+  return 7;
+}
 
-CarmenLog parseCarmenLog(const std::string& text, const std::string& source_name) {
-  CarmenLog log;
-  int line_number = 0;
-  double last_time = -std::numeric_limits<double>::infinity();
-  const char* p = text.data();
-  const char* end = p + text.size();
-  while (p < end) {
-    const char* eol = static_cast<const char*>(std::memchr(p, '\n', static_cast<size_t>(end - p)));
-    if (eol == nullptr) eol = end;
-    ++line_number;
-    const auto t = tokens(p, eol);
-    p = eol + 1;
-    if (t.empty() || t[0].first[0] == '#') continue;
-    const std::string kind(t[0].first, t[0].second);
-    const std::string where = source_name + ":" + std::to_string(line_number);
-    const LineParser f(t, where);
-    CarmenMessage m;
-    m.line = line_number;
-    size_t i = 1;
-    if (kind == "ODOM") {
-      if (f.size() < 10) throw IoError(where + ": ODOM needs 9 fields");
-      m.kind = CarmenMessage::Kind::kOdometry;
-      m.odometry = f.pose(1);
-      m.velocity = {f.number(4), 0.0, f.number(5)};
-      i = 7;
-      ++log.odometry;
-    } else if (kind == "FLASER" || kind == "RLASER") {
-      if (kind == "RLASER") continue;  // rear lasers are not used
-      const size_t n = f.count(1, 1, LineParser::kMaxBeams, "readings");
-      if (f.size() < 2 + n + 6 + 1)
-        throw IoError(where + ": FLASER shorter than its " + std::to_string(n) + " readings");
-      m.kind = CarmenMessage::Kind::kLaser;
-      m.scan.ranges.resize(n);
-      for (size_t k = 0; k < n; ++k) {
-        m.scan.ranges[k] = f.bounded(2 + k, LineParser::kMaxRange, "range");
-      }
-      setFlaserAngles(m.scan, n);
-      i = 2 + n;
-      m.laser = f.pose(i);
-      m.odometry = f.pose(i + 3);
-      i += 6;
-      ++log.lasers;
-    } else if (kind == "ROBOTLASER1") {
-      m.kind = CarmenMessage::Kind::kLaser;
-      m.scan.angle_min = f.bounded(2, 2 * M_PI, "start angle");
-      m.scan.angle_increment = f.bounded(4, 2 * M_PI, "angular resolution");
-      if (m.scan.angle_increment <= 0.0) {
-        throw IoError(where + ": angular resolution must be > 0");
-      }
-      m.scan.range_max = f.bounded(5, LineParser::kMaxRange, "max range");
-      const size_t n = f.count(8, 1, LineParser::kMaxBeams, "readings");
-      m.scan.ranges.resize(n);
-      for (size_t k = 0; k < n; ++k) {
-        m.scan.ranges[k] = f.bounded(9 + k, LineParser::kMaxRange, "range");
-      }
-      i = 9 + n;
-      const size_t remissions = f.count(i, 0, LineParser::kMaxBeams, "remissions");
-      i += 1 + remissions;
-      m.laser = f.pose(i);
-      m.odometry = f.pose(i + 3);
-      m.velocity = {f.number(i + 6), 0.0, f.number(i + 7)};
-      i += 11;
-      ++log.lasers;
-    } else if (kind == "TRUEPOS") {
-      m.kind = CarmenMessage::Kind::kTruePos;
-      m.truth = f.pose(1);
-      m.odometry = f.pose(4);
-      i = 7;
-    } else {
-      continue;  // PARAM, SYNC, NMEA, ...
-    }
-    m.time = f.number(i);
-    last_time = std::max(last_time, m.time);
-    m.monotonic_time = last_time;
-    log.messages.push_back(std::move(m));
+size_t readFlaser(const LineParser& f, const std::string& where, CarmenMessage& m) {
+  const size_t n = f.count(1, 1, LineParser::kMaxBeams, "readings");
+  if (f.size() < 2 + n + 6 + 1)
+    throw IoError(where + ": FLASER shorter than its " + std::to_string(n) + " readings");
+  m.kind = CarmenMessage::Kind::kLaser;
+  m.scan.ranges.resize(n);
+  for (size_t k = 0; k < n; ++k) {
+    m.scan.ranges[k] = f.bounded(2 + k, LineParser::kMaxRange, "range");
   }
+  setFlaserAngles(m.scan, n);
+  size_t i = 2 + n;
+  m.laser = f.pose(i);
+  m.odometry = f.pose(i + 3);
+  i += 6;
+  return i;
+}
 
-  // The no-return value: the largest reading, if it is a repeated sentinel rather than a range.
+size_t readRobotLaser(const LineParser& f, const std::string& where, CarmenMessage& m) {
+  m.kind = CarmenMessage::Kind::kLaser;
+  m.scan.angle_min = f.bounded(2, 2 * M_PI, "start angle");
+  m.scan.angle_increment = f.bounded(4, 2 * M_PI, "angular resolution");
+  if (m.scan.angle_increment <= 0.0) {
+    throw IoError(where + ": angular resolution must be > 0");
+  }
+  m.scan.range_max = f.bounded(5, LineParser::kMaxRange, "max range");
+  const size_t n = f.count(8, 1, LineParser::kMaxBeams, "readings");
+  m.scan.ranges.resize(n);
+  for (size_t k = 0; k < n; ++k) {
+    m.scan.ranges[k] = f.bounded(9 + k, LineParser::kMaxRange, "range");
+  }
+  size_t i = 9 + n;
+  const size_t remissions = f.count(i, 0, LineParser::kMaxBeams, "remissions");
+  i += 1 + remissions;
+  m.laser = f.pose(i);
+  m.odometry = f.pose(i + 3);
+  m.velocity = {f.number(i + 6), 0.0, f.number(i + 7)};
+  i += 11;
+  return i;
+}
+
+size_t readTruePos(const LineParser& f, CarmenMessage& m) {
+  m.kind = CarmenMessage::Kind::kTruePos;
+  m.truth = f.pose(1);
+  m.odometry = f.pose(4);
+  return 7;
+}
+
+// Nothing for the kinds that are not read: rear lasers, PARAM, SYNC, NMEA, ...
+std::optional<size_t> readMessage(const std::string& kind, const LineParser& f,
+                                  const std::string& where, CarmenMessage& m, CarmenLog& log) {
+  if (kind == "ODOM") {
+    const size_t i = readOdom(f, where, m);
+    ++log.odometry;
+    return i;
+  }
+  if (kind == "FLASER" || kind == "ROBOTLASER1") {
+    const size_t i = kind == "FLASER" ? readFlaser(f, where, m) : readRobotLaser(f, where, m);
+    ++log.lasers;
+    return i;
+  }
+  if (kind == "TRUEPOS") return readTruePos(f, m);
+  return std::nullopt;
+}
+
+// The no-return value: the largest reading, if it is a repeated sentinel rather than a range.
+void markNoReturns(CarmenLog& log) {
   double largest = 0.0;
   size_t readings = 0;
   for (const CarmenMessage& m : log.messages) {
@@ -236,6 +232,36 @@ CarmenLog parseCarmenLog(const std::string& text, const std::string& source_name
     m.scan.time = m.time;
     m.scan.beam_time.assign(m.scan.ranges.size(), 0.0);
   }
+}
+
+}  // namespace
+
+CarmenLog parseCarmenLog(const std::string& text, const std::string& source_name) {
+  CarmenLog log;
+  int line_number = 0;
+  double last_time = -std::numeric_limits<double>::infinity();
+  const char* p = text.data();
+  const char* end = p + text.size();
+  while (p < end) {
+    const char* eol = static_cast<const char*>(std::memchr(p, '\n', static_cast<size_t>(end - p)));
+    if (eol == nullptr) eol = end;
+    ++line_number;
+    const auto t = tokens(p, eol);
+    p = eol + 1;
+    if (t.empty() || t[0].first[0] == '#') continue;
+    const std::string kind(t[0].first, t[0].second);
+    const std::string where = source_name + ":" + std::to_string(line_number);
+    const LineParser f(t, where);
+    CarmenMessage m;
+    m.line = line_number;
+    const std::optional<size_t> time_field = readMessage(kind, f, where, m, log);
+    if (!time_field) continue;
+    m.time = f.number(*time_field);
+    last_time = std::max(last_time, m.time);
+    m.monotonic_time = last_time;
+    log.messages.push_back(std::move(m));
+  }
+  markNoReturns(log);
   checkTimeAdvances(log, source_name);
   return log;
 }

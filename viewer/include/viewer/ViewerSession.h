@@ -53,6 +53,7 @@ class ViewerSession {
  private:
   void startRun();
   void handleKey(int key, bool pressed);
+  void handleSessionKey(int key);
   void applyScriptEvents();
   void updateTeleop();
   std::int64_t stepsToNextEvent() const;
