@@ -60,7 +60,7 @@ TEST(SessionScenarioTest, ASessionDrivenFromItsFirstTickNeedsNoRoute) {
   Session session{&root, &config, 3.0, {{0.0, {0.0, 0.25, 0.0}}}, nullptr};
   const harness::ScenarioConfig back = reload(sessionScenarioYaml(session));
   EXPECT_TRUE(back.route.waypoints.empty());
-  EXPECT_EQ(back.control_rate, 50.0);                  // carried over from the dropped route
+  EXPECT_EQ(back.control_rate, 50.0);  // carried over from the dropped route
   EXPECT_FALSE(back.expect.threshold("ate_rmse_max").has_value());  // no figures, no expectations
   // A small ATE gets the 5 mm floor, not 1.25 x.
   harness::RunResult result;

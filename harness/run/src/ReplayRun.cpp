@@ -20,7 +20,8 @@ struct RecordedRun {
   std::string world;
   core::Pose2 start;
   std::uint64_t seed = 0;
-  nlohmann::ordered_json slam;  // the slam: section as it ran
+  nlohmann::ordered_json slam;          // the slam: section as it ran
+  std::optional<std::string> pipeline;  // the pipeline that ran, none when none did
 };
 
 std::string inputsPath(const std::string& dir) { return dir + "/sensors/slam_inputs.bin"; }
@@ -45,6 +46,8 @@ RecordedRun readRecordedRun(const std::string& dir) {
                  c.at("start").at("yaw").get<double>()};
     run.seed = j.at("seed").get<std::uint64_t>();
     run.slam = c.at("slam");
+    const std::string name = run.slam.value("pipeline", "none");  // run.json's word for none
+    if (name != "none") run.pipeline = name;
   } catch (const nlohmann::json::exception& e) {
     throw config::ConfigError(path + ": not a slamsim run.json (" + e.what() + ")");
   }
@@ -56,7 +59,7 @@ RecordedRun readRecordedRun(const std::string& dir) {
 std::shared_ptr<const core::PipelineSettings> readSettings(const core::PipelineEntry& entry,
                                                            const RecordedRun& run,
                                                            const ReplayOptions& options) {
-  const bool same = run.slam.value("pipeline", "none") == entry.name;
+  const bool same = run.pipeline == entry.name;
   nlohmann::ordered_json slam = same ? run.slam : nlohmann::ordered_json::object();
   slam["pipeline"] = entry.name;
   // JSON is YAML: the echo reads back through the same validated reader as a scenario's.
@@ -101,9 +104,8 @@ ReplayResult runReplay(const ReplayOptions& options, const sim::ResourceLocator&
   const auto wall_start = std::chrono::steady_clock::now();
   const RecordedRun run = readRecordedRun(options.run_dir);
   ReplayResult replay;
-  replay.pipeline =
-      options.pipeline.empty() ? run.slam.value("pipeline", "none") : options.pipeline;
-  if (replay.pipeline == "none") {
+  replay.pipeline = options.pipeline.empty() ? run.pipeline.value_or("") : options.pipeline;
+  if (replay.pipeline.empty()) {
     throw config::ConfigError("replay: the run in " + options.run_dir +
                               " had no pipeline; name one with --pipeline");
   }

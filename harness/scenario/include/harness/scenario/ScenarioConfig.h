@@ -24,7 +24,6 @@ class ConfigNode;
 
 namespace slamsim::harness {
 
-
 // The scenario's SLAM pipeline, resolved once from `slam.pipeline`: its registry entry and its
 // settings (the pipeline's own keys of `slam:`, read by the entry).
 struct SlamChoice {
