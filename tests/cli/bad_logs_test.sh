@@ -5,35 +5,14 @@
 set -u
 bin=$1
 tests=$2  # the tests/ folder
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-count=0
-check() {  # name, expected text, command...
-  local name=$1 expected=$2
-  shift 2
-  count=$((count + 1))
-  "$@" >"$work/stdout" 2>"$work/stderr"
-  local code=$?
-  if [ "$code" -ne 2 ]; then
-    echo "FAIL $name: exit $code, expected 2"; cat "$work/stderr"; failures=$((failures + 1))
-  elif [ "$(wc -l <"$work/stderr")" -ne 1 ]; then
-    echo "FAIL $name: not one line on stderr:"; cat "$work/stderr"; failures=$((failures + 1))
-  elif ! grep -qF -- "$expected" "$work/stderr"; then
-    echo "FAIL $name: message lacks '$expected':"; cat "$work/stderr"; failures=$((failures + 1))
-  elif ls "$work" | grep -q -e '^out' ; then
-    echo "FAIL $name: output was written"; failures=$((failures + 1)); rm -rf "$work"/out*
-  else
-    echo "ok   $name: $(cat "$work/stderr")"
-  fi
-}
+source "$(dirname "$0")/rejected_input_checks.sh"
 tiny=$tests/data/logs/tiny.clf
 for f in "$tests"/cli/bad_logs/*.clf; do
-  check "log $(basename "$f")" "$(sed -n 's/^# expect: //p' "$f" | head -n 1)" \
+  check "log $(basename "$f")" "$(expected_message "$f")" \
     "$bin" dataset "$f" --out "$work/out"
 done
 for f in "$tests"/cli/bad_relations/*.relations; do
-  check "relations $(basename "$f")" "$(sed -n 's/^# expect: //p' "$f" | head -n 1)" \
+  check "relations $(basename "$f")" "$(expected_message "$f")" \
     "$bin" dataset "$tiny" --relations "$f" --out "$work/out"
 done
 check "truncated bzip2" "corrupt or truncated bzip2" \
@@ -58,5 +37,4 @@ check "run: negative seed" "--seed" "$bin" run living_room_loop --seed -3 --out 
 check "run: seed not a number" "--seed" "$bin" run living_room_loop --seed x --out "$work/out"
 check "run: unknown option" "--bogus" "$bin" run living_room_loop --bogus --out "$work/out"
 check "unknown subcommand" "error" "$bin" fly
-echo "$((count - failures)) passed, $failures failed"
-[ "$failures" -eq 0 ]
+summarize_checks

@@ -6,39 +6,9 @@ set -u
 dir=$1
 root=$2
 bin=${SLAMSIM:?SLAMSIM must name the slamsim binary}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-count=0
+source "$(dirname "$0")/rejected_input_checks.sh"
 
-check() {  # name, expected text, command...
-  local name=$1 expected=$2
-  shift 2
-  count=$((count + 1))
-  "$@" >"$work/stdout" 2>"$work/stderr"
-  local code=$?
-  local lines
-  lines=$(wc -l <"$work/stderr")
-  if [ "$code" -ne 2 ]; then
-    echo "FAIL $name: exit $code, expected 2"; cat "$work/stderr"; failures=$((failures + 1))
-  elif [ "$lines" -ne 1 ]; then
-    echo "FAIL $name: $lines lines on stderr, expected one:"; cat "$work/stderr"; failures=$((failures + 1))
-  elif ! grep -qF -- "$expected" "$work/stderr"; then
-    echo "FAIL $name: message lacks '$expected':"; cat "$work/stderr"; failures=$((failures + 1))
-  elif [ -e "$work/out" ]; then
-    echo "FAIL $name: the sweep folder was created"; failures=$((failures + 1))
-  else
-    echo "ok   $name: $(cat "$work/stderr")"
-  fi
-}
-
-for f in "$dir"/*.yaml; do
-  expected=$(sed -n 's/^# expect: //p' "$f" | head -n 1)
-  check "$(basename "$f")" "$expected" "$bin" sweep "$f" --out "$work/out"
-  if ! grep -q "$(basename "$f"):[0-9]" "$work/stderr"; then
-    echo "FAIL $(basename "$f"): message lacks file:line"; failures=$((failures + 1))
-  fi
-done
+check_case_files sweep "$dir"
 
 scenario=$root/scenarios/living_room_slam.yaml
 check "--vary without =" "expected key=v1,v2" "$bin" sweep "$scenario" --vary speed --out "$work/out"
@@ -60,7 +30,6 @@ check "--collect of a broken manifest" "not a valid sweep manifest" \
   "$bin" sweep --collect "$work/broken"
 check "--emit-slurm into a path with a space" "--emit-slurm needs a folder path without spaces" \
   "$bin" sweep "$scenario" --vary route.speed=0.3 --emit-slurm --out "$work/out dir"
-[ -e "$work/out dir" ] && { echo "FAIL --emit-slurm made its folder"; failures=$((failures + 1)); }
 check "--jobs 0" "--jobs" "$bin" sweep "$scenario" --vary route.speed=0.3 --jobs 0 --out "$work/out"
 
 # And every shipped study is valid (planned and emitted, nothing run).
@@ -74,5 +43,4 @@ for f in "$root"/scenarios/studies/*.yaml; do
   rm -rf "$work/shipped"
 done
 
-echo "$((count - failures)) passed, $failures failed"
-[ "$failures" -eq 0 ]
+summarize_checks
