@@ -11,6 +11,22 @@ function(slamsim_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# An end-to-end check of the slamsim binary: `bash cli/SCRIPT SLAMSIM ARGS...`, or with
+# SLAMSIM_IN_ENV `bash cli/SCRIPT ARGS...` with the binary in $SLAMSIM (the scripts that take
+# folders of cases as their arguments).
+function(slamsim_cli_test name script)
+  cmake_parse_arguments(T "SLAMSIM_IN_ENV" "" "" ${ARGN})
+  if(T_SLAMSIM_IN_ENV)
+    add_test(NAME ${name}
+             COMMAND ${CMAKE_COMMAND} -E env SLAMSIM=$<TARGET_FILE:slamsim>
+                     bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script} ${T_UNPARSED_ARGUMENTS})
+  else()
+    add_test(NAME ${name}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script} $<TARGET_FILE:slamsim>
+                     ${T_UNPARSED_ARGUMENTS})
+  endif()
+endfunction()
+
 slamsim_test(config_tests
   SOURCES
     config/ConfigFieldsTest.cpp
@@ -128,50 +144,24 @@ if(SLAMSIM_WITH_SIM)
       viewer/ViewerScriptTest.cpp
     LIBS slamsim_viewer glfw)
   # End-to-end checks of the slamsim binary (exit codes, messages, outputs).
-  add_test(NAME cli.bad_scenarios
-           COMMAND ${CMAKE_COMMAND} -E env SLAMSIM=$<TARGET_FILE:slamsim>
-                   bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_scenarios_test.sh
+  slamsim_cli_test(cli.bad_scenarios bad_scenarios_test.sh SLAMSIM_IN_ENV
                    ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)
-  add_test(NAME cli.bad_resources
-           COMMAND ${CMAKE_COMMAND} -E env SLAMSIM=$<TARGET_FILE:slamsim>
-                   bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_resources_test.sh
+  slamsim_cli_test(cli.bad_resources bad_resources_test.sh SLAMSIM_IN_ENV
                    ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_resources ${CMAKE_SOURCE_DIR})
-  add_test(NAME cli.bad_logs
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_logs_test.sh $<TARGET_FILE:slamsim>
-                   ${CMAKE_CURRENT_SOURCE_DIR})
-  add_test(NAME cli.faults
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults_test.sh $<TARGET_FILE:slamsim>
-                   ${CMAKE_SOURCE_DIR}/scenarios/living_room_faults.yaml)
-  add_test(NAME cli.outputs_survive
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/outputs_survive_test.sh
-                   $<TARGET_FILE:slamsim> ${CMAKE_SOURCE_DIR})
-  add_test(NAME cli.basics
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/basics_test.sh $<TARGET_FILE:slamsim>)
-  add_test(NAME cli.determinism
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism_test.sh $<TARGET_FILE:slamsim>
+  slamsim_cli_test(cli.bad_logs bad_logs_test.sh ${CMAKE_CURRENT_SOURCE_DIR})
+  slamsim_cli_test(cli.faults faults_test.sh ${CMAKE_SOURCE_DIR}/scenarios/living_room_faults.yaml)
+  slamsim_cli_test(cli.outputs_survive outputs_survive_test.sh ${CMAKE_SOURCE_DIR})
+  slamsim_cli_test(cli.basics basics_test.sh)
+  slamsim_cli_test(cli.determinism determinism_test.sh
                    ${CMAKE_SOURCE_DIR}/scenarios/living_room_loop.yaml)
-  add_test(NAME cli.raycaster_backends
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/raycaster_test.sh $<TARGET_FILE:slamsim>
-                   ${CMAKE_SOURCE_DIR}/scenarios)
-  add_test(NAME cli.large_worlds
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/large_worlds_test.sh $<TARGET_FILE:slamsim>
-                   ${CMAKE_SOURCE_DIR}/scenarios)
-  add_test(NAME cli.lidar_odom_3d
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/lidar_odom_3d_test.sh $<TARGET_FILE:slamsim>
-                   ${CMAKE_SOURCE_DIR}/scenarios)
-  add_test(NAME cli.replay
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/replay_test.sh $<TARGET_FILE:slamsim>
-                   ${CMAKE_SOURCE_DIR}/scenarios)
-  add_test(NAME cli.viewer
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/viewer_test.sh $<TARGET_FILE:slamsim>
-                   ${CMAKE_SOURCE_DIR}/scenarios)
+  slamsim_cli_test(cli.raycaster_backends raycaster_test.sh ${CMAKE_SOURCE_DIR}/scenarios)
+  slamsim_cli_test(cli.large_worlds large_worlds_test.sh ${CMAKE_SOURCE_DIR}/scenarios)
+  slamsim_cli_test(cli.lidar_odom_3d lidar_odom_3d_test.sh ${CMAKE_SOURCE_DIR}/scenarios)
+  slamsim_cli_test(cli.replay replay_test.sh ${CMAKE_SOURCE_DIR}/scenarios)
+  slamsim_cli_test(cli.viewer viewer_test.sh ${CMAKE_SOURCE_DIR}/scenarios)
   set_tests_properties(cli.viewer PROPERTIES SKIP_RETURN_CODE 77)
-  add_test(NAME cli.recording
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/recording_test.sh $<TARGET_FILE:slamsim>
-                   ${CMAKE_SOURCE_DIR}/scenarios/all_sensors.yaml)
-  add_test(NAME cli.dataset_freiburg
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/dataset_test.sh $<TARGET_FILE:slamsim>
-                   ${CMAKE_SOURCE_DIR})
+  slamsim_cli_test(cli.recording recording_test.sh ${CMAKE_SOURCE_DIR}/scenarios/all_sensors.yaml)
+  slamsim_cli_test(cli.dataset_freiburg dataset_test.sh ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli.dataset_freiburg PROPERTIES SKIP_RETURN_CODE 77)
   # End-to-end repeats that take 20 minutes under the sanitizers; sanitize.suite leaves them out
   # (their code runs there in the other tests: the 3D odometry in LidarOdometry3dTest, both ray
@@ -180,26 +170,17 @@ if(SLAMSIM_WITH_SIM)
                        cli.lidar_odom_3d cli.raycaster_backends PROPERTIES LABELS slow)
   # Studies: bad study files, the sweep end to end (resume, interrupt, killed worker), the
   # reports in a real browser, the Slurm array on a real single-node Slurm.
-  add_test(NAME cli.bad_studies
-           COMMAND ${CMAKE_COMMAND} -E env SLAMSIM=$<TARGET_FILE:slamsim>
-                   bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_studies_test.sh
+  slamsim_cli_test(cli.bad_studies bad_studies_test.sh SLAMSIM_IN_ENV
                    ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_studies ${CMAKE_SOURCE_DIR})
-  add_test(NAME cli.sweep
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_test.sh $<TARGET_FILE:slamsim>
-                   ${CMAKE_CURRENT_SOURCE_DIR})
-  add_test(NAME cli.report_html
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_html_test.sh $<TARGET_FILE:slamsim>
-                   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_out/screenshots)
-  add_test(NAME cli.slurm_sweep
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/slurm_sweep_test.sh $<TARGET_FILE:slamsim>
-                   ${CMAKE_CURRENT_SOURCE_DIR})
+  slamsim_cli_test(cli.sweep sweep_test.sh ${CMAKE_CURRENT_SOURCE_DIR})
+  slamsim_cli_test(cli.report_html report_html_test.sh ${CMAKE_CURRENT_SOURCE_DIR}
+                   ${CMAKE_BINARY_DIR}/test_out/screenshots)
+  slamsim_cli_test(cli.slurm_sweep slurm_sweep_test.sh ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(cli.report_html cli.slurm_sweep PROPERTIES SKIP_RETURN_CODE 77)
   # 30 runs, and a repeat of a sweep on Slurm; under the sanitizers cli.report_html's sweep
   # covers the same code with fewer runs.
   set_tests_properties(cli.sweep cli.slurm_sweep PROPERTIES LABELS slow)
-  add_test(NAME cli.floorplans_up_to_date
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/floorplan_test.sh $<TARGET_FILE:slamsim>
-                   ${CMAKE_SOURCE_DIR})
+  slamsim_cli_test(cli.floorplans_up_to_date floorplan_test.sh ${CMAKE_SOURCE_DIR})
   add_test(NAME cli.default_scenario
            COMMAND $<TARGET_FILE:slamsim> run ${CMAKE_SOURCE_DIR}/scenarios/living_room_loop.yaml --force
                    --out ${CMAKE_BINARY_DIR}/test_out/living_room_loop)
