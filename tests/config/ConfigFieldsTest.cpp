@@ -31,9 +31,10 @@ struct Outer {
   }
 };
 
-Outer read(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
+template <class Settings = Outer>
+Settings read(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
   const ConfigNode node = ConfigNode::loadString(yaml, "t.yaml", overrides);
-  Outer out;
+  Settings out;
   readFields(node, out);
   node.done();
   return out;
@@ -94,30 +95,22 @@ struct Flat {
   }
 };
 
-Flat readFlat(const std::string& yaml) {
-  const ConfigNode node = ConfigNode::loadString(yaml, "t.yaml");
-  Flat out;
-  readFields(node, out);
-  node.done();
-  return out;
-}
-
 TEST(ConfigFieldsTest, GroupReadsAndEchoesANestedSectionOfOwnMembers) {
-  const Flat f = readFlat("mount: top\nnoise: {dropout: 0.5}\n");
+  const Flat f = read<Flat>("mount: top\nnoise: {dropout: 0.5}\n");
   EXPECT_EQ(f.mount, "top");
   EXPECT_EQ(f.dropout, 0.5);
   const std::string echoed = echoFields(f).dump();
   EXPECT_EQ(echoed, R"({"mount":"top","noise":{"sigma":0.0,"dropout":0.5}})");
-  EXPECT_EQ(echoFields(readFlat(echoed)).dump(), echoed);
-  EXPECT_EQ(echoFields(readFlat("{}")).dump(),
+  EXPECT_EQ(echoFields(read<Flat>(echoed)).dump(), echoed);
+  EXPECT_EQ(echoFields(read<Flat>("{}")).dump(),
             R"({"mount":"lidar","noise":{"sigma":0.0,"dropout":0.0}})");
   try {
-    readFlat("noise: {sigma: -1}\n");
+    read<Flat>("noise: {sigma: -1}\n");
     FAIL() << "expected a ConfigError";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("noise.sigma: must be >= 0"), std::string::npos);
   }
-  EXPECT_THROW(readFlat("noise: {typo: 1}\n"), ConfigError);
+  EXPECT_THROW(read<Flat>("noise: {typo: 1}\n"), ConfigError);
 }
 
 }  // namespace

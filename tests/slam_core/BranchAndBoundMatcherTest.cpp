@@ -51,21 +51,32 @@ std::vector<Eigen::Vector2d> roomScan(const Pose2& pose) {
   return test::sensorPoints(test::roomScanAt(pose, 180));
 }
 
-void expectWithinOneStep(const Pose2& found, const Pose2& truth, double resolution,
-                         double angular_step) {
+// Within one step of the matcher's search grid for this scan: a cell, and the angular step its
+// farthest point sets.
+void expectWithinOneStep(const Pose2& found, const Pose2& truth,
+                         const BranchAndBoundMatcher& matcher,
+                         const std::vector<Eigen::Vector2d>& scan) {
+  const double resolution = matcher.resolution();
+  const double angular_step = angularSearchStep(resolution, maxRange(scan));
   EXPECT_LE(std::abs(found.x - truth.x), resolution + 1e-9);
   EXPECT_LE(std::abs(found.y - truth.y), resolution + 1e-9);
   EXPECT_LE(std::abs(normalizeAngle(found.yaw - truth.yaw)), angular_step + 1e-9);
 }
 
-TEST(BranchAndBoundMatcherTest, FindsAPoseOneMetreAndThirtyDegreesFromTheCentre) {
+// Matches the room scan taken at kTruth around kMapPose, +-linear_window and +-60 degrees, and
+// expects kTruth to within one search step; returns the match's score.
+double expectMatchFindsTruth(double linear_window) {
   const BranchAndBoundMatcher matcher(roomMapPoints());
   const std::vector<Eigen::Vector2d> scan = roomScan(kTruth);
   Pose2 found;
   double score = 0.0;
-  ASSERT_TRUE(matcher.match(scan, kMapPose, 2.0, M_PI / 3, 0.6, &found, &score));
-  expectWithinOneStep(found, kTruth, matcher.resolution(),
-                      angularSearchStep(matcher.resolution(), maxRange(scan)));
+  EXPECT_TRUE(matcher.match(scan, kMapPose, linear_window, M_PI / 3, 0.6, &found, &score));
+  expectWithinOneStep(found, kTruth, matcher, scan);
+  return score;
+}
+
+TEST(BranchAndBoundMatcherTest, FindsAPoseOneMetreAndThirtyDegreesFromTheCentre) {
+  const double score = expectMatchFindsTruth(2.0);
   EXPECT_GE(score, 0.6);
   EXPECT_LE(score, 1.0);
 }
@@ -77,8 +88,7 @@ TEST(BranchAndBoundMatcherTest, FullSearchFindsThePoseWithoutAGuess) {
   Pose2 found;
   double score = 0.0;
   ASSERT_TRUE(matcher.matchFullSearch(scan, 0.6, &found, &score));
-  expectWithinOneStep(found, truth, matcher.resolution(),
-                      angularSearchStep(matcher.resolution(), maxRange(scan)));
+  expectWithinOneStep(found, truth, matcher, scan);
   EXPECT_GE(score, 0.6);
 }
 
@@ -260,13 +270,7 @@ TEST(BranchAndBoundMatcherTest, EachLevelHoldsTheMaxOfItsBlockOfLikelihoods) {
 }
 
 TEST(BranchAndBoundMatcherTest, AHugeWindowIsCappedWhereTheScanLeavesTheGrid) {
-  const BranchAndBoundMatcher matcher(roomMapPoints());
-  const std::vector<Eigen::Vector2d> scan = roomScan(kTruth);
-  Pose2 found;
-  double score = 0.0;
-  ASSERT_TRUE(matcher.match(scan, kMapPose, 1e6, M_PI / 3, 0.6, &found, &score));
-  expectWithinOneStep(found, kTruth, matcher.resolution(),
-                      angularSearchStep(matcher.resolution(), maxRange(scan)));
+  expectMatchFindsTruth(1e6);
 }
 
 TEST(BranchAndBoundMatcherTest, NonFinitePointsAreLeftOut) {

@@ -26,11 +26,16 @@ PoseGraph2d awkwardGraph() {
   return graph;
 }
 
-std::string errorOf(const std::string& name, const std::string& contents) {
+// readG2o reads files only: the text goes to a temporary file `name` first.
+PoseGraph2d readG2oText(const std::string& name, const std::string& contents) {
   const std::string path = tempPath(name);
   writeFileAtomically(path, contents);
+  return readG2o(path);
+}
+
+std::string errorOf(const std::string& name, const std::string& contents) {
   try {
-    readG2o(path);
+    readG2oText(name, contents);
   } catch (const IoError& e) {
     return e.what();
   }
@@ -78,13 +83,12 @@ TEST(G2oFileTest, WriteThenReadGivesTheSameGraphBitForBit) {
 }
 
 TEST(G2oFileTest, LoopClosureFlagIsInferredFromNonConsecutiveIds) {
-  const std::string path = tempPath("flags.g2o");
-  writeFileAtomically(path,
-                      "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\nVERTEX_SE2 2 2 0 0\n"
-                      "EDGE_SE2 0 1 1 0 0 1 0 0 1 0 1\n"
-                      "EDGE_SE2 2 1 -1 0 0 1 0 0 1 0 1\n"
-                      "EDGE_SE2 0 2 2 0 0 1 0 0 1 0 1\n");
-  const PoseGraph2d graph = readG2o(path);
+  const PoseGraph2d graph =
+      readG2oText("flags.g2o",
+                  "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\nVERTEX_SE2 2 2 0 0\n"
+                  "EDGE_SE2 0 1 1 0 0 1 0 0 1 0 1\n"
+                  "EDGE_SE2 2 1 -1 0 0 1 0 0 1 0 1\n"
+                  "EDGE_SE2 0 2 2 0 0 1 0 0 1 0 1\n");
   ASSERT_EQ(graph.edgeCount(), 3u);
   EXPECT_FALSE(graph.edges()[0].loop_closure);
   EXPECT_FALSE(graph.edges()[1].loop_closure);
@@ -92,16 +96,14 @@ TEST(G2oFileTest, LoopClosureFlagIsInferredFromNonConsecutiveIds) {
 }
 
 TEST(G2oFileTest, SkipsCommentsBlankLinesAndOtherTags) {
-  const std::string path = tempPath("other_tags.g2o");
-  writeFileAtomically(path,
-                      "# written by hand\n\n"
-                      "VERTEX_SE2 0 0 0 0\n"
-                      "FIX 0\n"
-                      "VERTEX_XY 7 1 2\n"
-                      "  VERTEX_SE2\t1 1 0 0.5  \r\n"
-                      "EDGE_SE2_XY 0 7 1 2 1 0 1\n"
-                      "EDGE_SE2 0 1 1 0 0.5 1 0 0 1 0 1\n");
-  const PoseGraph2d graph = readG2o(path);
+  const PoseGraph2d graph = readG2oText("other_tags.g2o",
+                                        "# written by hand\n\n"
+                                        "VERTEX_SE2 0 0 0 0\n"
+                                        "FIX 0\n"
+                                        "VERTEX_XY 7 1 2\n"
+                                        "  VERTEX_SE2\t1 1 0 0.5  \r\n"
+                                        "EDGE_SE2_XY 0 7 1 2 1 0 1\n"
+                                        "EDGE_SE2 0 1 1 0 0.5 1 0 0 1 0 1\n");
   ASSERT_EQ(graph.vertexCount(), 2u);
   ASSERT_EQ(graph.edgeCount(), 1u);
   EXPECT_EQ(graph.vertex(1).yaw, 0.5);
@@ -109,12 +111,10 @@ TEST(G2oFileTest, SkipsCommentsBlankLinesAndOtherTags) {
 
 TEST(G2oFileTest, VerticesAreRenumberedInAscendingFileId) {
   // Edges may come before the vertices they join, and ids need not start at 0.
-  const std::string path = tempPath("ids.g2o");
-  writeFileAtomically(path,
-                      "EDGE_SE2 10 20 1 0 0 1 0 0 1 0 1\n"
-                      "VERTEX_SE2 20 1 0 0\n"
-                      "VERTEX_SE2 10 0 0 0\n");
-  const PoseGraph2d graph = readG2o(path);
+  const PoseGraph2d graph = readG2oText("ids.g2o",
+                                        "EDGE_SE2 10 20 1 0 0 1 0 0 1 0 1\n"
+                                        "VERTEX_SE2 20 1 0 0\n"
+                                        "VERTEX_SE2 10 0 0 0\n");
   ASSERT_EQ(graph.vertexCount(), 2u);
   EXPECT_EQ(graph.vertex(0).x, 0.0);
   EXPECT_EQ(graph.vertex(1).x, 1.0);

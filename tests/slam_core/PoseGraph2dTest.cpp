@@ -170,6 +170,13 @@ void addFalseClosure(PoseGraph2d& graph) {
   graph.addEdge({5, 15, {0.5, 3.0, 2.0}, diagonalInformation(kClosureSigma, kClosureSigma), true});
 }
 
+PoseGraphSummary optimizeWithFalseClosure(CircleLoop& loop, RobustLoss loss) {
+  addFalseClosure(loop.graph);
+  PoseGraphOptions options;
+  options.loop_closure_loss = loss;
+  return loop.graph.optimize(options);
+}
+
 TEST(PoseGraph2dTest, RobustLossDownWeightsAFalseClosure) {
   CircleLoop clean;
   clean.graph.optimize();
@@ -197,10 +204,7 @@ TEST(PoseGraph2dTest, RobustLossDownWeightsAFalseClosure) {
 
 TEST(PoseGraph2dTest, WithoutRobustLossAFalseClosureDistortsTheGraph) {
   CircleLoop loop;
-  addFalseClosure(loop.graph);
-  PoseGraphOptions options;
-  options.loop_closure_loss = RobustLoss::kNone;
-  const PoseGraphSummary summary = loop.graph.optimize(options);
+  const PoseGraphSummary summary = optimizeWithFalseClosure(loop, RobustLoss::kNone);
   EXPECT_GT(loop.maxPositionError(), 1.0);
   ASSERT_EQ(summary.loop_closures.size(), 4u);
   for (const LoopClosureResidual& closure : summary.loop_closures) {
@@ -212,10 +216,7 @@ TEST(PoseGraph2dTest, HuberLossAlsoDownWeightsAFalseClosure) {
   // Huber is convex, so it needs no graduation, but it bounds a false closure's pull rather
   // than removing it: the result is between the quadratic and the Cauchy one.
   CircleLoop loop;
-  addFalseClosure(loop.graph);
-  PoseGraphOptions options;
-  options.loop_closure_loss = RobustLoss::kHuber;
-  const PoseGraphSummary summary = loop.graph.optimize(options);
+  const PoseGraphSummary summary = optimizeWithFalseClosure(loop, RobustLoss::kHuber);
   ASSERT_EQ(summary.loop_closures.size(), 4u);
   EXPECT_LT(summary.loop_closures.back().weight, 0.01);
   EXPECT_LT(loop.maxPositionError(), 0.3);
