@@ -3,10 +3,13 @@
 // pipeline may consume.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <map>
+#include <set>
 
 #include "TestPaths.h"
 #include "harness/run/LiveRun.h"
+#include "harness/run/ScenarioRunner.h"
 #include "harness/scenario/ScenarioConfig.h"
 #include "harness/scenario/SensorRegistry.h"
 #include "slam_core/pipelines/PipelineRegistry.h"
@@ -133,6 +136,36 @@ TEST(MessagePathTest, EveryConsumableKindHasOneSensorAndFaultTypesOneOwner) {
   }
   EXPECT_EQ(owners[FaultType::kLidarBlackout], 2);
   EXPECT_EQ(owners.count(FaultType::kDelay) + owners.count(FaultType::kDrop), 0u);
+}
+
+// A recording holds what the enabled sensors' entries say it holds, and nothing else but the
+// SLAM input log.
+TEST(MessagePathTest, ARecordingHoldsWhatEachSensorDeclares) {
+  const ScenarioConfig config = loadScenario(test::sourceDir() + "/scenarios/all_sensors.yaml",
+                                             {"duration=0.5", "expect={}"}, kResources);
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "slamsim_message_path_recording";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  RunOptions options;
+  options.record_dir = dir.string();
+  runScenario(config, options);
+  std::set<std::string> declared = {"slam_inputs.bin"};
+  for (const SensorEntry& e : SensorRegistry::instance().entries()) {
+    if (!e.enabled(config.sensors)) continue;
+    ASSERT_FALSE(e.recorded.empty()) << e.name;
+    bool any = false;
+    for (const std::string& f : e.recorded) {
+      declared.insert(f);
+      any |= std::filesystem::exists(dir / f);
+    }
+    EXPECT_TRUE(any) << e.name << " recorded none of its streams";
+  }
+  for (const auto& f : std::filesystem::directory_iterator(dir)) {
+    const std::string name = f.path().filename().string() + (f.is_directory() ? "/" : "");
+    EXPECT_TRUE(declared.count(name)) << name << " is no enabled sensor's";
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

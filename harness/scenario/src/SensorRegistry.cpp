@@ -133,10 +133,12 @@ SensorEntry totalStationEntry() {
 
 // What a sensor contributes to a run beyond its config.
 SensorEntry contributing(SensorEntry entry, std::optional<core::MessageKind> message,
-                         bool pipeline_input, std::vector<FaultType> faults) {
+                         bool pipeline_input, std::vector<FaultType> faults,
+                         std::vector<std::string> recorded) {
   entry.message = message;
   entry.pipeline_input = pipeline_input;
   entry.faults = std::move(faults);
+  entry.recorded = std::move(recorded);
   return entry;
 }
 
@@ -145,25 +147,30 @@ SensorRegistry makeRegistry() {
   SensorRegistry r;
   // One entry per sensor: its key under `sensors:`, where SensorsConfig keeps it, its place in
   // a lockstep step, how it takes part in a run; then the message it sends the SLAM side,
-  // whether a pipeline may consume it, and the sensor faults that act on it.
+  // whether a pipeline may consume it, the sensor faults that act on it and what its
+  // recording holds.
   r.add(contributing(
       makeSensorEntry<sensors::Lidar2dConfig>("lidar2d", &SensorsConfig::lidar2d, 3, attachLidar2d),
-      MessageKind::kLidar2d, true, {FaultType::kLidarBlackout}));
+      MessageKind::kLidar2d, true, {FaultType::kLidarBlackout},
+      {"log.clf", "laser_beam_times.csv"}));
   r.add(contributing(
       makeSensorEntry<sensors::Lidar3dConfig>("lidar3d", &SensorsConfig::lidar3d, 4, attachLidar3d),
-      MessageKind::kLidar3d, true, {FaultType::kLidarBlackout}));
+      MessageKind::kLidar3d, true, {FaultType::kLidarBlackout}, {"lidar3d/", "lidar3d.csv"}));
   // No pipeline reads RGB-D frames yet: they are recorded, not handed on.
   r.add(contributing(
       makeSensorEntry<sensors::RgbdConfig>("rgbd", &SensorsConfig::rgbd, 5, attachRgbd),
-      MessageKind::kRgbd, false, {}));
+      MessageKind::kRgbd, false, {}, {"depth/", "rgb/", "rgbd.csv"}));
   r.add(contributing(makeSensorEntry<sensors::ImuConfig>("imu", &SensorsConfig::imu, 2, attachImu),
-                     MessageKind::kImu, true, {FaultType::kImuSpikes, FaultType::kImuSaturation}));
+                     MessageKind::kImu, true, {FaultType::kImuSpikes, FaultType::kImuSaturation},
+                     {"imu.csv"}));
   r.add(contributing(makeSensorEntry<sensors::WheelEncoderConfig>(
                          "encoders", &SensorsConfig::encoders, 1, attachEncoders),
                      MessageKind::kOdometry, true,
-                     {FaultType::kEncoderSlip, FaultType::kEncoderStuck}));
+                     {FaultType::kEncoderSlip, FaultType::kEncoderStuck},
+                     {"encoders.csv", "log.clf"}));
   r.add(contributing(totalStationEntry(), MessageKind::kTotalStation, true,
-                     {FaultType::kTotalStationOutliers, FaultType::kTotalStationOcclusion}));
+                     {FaultType::kTotalStationOutliers, FaultType::kTotalStationOcclusion},
+                     {"total_station.csv"}));
   return r;
 }
 

@@ -42,6 +42,9 @@ struct SensorEntry {
   std::optional<core::MessageKind> message;
   bool pipeline_input = false;
   std::vector<FaultType> faults;
+  // What a recording of it holds under DIR/sensors/ (docs/RECORDING.md): files, and folders
+  // written with a trailing '/'. Files several sensors write to (log.clf) are listed by each.
+  std::vector<std::string> recorded;
   // Observers of lower rank run first within a physics step (encoders before the lidar, so a
   // scan sees the odometry of its own step).
   int lockstep_rank = 0;
