@@ -12,7 +12,7 @@
 #include "harness/faults/FaultInjector.h"
 #include "harness/recording/SensorRecorder.h"
 #include "harness/recording/SlamInputLog.h"
-#include "harness/run/ScenarioRunner.h"
+#include "harness/results/RunResult.h"
 #include "harness/run/SlamFeed.h"
 #include "harness/scenario/ScenarioConfig.h"
 #include "harness/scenario/SensorWiring.h"

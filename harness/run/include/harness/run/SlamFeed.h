@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "harness/recording/SlamInputSink.h"
+#include "harness/results/RunResult.h"
 #include "harness/run/ScanTruth.h"
-#include "harness/run/ScenarioRunner.h"
 #include "slam_core/pipelines/SlamPipeline.h"
 
 namespace slamsim::harness {
