@@ -118,8 +118,9 @@ TEST(MessagePathTest, EveryConsumableKindHasOneSensorAndFaultTypesOneOwner) {
       if (e.pipeline_input && e.message == kind) ++emitters;
     }
     EXPECT_LE(emitters, 1) << core::messageKindName(kind);
-    if (kind != K::kRgbd)
+    if (kind != K::kRgbd) {
       EXPECT_NE(registry.emitterOf(kind), nullptr) << core::messageKindName(kind);
+    }
   }
   EXPECT_EQ(registry.emitterOf(K::kRgbd), nullptr);  // recorded, not yet handed on
   EXPECT_EQ(registry.emitterOf(K::kTotalStation)->name, "total_station");

@@ -123,12 +123,10 @@ DatasetResult runDataset(const DatasetOptions& options) {
     // The map frame is the first odometry pose; the filters integrate the monotonic time
     // (Intel's stamps jitter backwards), the outputs keep the original stamps.
     if (!pipeline) pipeline = entry->create(*settings, m.odometry, options.seed);
-    if (uses_odometry) {
-      core::dispatch(*pipeline, core::OdometryReading{m.monotonic_time, m.odometry, std::nullopt});
-    }
-    core::ScanMessage scan{m.scan, m.odometry.between(m.laser)};
-    scan.scan.time = m.monotonic_time;
-    online.push_back(std::get<core::PoseEstimate>(core::dispatch(*pipeline, scan)));
+    if (uses_odometry) pipeline->addOdometry({m.monotonic_time, m.odometry, std::nullopt});
+    core::LidarScan scan = m.scan;
+    scan.time = m.monotonic_time;
+    online.push_back(pipeline->addScan(scan, m.odometry.between(m.laser)));
     stamps.push_back(m.time);
     odometry.push_back(core::toPose3(m.odometry, m.time));
   }

@@ -23,16 +23,15 @@ const std::vector<std::pair<std::string, FaultType>>& typeNames() {
   return names;
 }
 
-// The sensors a fault of `type` may act on: those that take it, or for a transport fault those
+// The sensors `fault` may act on: those that take its type, or for a transport fault those
 // that send the SLAM side messages.
-std::vector<const FaultTarget*> candidates(FaultType type,
+std::vector<const FaultTarget*> candidates(const Fault& fault,
                                            const std::vector<FaultTarget>& targets) {
-  const bool transport = type == FaultType::kDelay || type == FaultType::kDrop;
   std::vector<const FaultTarget*> out;
   for (const FaultTarget& t : targets) {
-    const bool takes = transport
-                           ? t.stream.has_value()
-                           : std::find(t.faults.begin(), t.faults.end(), type) != t.faults.end();
+    const bool takes = fault.isTransport() ? t.stream.has_value()
+                                           : std::find(t.faults.begin(), t.faults.end(),
+                                                       fault.type) != t.faults.end();
     if (takes) out.push_back(&t);
   }
   return out;
@@ -67,7 +66,7 @@ Fault readFault(const config::ConfigNode& node, const std::string& name, double 
   for (const auto& [type_name, value] : typeNames()) {
     if (type_name == type) fault.type = value;
   }
-  const std::vector<const FaultTarget*> options = candidates(fault.type, targets);
+  const std::vector<const FaultTarget*> options = candidates(fault, targets);
   for (const FaultTarget* t : options) fault.sensor_choices.push_back(t->sensor);
   if (!options.empty()) fault.sensor = options.front()->sensor;  // the default where one may choose
   KeyList listed;

@@ -70,10 +70,15 @@ size_t minimumSize() {
   return size.bytes;
 }
 
-// Writes every field of a value, as docs/RECORDING.md lays them out.
-template <class Put>
+// Writes every field of a value to `file`, as docs/RECORDING.md lays them out; a failed write
+// is kept in `failed` for close() to report.
 struct FieldWriter {
-  Put& put;  // put(const void*, size_t)
+  std::FILE* file;
+  bool& failed;
+
+  void put(const void* data, size_t bytes) {
+    if (bytes > 0 && std::fwrite(data, 1, bytes, file) != bytes) failed = true;
+  }
 
   template <class T>
   void operator()(const T& value) {
@@ -282,28 +287,22 @@ SlamInputCounts readLog(const std::string& path, const std::vector<char>& bytes,
 SlamInputLogWriter::SlamInputLogWriter(const std::string& path) : path_(path) {
   file_ = std::fopen(path.c_str(), "wb");
   if (!file_) throw core::IoError(path + ": cannot create the SLAM input log");
-  put(kHeader, sizeof kHeader - 1);
+  FieldWriter{file_, failed_}.put(kHeader, sizeof kHeader - 1);
 }
 
 SlamInputLogWriter::~SlamInputLogWriter() {
   if (file_) std::fclose(file_);
 }
 
-void SlamInputLogWriter::put(const void* data, size_t bytes) {
-  if (bytes > 0 && std::fwrite(data, 1, bytes, file_) != bytes) failed_ = true;
-}
-
 void SlamInputLogWriter::start3d(const Eigen::Isometry3d& base_at_start) {
-  auto out = [this](const void* data, size_t bytes) { put(data, bytes); };
-  FieldWriter<decltype(out)> write{out};
+  FieldWriter write{file_, failed_};
   write(kStart3d);
   write(base_at_start);
 }
 
 void SlamInputLogWriter::scanTruth(double start, const core::Pose2& at_start, double end,
                                    const core::Pose2& at_end) {
-  auto out = [this](const void* data, size_t bytes) { put(data, bytes); };
-  FieldWriter<decltype(out)> write{out};
+  FieldWriter write{file_, failed_};
   write(kScanTruth);
   write(start);
   write(at_start);
@@ -312,8 +311,7 @@ void SlamInputLogWriter::scanTruth(double start, const core::Pose2& at_start, do
 }
 
 void SlamInputLogWriter::message(const core::SlamMessage& message, const MessageTruth& truth) {
-  auto out = [this](const void* data, size_t bytes) { put(data, bytes); };
-  FieldWriter<decltype(out)> write{out};
+  FieldWriter write{file_, failed_};
   const core::MessageKind kind = core::kindOf(message);
   write(core::logTagOf(kind));
   std::visit(write, message);

@@ -2,16 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "harness/faults/FaultReport.h"
 #include "harness/scenario/SensorRegistry.h"
 #include "sensors_sim/SiteFrame.h"
 #include "slam_core/geometry/StampedPose3.h"
-#include "slam_core/geometry/TrajectoryInterpolation.h"
-#include "slam_core/io/MapServerFormat.h"
-#include "slam_core/pipelines/PipelineRegistry.h"
 
 namespace slamsim::harness {
 

@@ -30,7 +30,7 @@ std::vector<Eigen::Vector3f> referenceSurfaces(const mjModel* model, const mjDat
 
 SlamFeed::SlamFeed(std::unique_ptr<core::SlamPipeline> pipeline, const core::PipelineInputs& inputs,
                    SlamInputSink* log)
-    : pipeline_(std::move(pipeline)), inputs_(inputs), used_(inputs.used()), log_(log) {}
+    : pipeline_(std::move(pipeline)), inputs_(inputs), log_(log) {}
 
 void SlamFeed::start3d(const Eigen::Isometry3d& base_at_start) {
   if (log_) log_->start3d(base_at_start);
@@ -40,14 +40,14 @@ void SlamFeed::start3d(const Eigen::Isometry3d& base_at_start) {
 void SlamFeed::scanTruth(double start, const core::Pose2& at_start, double end,
                          const core::Pose2& at_end) {
   if (log_) log_->scanTruth(start, at_start, end, at_end);
-  if (!pipeline_ || !used_.contains(core::MessageKind::kLidar2d)) return;
+  if (!pipeline_ || !inputs_.used().contains(core::MessageKind::kLidar2d)) return;
   truth_.add(start, at_start);
   truth_.add(end, at_end);
 }
 
 void SlamFeed::message(const core::SlamMessage& message, const MessageTruth& truth) {
   if (log_) log_->message(message, truth);
-  if (!pipeline_ || !used_.contains(core::kindOf(message))) return;
+  if (!pipeline_ || !inputs_.used().contains(core::kindOf(message))) return;
   const core::OnlineEstimate estimate = core::dispatch(*pipeline_, message);
   if (const auto* e = std::get_if<core::PoseEstimate>(&estimate)) keepOnline2d(*e, truth);
   if (const auto* e = std::get_if<core::StampedPose3>(&estimate)) keepOnline3d(*e, truth);

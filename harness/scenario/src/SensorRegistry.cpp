@@ -100,10 +100,10 @@ SensorEntry totalStationEntry() {
         *enabled.total_station, *survey, run.scene(), run.seed(), run.rays());
     run.observe("total_station", run.physicsRate(), [station, survey, &run](double t) {
       for (core::TotalStationObservation o : station->update(t)) {
-        if (!run.faults().totalStation(o, survey->station(o.station)->position)) continue;
+        const Eigen::Vector3d station_position = survey->station(o.station)->position;
+        if (!run.faults().totalStation(o, station_position)) continue;
         run.count(o.target == "prism" ? "total_station_prism" : "total_station_control_points");
         if (run.recorder()) run.recorder()->totalStation(o);
-        const Eigen::Vector3d station_position = survey->station(o.station)->position;
         run.publish(core::TotalStationMessage{std::move(o), station_position}, {}, t);
       }
     });

@@ -34,12 +34,6 @@ class SlamInputLogWriter : public SlamInputSink {
   void close();
 
  private:
-  void put(const void* data, size_t bytes);
-  template <typename T>
-  void put(const T& value) {
-    put(&value, sizeof value);
-  }
-
   std::string path_;
   std::FILE* file_ = nullptr;
   bool failed_ = false;

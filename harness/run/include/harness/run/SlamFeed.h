@@ -59,7 +59,6 @@ class SlamFeed : public SlamInputSink {
 
   std::unique_ptr<core::SlamPipeline> pipeline_;
   core::PipelineInputs inputs_;
-  core::MessageKinds used_;
   SlamInputSink* log_;
   std::vector<core::PoseEstimate> online_;
   std::vector<core::StampedPose3> online3d_;
