@@ -73,6 +73,25 @@ TEST(FaultPlanTest, BadFaultsNameTheirKey) {
   expectRejected({"faults.lidar_dark.wheel=all"}, "faults.lidar_dark.wheel");
   expectRejected({"sensors.imu.enabled=false", "slam.pipeline=graph"},
                  "imu_spikes acts on sensors.imu, which is not enabled");
+  // Transport faults name a sensor whose messages pipelines may take, and an enabled one.
+  const std::vector<std::string> drop = {"faults.x.type=drop", "faults.x.start=1", "faults.x.end=2",
+                                         "faults.x.probability=0.5"};
+  std::vector<std::string> camera = drop;
+  camera.push_back("faults.x.stream=rgbd");
+  expectRejected(camera, "faults.x.stream: unknown value 'rgbd'");
+  std::vector<std::string> lidar3d = drop;
+  lidar3d.push_back("faults.x.stream=lidar3d");
+  expectRejected(lidar3d, "drop acts on sensors.lidar3d, which is not enabled");
+  expectRejected({"faults.lidar_dark.sensor=imu"}, "faults.lidar_dark.sensor: unknown value 'imu'");
+}
+
+TEST(FaultPlanTest, TransportFaultsActOnTheStreamOfTheSensorTheyName) {
+  const ScenarioConfig c = load({"faults.x.type=delay", "faults.x.start=1", "faults.x.end=2",
+                                 "faults.x.stream=total_station", "faults.x.delay=0.5"});
+  const Fault& f = c.faults.faults.back();
+  EXPECT_EQ(f.sensor, "total_station");
+  EXPECT_EQ(f.stream, core::MessageKind::kTotalStation);
+  EXPECT_EQ(c.faults.toJson()["x"]["stream"], "total_station");
 }
 
 }  // namespace
