@@ -10,6 +10,7 @@ add_library(slam_core
   src/fusion/PoseEkf2d.cpp
   src/geometry/Pose2.cpp
   src/geometry/Se3.cpp
+  src/graph/PathUncertainty.cpp
   src/graph/PoseGraph2d.cpp
   src/geometry/TrajectoryInterpolation.cpp
   src/io/AtomicFile.cpp
@@ -54,6 +55,7 @@ add_library(slam_core
   src/scan_matching/BranchAndBoundMatcher.cpp
   src/scan_matching/CorrelativeScanMatcher.cpp
   src/scan_matching/LidarOdometry.cpp
+  src/scan_matching/MotionPrior.cpp
   src/scan_matching/LocalMap2d.cpp
   src/scan_matching/PointToLineIcp.cpp
 )

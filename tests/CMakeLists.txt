@@ -54,6 +54,9 @@ slamsim_test(slam_core_tests
     slam_core/OccupancyGridTest.cpp
     slam_core/GridRayTest.cpp
     slam_core/PointToLineIcpTest.cpp
+    slam_core/MotionPriorTest.cpp
+    slam_core/LidarOdometryTest.cpp
+    slam_core/PathUncertaintyTest.cpp
     slam_core/PoseEkf2dTest.cpp
     slam_core/InertialOdometryEkf2dTest.cpp
     slam_core/EkfOdometryTest.cpp

@@ -156,6 +156,36 @@ TEST(BranchAndBoundMatcherTest, EqualsAnExhaustiveSearchOnASmallWindow) {
   }
 }
 
+TEST(BranchAndBoundMatcherTest, LeavingTheBestPoseOutGivesTheBestRivalAsAnExhaustiveSearchDoes) {
+  const BranchAndBoundMatcher matcher(roomMapPoints());
+  const std::vector<Eigen::Vector2d> scan = roomScan(kTruth);
+  Pose2 best;
+  double best_score = 0.0;
+  ASSERT_TRUE(matcher.match(scan, kMapPose, 1.0, 0.6, 0.0, &best, &best_score));
+  const ExcludedPoses around_best{best, 0.3, 0.15};
+  Pose2 rival, rival_exhaustive;
+  double rival_score = 0.0, rival_exhaustive_score = -1.0;
+  ASSERT_TRUE(matcher.match(scan, kMapPose, 1.0, 0.6, 0.0, &rival, &rival_score, &around_best));
+  ASSERT_TRUE(matcher.matchExhaustive(scan, kMapPose, 1.0, 0.6, 0.0, &rival_exhaustive,
+                                      &rival_exhaustive_score, &around_best));
+  EXPECT_EQ(rival_score, rival_exhaustive_score);
+  EXPECT_EQ(rival.x, rival_exhaustive.x);
+  EXPECT_EQ(rival.y, rival_exhaustive.y);
+  EXPECT_EQ(rival.yaw, rival_exhaustive.yaw);
+  // Outside the excluded poses, and clearly worse: the room has one place that fits.
+  EXPECT_TRUE(std::abs(rival.x - best.x) > 0.3 || std::abs(rival.y - best.y) > 0.3 ||
+              std::abs(normalizeAngle(rival.yaw - best.yaw)) > 0.15);
+  EXPECT_LT(rival_score, best_score - 0.2);
+}
+
+TEST(BranchAndBoundMatcherTest, ExcludingTheWholeWindowFindsNothing) {
+  const BranchAndBoundMatcher matcher(roomMapPoints());
+  const ExcludedPoses everything{kMapPose, 10.0, M_PI};
+  Pose2 found;
+  EXPECT_FALSE(
+      matcher.match(roomScan(kTruth), kMapPose, 1.0, 0.6, 0.0, &found, nullptr, &everything));
+}
+
 TEST(BranchAndBoundMatcherTest, EqualsAnExhaustiveSearchAtScatteredWindows) {
   // Mostly windows without the truth: flat fields of near-equal poses on walls, many ties.
   const BranchAndBoundMatcher matcher(roomMapPoints());

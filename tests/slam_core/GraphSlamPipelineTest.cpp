@@ -106,7 +106,7 @@ TEST(GraphSlamPipelineTest, ThresholdAboveEveryScoreClosesNothing) {
 TEST(GraphSlamPipelineTest, SearchRadiusLimitsTheCandidates) {
   GraphSlamSettings s = smallRoomSettings();
   s.loop_closure.search_radius = 1e-6;
-  s.loop_closure.radius_growth = 0.0;
+  s.loop_closure.max_linear_window = s.loop_closure.linear_window;  // the radius cannot grow
   EXPECT_TRUE(drive(s).pipeline->loopClosures().empty());
 }
 

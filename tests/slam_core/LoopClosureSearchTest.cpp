@@ -4,6 +4,8 @@
 #include <limits>
 
 #include "SyntheticRoom.h"
+#include "slam_core/graph/PathUncertainty.h"
+#include "slam_core/graph/PoseGraph2d.h"
 #include "slam_core/loop_closure/LoopClosureSearch.h"
 #include "slam_core/scan_matching/LocalMap2d.h"
 
@@ -88,6 +90,28 @@ LoopClosureSearch roomSearch(const LoopClosureSettings& settings = {}) {
   return search;
 }
 
+// The submaps of candidates(), in order.
+std::vector<int> submapsOf(const std::vector<LoopClosureSearch::Candidate>& candidates) {
+  std::vector<int> out;
+  for (const LoopClosureSearch::Candidate& c : candidates) out.push_back(c.submap);
+  return out;
+}
+
+// A graph over nodePoses() whose only edge joins the anchor to the query node, with position
+// noise `sigma` (and next to none on heading): the anchor is that uncertain relative to the
+// query.
+PoseGraph2d graphWithAnchorSigma(double sigma, const std::vector<Pose2>& poses) {
+  PoseGraph2d graph;
+  for (const Pose2& p : poses) graph.addVertex(p);
+  PoseGraphEdge edge;
+  edge.from = kAnchor;
+  edge.to = kQueryNode;
+  edge.measurement = poses[kAnchor].between(poses[kQueryNode]);
+  edge.information = diagonalInformation(sigma, 1e-9);
+  graph.addEdge(edge);
+  return graph;
+}
+
 // The submap is no candidate, and a search tries nothing (no grids are built).
 void expectNothingTried(LoopClosureSearch& search, const LoopClosureQuery& query,
                         const std::vector<Pose2>& poses) {
@@ -95,14 +119,6 @@ void expectNothingTried(LoopClosureSearch& search, const LoopClosureQuery& query
   EXPECT_FALSE(search.search(query, poses).has_value());
   EXPECT_EQ(search.stats().searches, 0);
   EXPECT_EQ(search.stats().matcher_builds, 0);
-}
-
-// A radius of half the distance to the submap, growing 5 cm per m travelled.
-LoopClosureSettings growingRadius(double distance) {
-  LoopClosureSettings settings;
-  settings.search_radius = 0.5 * distance;
-  settings.radius_growth = 0.05;
-  return settings;
 }
 
 TEST(LoopClosureSearchTest, RevisitWithADriftedEstimateIsFoundAtTheTrueRelativePose) {
@@ -144,20 +160,98 @@ TEST(LoopClosureSearchTest, ConstraintIsBetweenNodesWhateverTheSensorMount) {
 TEST(LoopClosureSearchTest, SubmapOutsideTheRadiusIsNotTried) {
   LoopClosureSettings settings;
   settings.search_radius = 0.9 * centreDistance();
-  settings.radius_growth = 0.0;
   LoopClosureSearch search = roomSearch(settings);
   expectNothingTried(search, roomQuery(), nodePoses(kQueryEstimate));
 }
 
-// The radius grows with the distance travelled since the last closure (the drift grows).
-TEST(LoopClosureSearchTest, RadiusGrowsWithTheDistanceTravelled) {
+// The radius and the window grow with the submap's uncertainty relative to the query: 3 sigma,
+// the radius by what the window gains over its floor.
+TEST(LoopClosureSearchTest, RadiusAndWindowGrowWithTheSubmapsUncertainty) {
   const double d = centreDistance();
-  LoopClosureSearch search = roomSearch(growingRadius(d));
-  LoopClosureQuery query = roomQuery();
-  query.travelled = 5.0 * d;  // a radius of 0.75 d
-  EXPECT_TRUE(search.candidates(query, nodePoses(kQueryEstimate)).empty());
-  query.travelled = 20.0 * d;  // 1.5 d
-  EXPECT_EQ(search.candidates(query, nodePoses(kQueryEstimate)), std::vector<int>{0});
+  LoopClosureSettings settings;
+  settings.search_radius = 0.5 * d;
+  settings.max_linear_window = 10.0;
+  LoopClosureSearch search = roomSearch(settings);
+  const std::vector<Pose2> poses = nodePoses(kQueryEstimate);
+  const double certain = 0.1, uncertain = (settings.linear_window + 0.6 * d) / 3.0;
+  const PoseGraph2d near_graph = graphWithAnchorSigma(certain, poses);
+  const PathUncertainty near(near_graph, kQueryNode, 1e9);
+  EXPECT_TRUE(search.candidates(roomQuery(), poses, &near).empty());
+  const PoseGraph2d far_graph = graphWithAnchorSigma(uncertain, poses);
+  const PathUncertainty far(far_graph, kQueryNode, 1e9);
+  const std::vector<LoopClosureSearch::Candidate> found =
+      search.candidates(roomQuery(), poses, &far);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_NEAR(found[0].window.linear, 3.0 * *far.positionSigma(kAnchor), 1e-12);
+  EXPECT_NEAR(found[0].window.linear, settings.linear_window + 0.6 * d, 1e-3);
+  EXPECT_EQ(found[0].window.angular, settings.angular_window);  // heading certain: the floor
+}
+
+TEST(LoopClosureSearchTest, WindowsStayBetweenTheirFloorsAndCaps) {
+  LoopClosureSettings settings;
+  settings.search_radius = 100.0;
+  LoopClosureSearch search = roomSearch(settings);
+  const std::vector<Pose2> poses = nodePoses(kQueryEstimate);
+  const PoseGraph2d graph = graphWithAnchorSigma(50.0, poses);
+  const PathUncertainty huge(graph, kQueryNode, 1e9);
+  const PathUncertainty bounded(graph, kQueryNode, 1.0);  // the anchor lies beyond its bound
+  for (const PathUncertainty* u : {&huge, &bounded}) {
+    const std::vector<LoopClosureSearch::Candidate> found =
+        search.candidates(roomQuery(), poses, u);
+    ASSERT_EQ(found.size(), 1u);
+    EXPECT_EQ(found[0].window.linear, settings.max_linear_window);
+  }
+  const std::vector<LoopClosureSearch::Candidate> floor = search.candidates(roomQuery(), poses);
+  ASSERT_EQ(floor.size(), 1u);
+  EXPECT_EQ(floor[0].window.linear, settings.linear_window);
+  EXPECT_EQ(floor[0].window.angular, settings.angular_window);
+}
+
+// Two copies of the room 8 m apart: a window wide enough to hold both finds two equal poses,
+// so the place is ambiguous; a window around the estimate holds one.
+TEST(LoopClosureSearchTest, AWideSearchWithAnEqualRivalIsAmbiguous) {
+  std::vector<Eigen::Vector2d> twin_rooms = roomSubmapPoints();
+  for (const Eigen::Vector2d& p : roomSubmapPoints()) {
+    // The point in the world, 8 m along x, back in the anchor's frame.
+    const Pose2 world = kAnchorPose.compose({p.x(), p.y(), 0.0});
+    const Pose2 copy = kAnchorPose.between({world.x + 8.0, world.y, 0.0});
+    twin_rooms.emplace_back(copy.x, copy.y);
+  }
+  LoopClosureSettings settings;
+  settings.search_radius = 100.0;
+  settings.max_linear_window = 10.0;
+  LoopClosureSearch search(settings, kResolution);
+  search.addSubmap(kAnchor, kLast, twin_rooms);
+  const std::vector<Pose2> poses = nodePoses(kQueryEstimate);
+  const PoseGraph2d graph = graphWithAnchorSigma(3.0, poses);  // a 9 m window
+  const PathUncertainty uncertain(graph, kQueryNode, 1e9);
+  EXPECT_FALSE(search.search(roomQuery(), poses, &uncertain).has_value());
+  EXPECT_EQ(search.stats().matches, 1);
+  EXPECT_EQ(search.stats().rejected_as_ambiguous, 1);
+  const std::optional<LoopClosureConstraint> c = search.search(roomQuery(), poses);
+  ASSERT_TRUE(c.has_value());
+  const Pose2 truth = kAnchorPose.between(kQueryTruth);
+  EXPECT_NEAR(c->relative.x, truth.x, 0.01);
+  EXPECT_NEAR(c->relative.y, truth.y, 0.01);
+}
+
+// Without verification the branch-and-bound pose stands: on its search grid around the guess.
+TEST(LoopClosureSearchTest, WithoutVerificationTheSearchPoseIsTheClosure) {
+  LoopClosureSettings settings;
+  settings.verify = false;
+  LoopClosureSearch search = roomSearch(settings);
+  const std::vector<Pose2> poses = nodePoses(kQueryEstimate);
+  const std::optional<LoopClosureConstraint> c = search.search(roomQuery(), poses);
+  ASSERT_TRUE(c.has_value());
+  const Pose2 guess = kAnchorPose.between(kQueryEstimate);
+  const double cells_x = (c->relative.x - guess.x) / kResolution;
+  const double cells_y = (c->relative.y - guess.y) / kResolution;
+  EXPECT_NEAR(cells_x, std::round(cells_x), 1e-6);
+  EXPECT_NEAR(cells_y, std::round(cells_y), 1e-6);
+  const Pose2 truth = kAnchorPose.between(kQueryTruth);
+  EXPECT_NEAR(c->relative.x, truth.x, kResolution);
+  EXPECT_NEAR(c->relative.y, truth.y, kResolution);
+  EXPECT_EQ(search.stats().rejected_by_refinement, 0);
 }
 
 TEST(LoopClosureSearchTest, SubmapTooRecentIsNotTried) {
@@ -168,7 +262,7 @@ TEST(LoopClosureSearchTest, SubmapTooRecentIsNotTried) {
   recent[kLast + 39] = kQueryEstimate;
   expectNothingTried(search, roomQuery(kLast + 39), recent);
   recent[kLast + 40] = kQueryEstimate;
-  EXPECT_EQ(search.candidates(roomQuery(kLast + 40), recent), std::vector<int>{0});
+  EXPECT_EQ(submapsOf(search.candidates(roomQuery(kLast + 40), recent)), std::vector<int>{0});
 }
 
 // Nearest first, and no more than max_candidates.
@@ -182,7 +276,7 @@ TEST(LoopClosureSearchTest, CandidatesAreTheNearestFew) {
   poses[0] = kAnchorPose.compose({-3.0, 0.0, 0.0});
   poses[1] = kAnchorPose;
   poses[2] = kAnchorPose.compose({-1.0, 0.0, 0.0});
-  EXPECT_EQ(search.candidates(roomQuery(), poses), (std::vector<int>{1, 2}));
+  EXPECT_EQ(submapsOf(search.candidates(roomQuery(), poses)), (std::vector<int>{1, 2}));
 }
 
 TEST(LoopClosureSearchTest, ScanOfAnotherRoomIsRejectedByTheThreshold) {
@@ -194,17 +288,6 @@ TEST(LoopClosureSearchTest, ScanOfAnotherRoomIsRejectedByTheThreshold) {
   EXPECT_EQ(search.stats().searches, 1);
   EXPECT_EQ(search.stats().matches, 0);
   EXPECT_EQ(search.stats().matcher_builds, 1);
-}
-
-// An accepted closure resets the growth: the next search starts from the base radius again.
-TEST(LoopClosureSearchTest, AcceptedClosureResetsTheGrowth) {
-  const double d = centreDistance();
-  LoopClosureSearch search = roomSearch(growingRadius(d));
-  LoopClosureQuery query = roomQuery();
-  query.travelled = 20.0 * d;
-  ASSERT_TRUE(search.search(query, nodePoses(kQueryEstimate)).has_value());
-  query.travelled = 25.0 * d;  // 5 d since the closure: a radius of 0.75 d
-  EXPECT_TRUE(search.candidates(query, nodePoses(kQueryEstimate)).empty());
 }
 
 TEST(LoopClosureSearchTest, PointsWithinRangeKeepsTheNearOnesInOrder) {

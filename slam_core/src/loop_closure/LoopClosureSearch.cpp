@@ -4,6 +4,7 @@
 #include <chrono>
 #include <utility>
 
+#include "slam_core/graph/PathUncertainty.h"
 #include "slam_core/graph/PoseGraph2d.h"
 #include "slam_core/scan_matching/BranchAndBoundMatcher.h"
 #include "slam_core/scan_matching/LocalMap2d.h"
@@ -62,18 +63,37 @@ void LoopClosureSearch::addSubmap(int anchor, int last, std::vector<Eigen::Vecto
   submaps_.push_back(std::move(s));
 }
 
-std::vector<int> LoopClosureSearch::candidates(const LoopClosureQuery& query,
-                                               const std::vector<Pose2>& node_poses) const {
-  const double since_closure = query.travelled - travelled_at_closure_;
-  const double radius = settings_.search_radius + settings_.radius_growth * since_closure;
+LoopClosureSearch::Window LoopClosureSearch::windowFor(int anchor,
+                                                       const PathUncertainty* uncertainty) const {
+  const double k = settings_.window_sigmas;
+  Window w{settings_.linear_window, settings_.angular_window};
+  if (uncertainty == nullptr) return w;
+  const std::optional<double> position = uncertainty->positionSigma(anchor);
+  const std::optional<double> heading = uncertainty->headingSigma(anchor);
+  // Beyond the uncertainty's bound: as uncertain as the caps allow.
+  const double linear = position ? k * *position : settings_.max_linear_window;
+  const double angular = heading ? k * *heading : settings_.max_angular_window;
+  w.linear = std::clamp(linear, settings_.linear_window,
+                        std::max(settings_.linear_window, settings_.max_linear_window));
+  w.angular = std::clamp(angular, settings_.angular_window,
+                         std::max(settings_.angular_window, settings_.max_angular_window));
+  return w;
+}
+
+std::vector<LoopClosureSearch::Candidate> LoopClosureSearch::candidates(
+    const LoopClosureQuery& query, const std::vector<Pose2>& node_poses,
+    const PathUncertainty* uncertainty) const {
   const Pose2& here = node_poses[query.node];
-  std::vector<std::pair<double, int>> near;
+  std::vector<std::pair<double, Candidate>> near;
   for (size_t i = 0; i < submaps_.size(); ++i) {
     const Submap& s = *submaps_[i];
     if (query.node - s.last < settings_.min_keyframe_gap) continue;
+    const Window window = windowFor(s.anchor, uncertainty);
+    // What a scan sees of the submap, plus where the uncertainty lets the submap lie.
+    const double radius = settings_.search_radius + (window.linear - settings_.linear_window);
     const Pose2 centre = node_poses[s.anchor].compose({s.centre.x(), s.centre.y(), 0.0});
     const double d = here.distanceTo(centre);
-    if (d <= radius) near.emplace_back(d, static_cast<int>(i));
+    if (d <= radius) near.push_back({d, Candidate{static_cast<int>(i), window}});
   }
   // Nearest first; ties (equal distances) in submap order, so the choice is deterministic.
   std::stable_sort(near.begin(), near.end(),
@@ -81,31 +101,26 @@ std::vector<int> LoopClosureSearch::candidates(const LoopClosureQuery& query,
   if (near.size() > static_cast<size_t>(settings_.max_candidates)) {
     near.resize(settings_.max_candidates);
   }
-  std::vector<int> out;
+  std::vector<Candidate> out;
   out.reserve(near.size());
-  for (const auto& [distance, index] : near) out.push_back(index);
+  for (const auto& [distance, candidate] : near) out.push_back(candidate);
   return out;
 }
 
-std::optional<LoopClosureConstraint> LoopClosureSearch::search(
-    const LoopClosureQuery& query, const std::vector<Pose2>& node_poses) {
+std::optional<LoopClosureConstraint> LoopClosureSearch::search(const LoopClosureQuery& query,
+                                                               const std::vector<Pose2>& node_poses,
+                                                               const PathUncertainty* uncertainty) {
   const auto start = std::chrono::steady_clock::now();
-  const double since_closure = query.travelled - travelled_at_closure_;
-  const Window window{std::min(settings_.max_linear_window,
-                               settings_.linear_window + settings_.window_growth * since_closure),
-                      std::min(settings_.max_angular_window,
-                               settings_.angular_window + settings_.window_growth * since_closure)};
-  const std::vector<int> tried = candidates(query, node_poses);
+  const std::vector<Candidate> tried = candidates(query, node_poses, uncertainty);
   if (!tried.empty()) ++stats_.searches;
   const std::vector<Eigen::Vector2d> points = pointsWithinRange(query.points, settings_.max_range);
   std::optional<LoopClosureConstraint> accepted;
   if (points.size() >= kMinQueryPoints) {
-    for (int index : tried) {
-      accepted = tryCandidate(query, points, *submaps_[index], node_poses, window);
+    for (const Candidate& c : tried) {
+      accepted = tryCandidate(query, points, *submaps_[c.submap], node_poses, c.window);
       if (accepted) break;
     }
   }
-  if (accepted) travelled_at_closure_ = query.travelled;
   stats_.seconds += secondsSince(start);
   return accepted;
 }
@@ -157,16 +172,32 @@ std::optional<LoopClosureSearch::Match> LoopClosureSearch::match(
     const std::vector<Eigen::Vector2d>& points, Submap& submap, const Pose2& guess,
     const Window& window) {
   Match m;
-  if (!matcherOf(submap).match(points, guess, window.linear, window.angular, settings_.threshold,
-                               &m.sensor, &m.score)) {
+  const BranchAndBoundMatcher& matcher = matcherOf(submap);
+  if (!matcher.match(points, guess, window.linear, window.angular, settings_.threshold, &m.sensor,
+                     &m.score)) {
     return std::nullopt;
   }
   ++stats_.matches;
+  const bool widened = window.linear > settings_.linear_window + 1e-9 ||
+                       window.angular > settings_.angular_window + 1e-9;
+  if (widened && settings_.ambiguity_margin > 0.0) {
+    // Any rival within the margin of the best, away from it, makes the place ambiguous.
+    const ExcludedPoses around_best{m.sensor, settings_.ambiguity_linear,
+                                    settings_.ambiguity_angular};
+    const double rival_bar = std::max(0.0, m.score - settings_.ambiguity_margin);
+    Pose2 rival;
+    if (matcher.match(points, guess, window.linear, window.angular, rival_bar, &rival, nullptr,
+                      &around_best)) {
+      ++stats_.rejected_as_ambiguous;
+      return std::nullopt;
+    }
+  }
   return m;
 }
 
 std::optional<Pose2> LoopClosureSearch::verify(const std::vector<Eigen::Vector2d>& points,
                                                const Submap& submap, const Pose2& matched) {
+  if (!settings_.verify) return matched;
   const IcpResult refined = matchPointToLine(points, *submap.icp_map, matched);
   if (!refined.ok || refined.pose.distanceTo(matched) > settings_.max_refinement) {
     ++stats_.rejected_by_refinement;

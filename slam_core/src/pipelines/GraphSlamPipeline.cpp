@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "slam_core/graph/PathUncertainty.h"
 #include "slam_core/io/G2oFile.h"
 #include "slam_core/scan_matching/LocalMap2d.h"
 
@@ -45,9 +46,6 @@ PoseEstimate GraphSlamPipeline::addScan(const LidarScan& scan, const Pose2& lase
   const Pose2 front_end_pose =
       front_end_.process(scan, odometry ? std::optional<Pose2>(odometry->pose) : std::nullopt,
                          laser_in_base, odometry ? odometry->velocity : std::nullopt);
-  if (!front_end_of_scan_.empty()) {
-    travelled_ += front_end_of_scan_.back().distanceTo(front_end_pose);
-  }
   front_end_of_scan_.push_back(front_end_pose);
   scan_times_.push_back(scan.time);
   scans_.add(scan, laser_in_base, odometry ? odometry->velocity : std::nullopt);
@@ -91,7 +89,6 @@ void GraphSlamPipeline::addKeyframe(const LidarScan& scan, const Pose2& front_en
   // De-skewed to the first beam like the front end's points, the instant the pose refers to.
   query.points = front_end_.scanPoints(scan, velocity, laser_in_base);
   query.sensor_in_node = laser_in_base;
-  query.travelled = travelled_;
   const int id = graph_.addVertex(correction_.compose(front_end_pose));
   query.node = id;
   if (!keyframes_.empty()) {
@@ -129,7 +126,13 @@ void GraphSlamPipeline::addToSubmap(int keyframe, const std::vector<Eigen::Vecto
 }
 
 void GraphSlamPipeline::closeLoops(const LoopClosureQuery& query) {
-  const std::optional<LoopClosureConstraint> found = loop_closure_.search(query, graph_.vertices());
+  if (loop_closure_.submapCount() == 0) return;
+  // Beyond the caps' sigmas every submap gets the widest window: no need to expand further.
+  const LoopClosureSettings& lc = settings_.loop_closure;
+  const double widest = std::max(lc.linear_window, lc.max_linear_window) / lc.window_sigmas;
+  const PathUncertainty uncertainty(graph_, query.node, widest * widest);
+  const std::optional<LoopClosureConstraint> found =
+      loop_closure_.search(query, graph_.vertices(), &uncertainty);
   if (!found) return;
   PoseGraphEdge edge;
   edge.from = found->from;
@@ -146,8 +149,10 @@ void GraphSlamPipeline::closeLoops(const LoopClosureQuery& query) {
 void GraphSlamPipeline::optimize() {
   const auto start = std::chrono::steady_clock::now();
   PoseGraphOptions options;
-  options.loop_closure_loss =
-      settings_.loop_closure.loss == "huber" ? RobustLoss::kHuber : RobustLoss::kCauchy;
+  const std::string& loss = settings_.loop_closure.loss;
+  options.loop_closure_loss = loss == "huber"  ? RobustLoss::kHuber
+                              : loss == "none" ? RobustLoss::kNone
+                                               : RobustLoss::kCauchy;
   options.loop_closure_loss_scale = settings_.loop_closure.loss_scale;
   // The graduated schedule (several solves) is only needed when a closure is far from the
   // current estimate (after a long loop), where the narrow loss would reject it outright.
@@ -201,18 +206,24 @@ std::vector<PipelineCounter> GraphSlamPipeline::counters() const {
     if (r.weight < 0.5) ++downweighted;
   }
   const LoopClosureStats& search = loop_closure_.stats();
+  const MotionPrior& prior = front_end_.motionPrior();
   const size_t submaps = loop_closure_.submapCount() + (open_submap_ ? 1 : 0);
   return {{"keyframes", static_cast<double>(keyframes_.size())},
           {"submaps", static_cast<double>(submaps)},
           {"submap_matcher_builds", static_cast<double>(search.matcher_builds)},
           {"loop_searches", static_cast<double>(search.searches)},
           {"closures_found", static_cast<double>(search.matches)},
+          {"closures_rejected_as_ambiguous", static_cast<double>(search.rejected_as_ambiguous)},
           {"closures_rejected_by_refinement", static_cast<double>(search.rejected_by_refinement)},
           {"closures_accepted", static_cast<double>(closures_.size())},
           {"closures_downweighted", static_cast<double>(downweighted)},
           {"optimizations", static_cast<double>(optimizations_)},
           {"graduated_optimizations", static_cast<double>(graduated_optimizations_)},
           {"front_end_failed_matches", static_cast<double>(front_end_.failedMatches())},
+          {"front_end_refused_matches", static_cast<double>(front_end_.refusedMatches())},
+          {"front_end_recovered_matches", static_cast<double>(front_end_.recoveredMatches())},
+          {"stale_odometry_readings", static_cast<double>(prior.staleReadings())},
+          {"rejected_odometry_readings", static_cast<double>(prior.rejectedReadings())},
           {"optimization_time_s", optimization_seconds_, true},
           {"last_optimization_time_s", last_optimization_seconds_, true},
           {"loop_search_time_s", search.seconds, true}};

@@ -20,7 +20,12 @@ PoseEstimate LidarOdometryPipeline::addScan(const LidarScan& scan, const Pose2& 
 }
 
 std::vector<PipelineCounter> LidarOdometryPipeline::counters() const {
-  return {{"failed_matches", static_cast<double>(odometry_matcher_.failedMatches())}};
+  const LidarOdometry& lo = odometry_matcher_;
+  return {{"failed_matches", static_cast<double>(lo.failedMatches())},
+          {"refused_matches", static_cast<double>(lo.refusedMatches())},
+          {"recovered_matches", static_cast<double>(lo.recoveredMatches())},
+          {"stale_odometry_readings", static_cast<double>(lo.motionPrior().staleReadings())},
+          {"rejected_odometry_readings", static_cast<double>(lo.motionPrior().rejectedReadings())}};
 }
 
 }  // namespace slamsim::core

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace slamsim::core {
 namespace {
@@ -182,13 +183,15 @@ class BranchAndBound {
  public:
   BranchAndBound(const std::vector<MaxGrid>& levels, const std::vector<Eigen::Vector2d>& points,
                  const Pose2& center, const SearchWindow& window, const Eigen::Vector2d& origin,
-                 double resolution, uint32_t min_sum)
+                 double resolution, uint32_t min_sum, const ExcludedPoses* excluded)
       : levels_(levels),
         center_(center),
         window_(window),
         offset_((Eigen::Vector2d(center.x, center.y) - origin) / resolution),
         slot_(static_cast<size_t>(window.yaws()), -1),
-        box_slot_(static_cast<size_t>(window.yaws()) * levels.size(), -1) {
+        box_slot_(static_cast<size_t>(window.yaws()) * levels.size(), -1),
+        resolution_(resolution) {
+    if (excluded) excluded_ = *excluded;
     best_.sum = min_sum;
     best_.key = std::numeric_limits<int64_t>::max();
     // In cells from here on: a cell index is then one floor, no division.
@@ -224,7 +227,7 @@ class BranchAndBound {
       for (int j = -n; j <= n; ++j) {
         for (int i = -n; i <= n; ++i) {
           const Candidate c = exact(0, k, i, j);
-          if (!pruned(c)) accept(c);
+          if (!pruned(c) && !isExcluded(c)) accept(c);
         }
       }
     }
@@ -249,6 +252,16 @@ class BranchAndBound {
   void accept(const Candidate& c) {
     best_ = c;
     found_ = true;
+  }
+
+  // A single pose (a leaf) the caller asked to leave out.
+  bool isExcluded(const Candidate& c) const {
+    if (!excluded_) return false;
+    const double dx = center_.x + c.i * resolution_ - excluded_->around.x;
+    const double dy = center_.y + c.j * resolution_ - excluded_->around.y;
+    const double dyaw = normalizeAngle(yaw(c.k) - excluded_->around.yaw);
+    return std::abs(dx) <= excluded_->linear && std::abs(dy) <= excluded_->linear &&
+           std::abs(dyaw) <= excluded_->angular;
   }
 
   double yaw(double k) const {
@@ -346,7 +359,8 @@ class BranchAndBound {
       const Candidate& parent = candidates[c];
       if (pruned(parent)) return;
       if (h == 0) {
-        accept(parent);
+        // Bounds above stay valid without the excluded poses: they bound a superset.
+        if (!isExcluded(parent)) accept(parent);
         continue;
       }
       // Translations halve; so do yaws while the group is wider than the next level's.
@@ -388,6 +402,8 @@ class BranchAndBound {
   std::vector<int> cells_;
   std::vector<int> box_slot_;  // per (a, k / 2^a): offset into box_cells_, or -1
   std::vector<CellBox> box_cells_;
+  double resolution_;
+  std::optional<ExcludedPoses> excluded_;
   Candidate best_;
   bool found_ = false;
 };
@@ -418,16 +434,18 @@ size_t BranchAndBoundMatcher::memoryBytes() const {
 
 bool BranchAndBoundMatcher::match(const std::vector<Eigen::Vector2d>& scan_points,
                                   const Pose2& center, double linear_window, double angular_window,
-                                  double min_score, Pose2* result, double* score) const {
-  return search(scan_points, center, linear_window, angular_window, min_score, false, result,
-                score);
+                                  double min_score, Pose2* result, double* score,
+                                  const ExcludedPoses* excluded) const {
+  return search(scan_points, center, linear_window, angular_window, min_score, false, result, score,
+                excluded);
 }
 
 bool BranchAndBoundMatcher::matchExhaustive(const std::vector<Eigen::Vector2d>& scan_points,
                                             const Pose2& center, double linear_window,
                                             double angular_window, double min_score, Pose2* result,
-                                            double* score) const {
-  return search(scan_points, center, linear_window, angular_window, min_score, true, result, score);
+                                            double* score, const ExcludedPoses* excluded) const {
+  return search(scan_points, center, linear_window, angular_window, min_score, true, result, score,
+                excluded);
 }
 
 bool BranchAndBoundMatcher::matchFullSearch(const std::vector<Eigen::Vector2d>& scan_points,
@@ -442,8 +460,8 @@ bool BranchAndBoundMatcher::matchFullSearch(const std::vector<Eigen::Vector2d>& 
 
 bool BranchAndBoundMatcher::search(const std::vector<Eigen::Vector2d>& scan_points,
                                    const Pose2& center, double linear_window, double angular_window,
-                                   double min_score, bool exhaustive, Pose2* result,
-                                   double* score) const {
+                                   double min_score, bool exhaustive, Pose2* result, double* score,
+                                   const ExcludedPoses* excluded) const {
   std::vector<Eigen::Vector2d> points;
   points.reserve(scan_points.size());
   for (const Eigen::Vector2d& p : scan_points) {
@@ -458,7 +476,8 @@ bool BranchAndBoundMatcher::search(const std::vector<Eigen::Vector2d>& scan_poin
   const double full = kMaxValue * static_cast<double>(points.size());
   const double bar = std::ceil(std::max(0.0, min_score) * full - 1e-6);
   if (bar > full) return false;
-  BranchAndBound bnb(levels_, points, center, window, origin_, res, static_cast<uint32_t>(bar));
+  BranchAndBound bnb(levels_, points, center, window, origin_, res, static_cast<uint32_t>(bar),
+                     excluded);
   if (exhaustive) {
     bnb.exhaustive();
   } else {

@@ -7,7 +7,8 @@ namespace slamsim::core {
 LidarOdometry::LidarOdometry(const LidarOdometrySettings& settings)
     : settings_(settings),
       map_(settings.key_scans, settings.voxel),
-      correlative_(settings.correlative) {}
+      correlative_(settings.correlative),
+      prior_(settings.motion_prior) {}
 
 std::vector<Eigen::Vector2d> LidarOdometry::scanPoints(const LidarScan& scan,
                                                        const std::optional<Twist2>& velocity,
@@ -45,6 +46,7 @@ void LidarOdometry::addKey(const std::vector<Eigen::Vector2d>& points, const Pos
   }
   map_.addKeyScan(std::move(world));
   correlative_stale_ = true;
+  recovery_stale_ = true;
   last_key_ = base_pose;
 }
 
@@ -52,12 +54,15 @@ IcpResult LidarOdometry::match(const LidarScan& scan, const Pose2& predicted_bas
                                const Pose2& laser_in_base,
                                const std::optional<Twist2>& base_velocity, double reference) {
   pending_points_ = scanPoints(scan, base_velocity, laser_in_base, reference);
+  const IcpResult result = matchFrom(predicted_base, laser_in_base);
+  if (initialised_ && !result.ok) ++failed_;
+  return result;
+}
+
+IcpResult LidarOdometry::matchFrom(const Pose2& predicted_base, const Pose2& laser_in_base) {
   IcpResult result;
   result.pose = predicted_base;
-  if (!initialised_) {
-    result.ok = false;
-    return result;
-  }
+  if (!initialised_) return result;
   Pose2 guess = predicted_base.compose(laser_in_base);
   if (settings_.matcher == LidarOdometrySettings::Matcher::kCorrelativeIcp) {
     if (correlative_stale_) {
@@ -69,7 +74,6 @@ IcpResult LidarOdometry::match(const LidarScan& scan, const Pose2& predicted_bas
   result = matchPointToLine(pending_points_, map_, guess, settings_.icp);
   const Pose2 laser = result.pose;
   result.pose = laser.compose(laser_in_base.inverse());
-  if (!result.ok) ++failed_;
   return result;
 }
 
@@ -87,16 +91,85 @@ void LidarOdometry::commit(const Pose2& base_pose, const Pose2& laser_in_base) {
   }
 }
 
+namespace {
+
+// More of the scan's points found the map; equal counts go to the tighter fit.
+bool fitsBetter(const IcpResult& a, const IcpResult& b) {
+  return a.matches != b.matches ? a.matches > b.matches : a.rms < b.rms;
+}
+
+}  // namespace
+
+bool LidarOdometry::acceptable(const IcpResult& result, const Pose2& prior, double linear_bound,
+                               double angular_bound) const {
+  if (!result.ok) return false;
+  const double points = static_cast<double>(pending_points_.size());
+  if (result.matches < settings_.min_matched_fraction * points) return false;
+  const Pose2 correction = prior.between(result.pose);
+  return std::hypot(correction.x, correction.y) <= linear_bound &&
+         std::abs(normalizeAngle(correction.yaw)) <= angular_bound;
+}
+
+std::optional<IcpResult> LidarOdometry::recover(const Pose2& prior, const Pose2& laser_in_base) {
+  const double window = settings_.recovery_window;
+  const double angular_window = settings_.recovery_angular_window;
+  if (window <= 0.0 && angular_window <= 0.0) return std::nullopt;
+  if (recovery_stale_) {
+    std::vector<Eigen::Vector2d> points;
+    points.reserve(map_.size());
+    for (size_t i = 0; i < map_.size(); ++i) points.push_back(map_.point(i));
+    BranchAndBoundSettings grid;
+    grid.resolution = settings_.correlative.resolution;
+    grid.sigma = settings_.correlative.sigma;
+    recovery_ = std::make_unique<BranchAndBoundMatcher>(points, grid);
+    recovery_stale_ = false;
+  }
+  Pose2 found;
+  if (!recovery_->match(pending_points_, prior.compose(laser_in_base), window, angular_window,
+                        settings_.recovery_min_score, &found)) {
+    return std::nullopt;
+  }
+  IcpResult refined = matchPointToLine(pending_points_, map_, found, settings_.icp);
+  refined.pose = refined.pose.compose(laser_in_base.inverse());
+  // The window's corner, and a cell of refinement beyond it.
+  const double reach = std::hypot(window, window) + settings_.correlative.resolution;
+  if (!acceptable(refined, prior, reach, angular_window + settings_.correlative.angular_step)) {
+    return std::nullopt;
+  }
+  return refined;
+}
+
 Pose2 LidarOdometry::process(const LidarScan& scan, const std::optional<Pose2>& odometry,
                              const Pose2& laser_in_base,
                              const std::optional<Twist2>& base_velocity) {
-  Pose2 predicted = pose_;
-  if (initialised_ && odometry && last_odometry_) {
-    predicted = pose_.compose(last_odometry_->between(*odometry));
+  const PriorPose prior = prior_.predict(scan.time, odometry);
+  const IcpResult result = match(scan, prior.pose, laser_in_base, base_velocity);
+  std::optional<IcpResult> best;
+  if (acceptable(result, prior.pose, settings_.max_correction, settings_.max_correction_angle)) {
+    best = result;
   }
-  if (odometry) last_odometry_ = odometry;
-  const IcpResult result = match(scan, predicted, laser_in_base, base_velocity);
-  commit(result.ok ? result.pose : predicted, laser_in_base);
+  // A rejected odometry step is a second hypothesis: the constant-velocity prediction it was
+  // judged by is only as good as the stamps, and real logs' stamps jitter.
+  if (prior.rejected_odometry) {
+    const IcpResult other = matchFrom(*prior.rejected_odometry, laser_in_base);
+    if (acceptable(other, *prior.rejected_odometry, settings_.max_correction,
+                   settings_.max_correction_angle) &&
+        (!best || fitsBetter(other, *best))) {
+      best = other;
+    }
+  }
+  Pose2 pose = prior.pose;
+  if (best) {
+    pose = best->pose;
+  } else if (initialised_) {
+    if (result.ok) ++refused_;
+    if (const std::optional<IcpResult> recovered = recover(prior.pose, laser_in_base)) {
+      pose = recovered->pose;
+      ++recovered_;
+    }
+  }
+  commit(pose, laser_in_base);
+  prior_.commit(scan.time, pose_);
   return pose_;
 }
 

@@ -12,13 +12,13 @@
 namespace slamsim::core {
 
 class BranchAndBoundMatcher;
+class PathUncertainty;
 
 // A scan to close loops from: node `node` of a pose graph and its points.
 struct LoopClosureQuery {
   int node = 0;
   Pose2 sensor_in_node;                 // where the points' sensor sits on the node
   std::vector<Eigen::Vector2d> points;  // sensor frame
-  double travelled = 0.0;               // m along the trajectory up to the node
 };
 
 // An accepted loop closure: the pose of node `to` seen from node `from` (a submap's anchor),
@@ -35,6 +35,7 @@ struct LoopClosureConstraint {
 struct LoopClosureStats {
   int searches = 0;                // searches with at least one candidate
   int matches = 0;                 // candidates matched at or above the threshold
+  int rejected_as_ambiguous = 0;   // matches with a rival too close in score (wide windows)
   int rejected_by_refinement = 0;  // matches that the ICP check turned down
   int matcher_builds = 0;          // branch-and-bound grids built (they are rebuilt on demand)
   double seconds = 0.0;            // wall clock spent searching
@@ -48,12 +49,15 @@ std::vector<Eigen::Vector2d> pointsWithinRange(const std::vector<Eigen::Vector2d
 // Loop-closure search against finished submaps, in the way of Cartographer's ConstraintBuilder:
 // it keeps the submaps it is given, and for a query scan and the graph's current node poses
 //   1. candidates: submaps old enough (min_keyframe_gap nodes) whose centre lies within the
-//      search radius of the query's estimate, the radius grown with the distance travelled since
-//      the last accepted closure (the drift grows with it), nearest first;
+//      search radius of the query's estimate, the radius widened by the uncertainty of the
+//      submap relative to the query (PathUncertainty, when given: loop closures elsewhere do
+//      not shrink it, a long corridor since the submap does not get lost), nearest first;
 //   2. matching: branch-and-bound correlative search around the estimate (no good guess
-//      needed), in a window that grows likewise, accepted at a score of `threshold`;
+//      needed), in a window of window_sigmas of that uncertainty, accepted at a score of
+//      `threshold` — and, in a window wider than the floors, only with no rival pose within
+//      ambiguity_margin of the score;
 //   3. verification: point-to-line ICP against the submap's points from the match, kept when
-//      it converges within max_refinement of the match.
+//      it converges within max_refinement of the match (unless `verify` is off).
 // The first candidate that passes all three gives the constraint. Deterministic: the same
 // submaps, queries and poses give the same constraints.
 class LoopClosureSearch {
@@ -68,14 +72,25 @@ class LoopClosureSearch {
   // Submaps are given in the order they were finished.
   void addSubmap(int anchor, int last, std::vector<Eigen::Vector2d> points);
 
-  // Step 1 alone: the indexes (in addSubmap order) of the submaps that search() would try,
-  // nearest first. node_poses[i] is node i's global pose.
-  std::vector<int> candidates(const LoopClosureQuery& query,
-                              const std::vector<Pose2>& node_poses) const;
+  struct Window {
+    double linear = 0.0;   // m, half-width of the translation search
+    double angular = 0.0;  // rad, half-width of the rotation search
+  };
+  struct Candidate {
+    int submap = 0;  // index in addSubmap order
+    Window window;   // the search window its uncertainty gives
+  };
+
+  // Step 1 alone: the submaps that search() would try, nearest first. node_poses[i] is node
+  // i's global pose; `uncertainty` is relative to the query's node (none: the floor windows).
+  std::vector<Candidate> candidates(const LoopClosureQuery& query,
+                                    const std::vector<Pose2>& node_poses,
+                                    const PathUncertainty* uncertainty = nullptr) const;
   // The three steps; the constraint of the first candidate accepted, if any. A query with
   // fewer than 20 points within max_range says too little about the place: nothing is tried.
   std::optional<LoopClosureConstraint> search(const LoopClosureQuery& query,
-                                              const std::vector<Pose2>& node_poses);
+                                              const std::vector<Pose2>& node_poses,
+                                              const PathUncertainty* uncertainty = nullptr);
 
   size_t submapCount() const { return submaps_.size(); }
   const LoopClosureStats& stats() const { return stats_; }
@@ -87,11 +102,8 @@ class LoopClosureSearch {
     double score = 0.0;
   };
 
-  struct Window {
-    double linear = 0.0;   // m, half-width of the translation search
-    double angular = 0.0;  // rad, half-width of the rotation search
-  };
-
+  // The window for a submap anchored at node `anchor`.
+  Window windowFor(int anchor, const PathUncertainty* uncertainty) const;
   // Steps 2 and 3 for one candidate; `points` are the query's within max_range.
   std::optional<LoopClosureConstraint> tryCandidate(const LoopClosureQuery& query,
                                                     const std::vector<Eigen::Vector2d>& points,
@@ -111,7 +123,6 @@ class LoopClosureSearch {
   LoopClosureSettings settings_;
   double submap_resolution_;
   std::vector<std::unique_ptr<Submap>> submaps_;
-  double travelled_at_closure_ = 0.0;
   std::uint64_t matcher_uses_ = 0;  // clock of matcherOf(), for least-recently-used eviction
   int matchers_built_ = 0;          // submaps whose grids exist now
   LoopClosureStats stats_;

@@ -50,8 +50,9 @@ struct GraphSlamSettings {
 //   keyframe (a graph vertex) when the robot has moved enough, chained to the previous one by
 //   the front end's relative pose. Keyframes are grouped into submaps.
 //   Loop closure: at a keyframe, LoopClosureSearch tries the finished submaps near the
-//   estimate (branch-and-bound matching, ICP verification); a closure it accepts becomes a
-//   graph edge.
+//   estimate (branch-and-bound matching in windows sized by each submap's uncertainty relative
+//   to the keyframe along the graph, PathUncertainty; ICP verification); a closure it accepts
+//   becomes a graph edge.
 //   Back end: the SE(2) pose graph on Ceres (PoseGraph2d), a robust loss on closures only,
 //   optimised every few keyframes while closures wait and once at the end.
 // Online poses are the front end's corrected by the last optimisation; the final trajectory
@@ -110,7 +111,6 @@ class GraphSlamPipeline : public SlamPipeline {
   ScanArchive scans_;
   std::vector<LoopClosure> closures_;
   Pose2 correction_;  // global from front-end frame, from the last optimisation
-  double travelled_ = 0.0;
   int pending_closures_ = 0;
   double largest_pending_chi2_ = 0.0;
   int keyframes_since_optimization_ = 0;

@@ -33,6 +33,15 @@ struct MaxGrid {
   }
 };
 
+// Poses a search leaves out: those within `linear` (m, in x and in y) and `angular` (rad) of
+// `around`. Searching again with the best pose left out gives the best rival hypothesis, whose
+// score tells how ambiguous the place is (a corridor of look-alike doors).
+struct ExcludedPoses {
+  Pose2 around;
+  double linear = 0.0;
+  double angular = 0.0;
+};
+
 // Angular search step of Hess et al. 2016 eq. (7): the rotation that moves the farthest scan
 // point (at max_range) by one cell, acos(1 - r^2 / (2 d_max^2)).
 double angularSearchStep(double resolution, double max_range);
@@ -59,9 +68,10 @@ class BranchAndBoundMatcher {
   // points (points off the grid score 0). Ties go to the lowest (k, j, i). Returns false, leaving
   // result and score untouched, when no pose scores at least min_score (or the map or the scan is
   // empty).
+  // With `excluded`, its poses are left out of the search.
   bool match(const std::vector<Eigen::Vector2d>& scan_points, const Pose2& center,
              double linear_window, double angular_window, double min_score, Pose2* result,
-             double* score = nullptr) const;
+             double* score = nullptr, const ExcludedPoses* excluded = nullptr) const;
 
   // match() over the whole grid and every yaw: no guess at all.
   bool matchFullSearch(const std::vector<Eigen::Vector2d>& scan_points, double min_score,
@@ -71,7 +81,7 @@ class BranchAndBoundMatcher {
   // against.
   bool matchExhaustive(const std::vector<Eigen::Vector2d>& scan_points, const Pose2& center,
                        double linear_window, double angular_window, double min_score, Pose2* result,
-                       double* score = nullptr) const;
+                       double* score = nullptr, const ExcludedPoses* excluded = nullptr) const;
 
   double resolution() const { return settings_.resolution; }
   int depth() const { return static_cast<int>(levels_.size()); }
@@ -83,7 +93,7 @@ class BranchAndBoundMatcher {
  private:
   bool search(const std::vector<Eigen::Vector2d>& scan_points, const Pose2& center,
               double linear_window, double angular_window, double min_score, bool exhaustive,
-              Pose2* result, double* score) const;
+              Pose2* result, double* score, const ExcludedPoses* excluded) const;
 
   BranchAndBoundSettings settings_;
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();  // map-frame corner of likelihood cell (0, 0)

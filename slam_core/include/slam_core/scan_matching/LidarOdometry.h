@@ -1,14 +1,18 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "config/ConfigNode.h"
 #include "slam_core/geometry/Pose2.h"
 #include "slam_core/messages/LidarScan.h"
+#include "slam_core/scan_matching/BranchAndBoundMatcher.h"
 #include "slam_core/scan_matching/CorrelativeScanMatcher.h"
 #include "slam_core/scan_matching/LocalMap2d.h"
+#include "slam_core/scan_matching/MotionPrior.h"
 #include "slam_core/scan_matching/PointToLineIcp.h"
 
 namespace slamsim::core {
@@ -27,6 +31,19 @@ struct LidarOdometrySettings {
   double range_min = 0.05;    // m; nearer readings are dropped
   double range_max = 40.0;    // m; farther readings are dropped (sparse and noisy)
   IcpSettings icp;
+  MotionPriorSettings motion_prior;
+  // A match is refused when it moved further from its prior than a checked prior can be wrong
+  // (a scan slid along a corridor, or locked onto a look-alike wall), or when too few of the
+  // scan's points found the map at the end.
+  double max_correction = 0.5;        // m
+  double max_correction_angle = 0.5;  // rad
+  double min_matched_fraction = 0.2;
+  // A refused match is searched again over a wide window around the prior (branch and bound
+  // over the local map's likelihood grid: every pose of the window is a hypothesis), refined by
+  // ICP and checked against the window; failing that too, the prior stands for the scan.
+  double recovery_window = 1.0;          // m, half-width in x and y
+  double recovery_angular_window = 0.6;  // rad
+  double recovery_min_score = 0.4;       // mean point likelihood of the best pose
 
   // The scenario keys of lidar_odom's slam: section (config/ConfigFields.h).
   template <class Fields>
@@ -40,14 +57,22 @@ struct LidarOdometrySettings {
     f("voxel", voxel, Range::closed(0.001, 1.0));
     f("range_min", range_min, Range::nonNegative());
     f("range_max", range_max, Range::positive());
+    f.section("motion_prior", motion_prior);
+    f("max_correction", max_correction, Range::positive());
+    f("max_correction_angle", max_correction_angle, Range::closed(0.0, M_PI));
+    f("min_matched_fraction", min_matched_fraction, Range::closed(0.0, 1.0));
+    f("recovery_window", recovery_window, Range::nonNegative());
+    f("recovery_angular_window", recovery_angular_window, Range::closed(0.0, M_PI));
+    f("recovery_min_score", recovery_min_score, Range::closed(0.0, 1.0));
   }
 };
 
-// `lidar_odom`: scan-to-local-map matching. Each scan's pose is predicted from the previous
-// estimate and the odometry increment since then (when odometry is given), then refined by
-// point-to-line ICP against the points of the last key scans; the scan joins the local map
-// when the robot has moved enough since the last key scan. No loop closure: drift is kept
-// small, not removed.
+// `lidar_odom`: scan-to-local-map matching. Each scan's pose is predicted by MotionPrior (the
+// odometry step when it passes its checks, else constant velocity), then refined by
+// point-to-line ICP against the points of the last key scans; a match that strays too far
+// from the prior or fits too few points is searched again over a wide window, and refused if
+// that fails too. The scan joins the local map when the robot has moved enough since the last
+// key scan. No loop closure: drift is kept small, not removed.
 class LidarOdometry {
  public:
   explicit LidarOdometry(const LidarOdometrySettings& settings = {});
@@ -58,7 +83,10 @@ class LidarOdometry {
   Pose2 process(const LidarScan& scan, const std::optional<Pose2>& odometry,
                 const Pose2& laser_in_base, const std::optional<Twist2>& base_velocity = {});
   // The map frame's origin: the base pose given to the first scan (identity by default).
-  void setInitialPose(const Pose2& pose) { pose_ = pose; }
+  void setInitialPose(const Pose2& pose) {
+    pose_ = pose;
+    prior_.reset(pose);
+  }
 
   // The two halves of process(), for filters that predict the pose themselves: match a scan
   // from a predicted base pose (the result is the matched base pose and its covariance), then
@@ -69,6 +97,10 @@ class LidarOdometry {
 
   const Pose2& pose() const { return pose_; }
   int failedMatches() const { return failed_; }
+  // Matches refused by the checks, and how many of them the wide search recovered.
+  int refusedMatches() const { return refused_; }
+  int recoveredMatches() const { return recovered_; }
+  const MotionPrior& motionPrior() const { return prior_; }
   // Scan points in the sensor frame after range filtering and down-sampling. With a base
   // velocity and per-beam times, each point is first moved to where the sensor was at beam 0
   // (constant-velocity de-skew of a rotating scanner's motion distortion).
@@ -85,12 +117,24 @@ class LidarOdometry {
   bool correlative_stale_ = true;  // the map changed since the likelihood grid was built
   bool initialised_ = false;
   Pose2 pose_;
-  std::optional<Pose2> last_odometry_;
   Pose2 last_key_;
+  MotionPrior prior_;
+  std::unique_ptr<BranchAndBoundMatcher> recovery_;  // over the local map; rebuilt when stale
+  bool recovery_stale_ = true;
   int failed_ = 0;
+  int refused_ = 0;
+  int recovered_ = 0;
   std::vector<Eigen::Vector2d> pending_points_;  // the scan of the last match(), for commit()
   void addKey(const std::vector<Eigen::Vector2d>& points, const Pose2& base_pose,
               const Pose2& laser_in_base);
+  // ICP of the pending scan points from a predicted base pose (after the correlative search,
+  // with that matcher).
+  IcpResult matchFrom(const Pose2& predicted_base, const Pose2& laser_in_base);
+  // The match passed its checks against the prior (both base poses).
+  bool acceptable(const IcpResult& result, const Pose2& prior, double linear_bound,
+                  double angular_bound) const;
+  // The wide search around the prior after a refused match; nullopt when it fails too.
+  std::optional<IcpResult> recover(const Pose2& prior, const Pose2& laser_in_base);
 };
 
 }  // namespace slamsim::core

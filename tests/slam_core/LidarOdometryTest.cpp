@@ -1,0 +1,118 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "SyntheticRoom.h"
+#include "slam_core/scan_matching/LidarOdometry.h"
+
+namespace slamsim::core {
+namespace {
+
+constexpr double kScanPeriod = 0.1;
+
+// A scan of the synthetic room from `pose`, stamped `time`.
+LidarScan scanAt(const Pose2& pose, double time) {
+  LidarScan scan = test::roomScanAt(pose);
+  scan.time = time;
+  return scan;
+}
+
+// A fast turn through the room: 0.4 m/s forward, 1.2 rad/s (about 70 degrees a second).
+Pose2 turningPath(int scan) {
+  const Pose2 start{2.5, 2.0, 0.0};
+  const double t = scan * kScanPeriod;
+  const double v = 0.4, w = 1.2;
+  return start.compose({v / w * std::sin(w * t), v / w * (1.0 - std::cos(w * t)), w * t});
+}
+
+// The wheel odometry's frame is its own.
+Pose2 odometryOf(const Pose2& truth) { return Pose2{-4.0, 7.0, 1.0}.compose(truth); }
+
+void expectNear(const Pose2& actual, const Pose2& expected, double tolerance) {
+  EXPECT_NEAR(actual.x, expected.x, tolerance);
+  EXPECT_NEAR(actual.y, expected.y, tolerance);
+  EXPECT_NEAR(normalizeAngle(actual.yaw - expected.yaw), 0.0, tolerance);
+}
+
+TEST(LidarOdometryTest, StaleOdometryThatCatchesUpAndASpikeDoNotDerailAFastTurn) {
+  LidarOdometry lo;
+  lo.setInitialPose(turningPath(0));
+  std::vector<Pose2> readings;
+  for (int k = 0; k < 40; ++k) readings.push_back(odometryOf(turningPath(k)));
+  // Frozen for five scans, then 0.3 m and 0.6 rad in one step; later a 25 degree spike.
+  for (int k = 11; k <= 15; ++k) readings[k] = readings[10];
+  readings[25] = readings[25].compose({0.0, 0.0, 0.44});
+  for (int k = 0; k < 40; ++k) {
+    const Pose2 estimate = lo.process(scanAt(turningPath(k), k * kScanPeriod), readings[k], {});
+    expectNear(estimate, turningPath(k), 0.02);
+  }
+  EXPECT_EQ(lo.motionPrior().staleReadings(), 5u);
+  EXPECT_EQ(lo.motionPrior().rejectedReadings(), 1u);
+  EXPECT_EQ(lo.refusedMatches(), 0);
+}
+
+// Two scans 0.1 m apart with neither odometry nor stamps to predict from: the second match
+// corrects its prior (the first pose) by 0.1 m, more than the 5 cm allowed. Returns the second
+// pose, given the wide search's windows.
+Pose2 strideBeyondTheAllowedCorrection(double recovery_window, double recovery_angular_window,
+                                       int* refused, int* recovered) {
+  LidarOdometrySettings settings;
+  settings.max_correction = 0.05;
+  settings.recovery_window = recovery_window;
+  settings.recovery_angular_window = recovery_angular_window;
+  LidarOdometry lo(settings);
+  lo.setInitialPose({1.5, 2.0, 0.0});
+  lo.process(test::roomScanAt({1.5, 2.0, 0.0}), std::nullopt, {});
+  const Pose2 second = lo.process(test::roomScanAt({1.6, 2.0, 0.0}), std::nullopt, {});
+  *refused = lo.refusedMatches();
+  *recovered = lo.recoveredMatches();
+  return second;
+}
+
+TEST(LidarOdometryTest, AMatchThatStraysFurtherThanAllowedFromItsPriorIsRefused) {
+  int refused = 0, recovered = 0;
+  const Pose2 second = strideBeyondTheAllowedCorrection(0.0, 0.0, &refused, &recovered);
+  // The prior stands: the base is where it was at the first scan.
+  expectNear(second, {1.5, 2.0, 0.0}, 1e-9);
+  EXPECT_EQ(refused, 1);
+  EXPECT_EQ(recovered, 0);
+}
+
+TEST(LidarOdometryTest, ARefusedMatchIsRecoveredByTheWideSearchAroundItsPrior) {
+  int refused = 0, recovered = 0;
+  const Pose2 second = strideBeyondTheAllowedCorrection(0.3, 0.1, &refused, &recovered);
+  expectNear(second, {1.6, 2.0, 0.0}, 0.01);
+  EXPECT_EQ(refused, 1);
+  EXPECT_EQ(recovered, 1);
+}
+
+// Half of the beams return from 11 m, beyond the room's walls, where the map has nothing.
+LidarScan halfUnmapped(const Pose2& pose) {
+  LidarScan scan = test::roomScanAt(pose);
+  for (size_t i = 0; i < scan.ranges.size() / 2; ++i) scan.ranges[i] = 11.0;
+  return scan;
+}
+
+TEST(LidarOdometryTest, AScanOfWhichTooLittleFindsTheMapIsRefused) {
+  for (const double min_fraction : {0.3, 0.6}) {
+    LidarOdometrySettings settings;
+    settings.min_matched_fraction = min_fraction;
+    settings.recovery_window = 0.0;
+    settings.recovery_angular_window = 0.0;
+    LidarOdometry lo(settings);
+    lo.setInitialPose({2.0, 2.0, 0.0});
+    lo.process(test::roomScanAt({2.0, 2.0, 0.0}), std::nullopt, {});
+    const Pose2 pose = lo.process(halfUnmapped({2.05, 2.0, 0.0}), std::nullopt, {});
+    if (min_fraction < 0.5) {
+      expectNear(pose, {2.05, 2.0, 0.0}, 0.01);
+      EXPECT_EQ(lo.refusedMatches(), 0);
+    } else {
+      expectNear(pose, {2.0, 2.0, 0.0}, 1e-9);  // the prior stands
+      EXPECT_EQ(lo.refusedMatches(), 1);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace slamsim::core
