@@ -1,5 +1,7 @@
 # Scenario files: loading, validation and the sensor registry. Needs the simulator.
 add_library(slamsim_scenario
+  src/DriveSection.cpp
+  src/RouteSection.cpp
   src/ScenarioConfig.cpp
   src/SensorsConfig.cpp
   src/SensorRegistry.cpp

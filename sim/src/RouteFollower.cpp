@@ -38,7 +38,7 @@ RouteFollower::RouteFollower(const RouteSpec& spec, const core::Pose2& start) : 
   arc_.push_back(0.0);
   for (size_t i = 1; i < path_.size(); ++i)
     arc_.push_back(arc_.back() + (path_[i] - path_[i - 1]).norm());
-  hold_yaw_ = spec.has_fixed_yaw ? spec.fixed_yaw : start.yaw;
+  hold_yaw_ = spec.fixed_yaw.value_or(start.yaw);
   for (const auto& [vertex, dwell] : stop_vertices) {
     // The goal itself needs no checkpoint: the route ends there.
     if (vertex == 0 || vertex + 1 >= path_.size()) continue;

@@ -113,5 +113,79 @@ TEST(ConfigFieldsTest, GroupReadsAndEchoesANestedSectionOfOwnMembers) {
   EXPECT_THROW(read<Flat>("noise: {typo: 1}\n"), ConfigError);
 }
 
+// A list of rows converted to items, a list of sections, a required key and an optional one.
+struct Point {
+  double x = 0.0;
+  double y = 0.0;
+};
+
+struct Stop {
+  int at = 0;
+  double wait = 1.0;
+  template <class Fields>
+  void fields(Fields& f) {
+    f.required("at", at, Range::nonNegative());
+    f("wait", wait, Range::positive());
+  }
+};
+
+struct Path {
+  std::vector<Point> points;
+  std::vector<Stop> stops;
+  std::optional<double> yaw;
+  template <class Fields>
+  void fields(Fields& f) {
+    f.rows(
+        "points", points, "[x, y]",
+        [](const Point& p) {
+          return std::array<double, 2>{p.x, p.y};
+        },
+        [](const std::array<double, 2>& r) {
+          return Point{r[0], r[1]};
+        });
+    f.optional("yaw", yaw, Range::closed(-1.0, 1.0));
+    f.sections("stops", stops);
+  }
+};
+
+std::string errorOf(const std::string& yaml) {
+  try {
+    read<Path>(yaml);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ConfigFieldsTest, RowsSectionsAndOptionalKeysReadAndEcho) {
+  const Path p = read<Path>("points: [[1, 2], [3, 4.5]]\nyaw: 0\nstops: [{at: 1}]\n");
+  ASSERT_EQ(p.points.size(), 2u);
+  EXPECT_EQ(p.points[1].y, 4.5);
+  EXPECT_EQ(p.yaw, 0.0);
+  ASSERT_EQ(p.stops.size(), 1u);
+  EXPECT_EQ(p.stops[0].at, 1);
+  const std::string echoed = echoFields(p).dump();
+  EXPECT_EQ(echoed, R"({"points":[[1.0,2.0],[3.0,4.5]],"yaw":0.0,"stops":[{"at":1,"wait":1.0}]})");
+  EXPECT_EQ(echoFields(read<Path>(echoed)).dump(), echoed);
+  // Unset and empty are not echoed, and read back as unset and empty.
+  const Path bare = read<Path>("points: [[1, 2]]\n");
+  EXPECT_FALSE(bare.yaw.has_value());
+  EXPECT_TRUE(bare.stops.empty());
+  EXPECT_EQ(echoFields(bare).dump(), R"({"points":[[1.0,2.0]]})");
+}
+
+TEST(ConfigFieldsTest, BadRowsAndSectionsNameTheirItem) {
+  EXPECT_EQ(errorOf("{}"), "t.yaml:1:1: points: missing required key");
+  EXPECT_EQ(errorOf("points: []"), "t.yaml:1:1: points: must list at least one [x, y] point");
+  EXPECT_EQ(errorOf("points: [[1, 2], [3]]"), "t.yaml:1:1: points[1]: expected a point [x, y]");
+  EXPECT_EQ(errorOf("points: [[1, 2]]\nstops: []"),
+            "t.yaml:2:1: stops: expected a non-empty list of sections");
+  EXPECT_EQ(errorOf("points: [[1, 2]]\nstops: [{wait: 2}]"),
+            "t.yaml:2:9: stops[0].at: missing required key");
+  EXPECT_EQ(errorOf("points: [[1, 2]]\nstops: [{at: 1, typo: 2}]"),
+            "t.yaml:2:17: stops[0].typo: unknown key");
+  EXPECT_EQ(errorOf("points: [[1, 2]]\nyaw: 2"), "t.yaml:2:1: yaw: must be in [-1, 1], got 2");
+}
+
 }  // namespace
 }  // namespace slamsim::config

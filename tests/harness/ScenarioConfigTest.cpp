@@ -122,6 +122,43 @@ TEST(ScenarioConfigTest, PhysicsAndExpectReadBackFromTheirEcho) {
   EXPECT_EQ(changed["expect"]["route_end_error_max"], 0.2);
 }
 
+// route: and drive: read back from their echo: a route with checkpoints, a fixed yaw (0 is set,
+// and echoed) and commands after it.
+TEST(ScenarioConfigTest, RouteAndDriveReadBackFromTheirEcho) {
+  const std::string path = test::sourceDir() + "/scenarios/office_corridor.yaml";
+  const auto roundTrip = [&](const std::vector<std::string>& overrides) {
+    const ScenarioConfig c = loadScenario(path, overrides, kResources);
+    const nlohmann::ordered_json echo = c.toJson();
+    const ScenarioConfig back = loadScenario(
+        path, {"route=" + echo["route"].dump(), "drive=" + echo["drive"].dump()}, kResources);
+    EXPECT_EQ(back.toJson()["route"], echo["route"]);
+    EXPECT_EQ(back.toJson()["drive"], echo["drive"]);
+    EXPECT_EQ(back.route.fixed_yaw, c.route.fixed_yaw);
+    EXPECT_EQ(back.route.checkpoints.size(), c.route.checkpoints.size());
+    EXPECT_EQ(back.drive.size(), c.drive.size());
+    return echo;
+  };
+  const nlohmann::ordered_json route =
+      roundTrip({"route.fixed_yaw=0", "route.laps=1", "route.control_rate=50",
+                 "route.checkpoints=[{waypoint: 0, dwell: 2}, {waypoint: 1}]",
+                 "drive.commands=[[150, 0.2, 0, 0], [160.5, 0, -0.3, 0.5]]"});
+  EXPECT_EQ(route["route"]["heading"], "fixed");
+  EXPECT_EQ(route["route"]["fixed_yaw"], 0.0);
+  EXPECT_EQ(route["route"]["checkpoints"][1]["dwell"], sim::RouteCheckpoint{}.dwell);
+  EXPECT_EQ(route["route"]["control_rate"], 50.0);
+  EXPECT_EQ(route["drive"]["commands"][1], nlohmann::ordered_json({160.5, 0.0, -0.3, 0.5}));
+  EXPECT_FALSE(route["drive"].contains("control_rate"));  // the route's holds
+  // The keys in the order run.json has always had them (sweeps hash it).
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : route["route"].items()) keys.push_back(key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"waypoints", "closed", "laps", "speed", "acceleration",
+                                            "yaw_rate", "lookahead", "goal_tolerance", "heading",
+                                            "control_rate", "fixed_yaw", "checkpoints"}));
+  const nlohmann::ordered_json plain = loadScenario(path, {}, kResources).toJson();
+  EXPECT_FALSE(plain["route"].contains("fixed_yaw"));
+  EXPECT_FALSE(plain["route"].contains("checkpoints"));
+}
+
 TEST(ScenarioConfigTest, RaycasterDefaultsToEmbreeAndEchoesTheChoice) {
   const std::string path = test::sourceDir() + "/scenarios/living_room_slam.yaml";
   const ScenarioConfig embree = loadScenario(path, {}, kResources);
@@ -169,6 +206,16 @@ TEST(ScenarioConfigTest, DriveCommandsAreReadAndEchoedInPlaceOfARoute) {
   EXPECT_EQ(j["drive"]["control_rate"], 100.0);
 }
 
+// Commands alone read back from their echo, with their own control_rate.
+TEST(ScenarioConfigTest, DriveAloneReadsBackFromItsEcho) {
+  const nlohmann::ordered_json echo = loadText(kDriven, {"drive.control_rate=25"}).toJson();
+  EXPECT_EQ(echo["drive"]["control_rate"], 25.0);
+  const ScenarioConfig back = loadText(kDriven, {"drive=" + echo["drive"].dump()});
+  EXPECT_EQ(back.control_rate, 25.0);
+  EXPECT_EQ(back.toJson()["drive"], echo["drive"]);
+  EXPECT_EQ(back.toJson().dump(), echo.dump());
+}
+
 TEST(ScenarioConfigTest, DriveCommandsAfterARouteKeepTheRoute) {
   const ScenarioConfig c =
       loadScenario(scenarioPath(), {"drive.commands=[[3, 0, 0, 0]]"}, kResources);
@@ -209,6 +256,29 @@ TEST(ScenarioConfigTest, BadDriveCommandsNameTheirRow) {
   EXPECT_NE(errorOf("name: x\nworld: living_room\nduration: 1\nstart: {x: 0.95, y: 1.2}\n")
                 .find("route: missing required section"),
             std::string::npos);
+}
+
+// Checks across route keys, made once the route is read, name the key and its place.
+TEST(ScenarioConfigTest, BadRoutesNameTheirKey) {
+  const auto routed = [](const std::string& checkpoints) {
+    return "name: routed\nworld: living_room\nduration: 5\nstart: {x: 1.0, y: 1.2}\nroute:\n"
+           "  waypoints: [[2.0, 1.2], [2.0, 2.0]]\n  checkpoints:\n    - {waypoint: 1}\n    - " +
+           checkpoints + "\n";
+  };
+  EXPECT_EQ(errorOf(routed("{waypoint: 2, dwell: 1.0}")),
+            "driven.yaml:9:8: route.checkpoints[1].waypoint: must be in [0, 1], got 2");
+  EXPECT_EQ(errorOf(routed("{waypoint: -1}")),
+            "driven.yaml:9:8: route.checkpoints[1].waypoint: must be in [0, 1], got -1");
+  EXPECT_EQ(errorOf(routed("{dwell: 1}")),
+            "driven.yaml:9:7: route.checkpoints[1].waypoint: missing required key");
+  const std::string valid = routed("{waypoint: 0}");
+  EXPECT_EQ(errorOf(valid, {"route.fixed_yaw=0.5"}),
+            "--set route.fixed_yaw=0.5: route.fixed_yaw: only applies with heading: fixed");
+  EXPECT_EQ(errorOf(valid, {"route.closed=false", "route.laps=3"}),
+            "--set route.laps=3: route.laps: more than one lap needs closed: true");
+  const ScenarioConfig fixed = loadText(valid, {"route.heading=fixed", "route.fixed_yaw=0.5"});
+  EXPECT_EQ(fixed.route.fixed_yaw, 0.5);
+  EXPECT_EQ(fixed.route.checkpoints.size(), 2u);
 }
 
 }  // namespace

@@ -1,7 +1,12 @@
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <tuple>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -18,6 +23,12 @@ namespace slamsim::config {
 //     f.group("noise", [&](auto& noise) {  // a nested section of this struct's own members
 //       noise("dropout", dropout, Range::closed(0, 1));
 //     });
+//     f.required("waypoint", waypoint);         // no default: the key must be given
+//     f.optional("fixed_yaw", fixed_yaw);       // a std::optional, echoed only when set
+//     f.sections("checkpoints", checkpoints);   // a list of structs with their own fields()
+//     f.rows("waypoints", waypoints, "[x, y]",  // a non-empty list of rows of numbers
+//            [](const Point& p) { return std::array<double, 2>{p.x, p.y}; },
+//            [](const std::array<double, 2>& r) { return Point{r[0], r[1]}; });
 //   }
 //
 // and both the reader (YAML -> struct, validated) and the echo (struct -> JSON, for run.json)
@@ -50,6 +61,19 @@ class FieldReader {
     (void)unset;
     (*this)(key, value, validation...);
   }
+  template <class T, class... Validation>
+  void required(const char* key, T& value, const Validation&... validation) {
+    if (!node_.has(key)) node_.fail(key, "missing required key");
+    (*this)(key, value, validation...);
+  }
+  // Absent stays unset: a key whose absence means something other than any value.
+  template <class T, class... Validation>
+  void optional(const char* key, std::optional<T>& value, const Validation&... validation) {
+    if (!node_.has(key)) return;
+    T v{};
+    (*this)(key, v, validation...);
+    value = v;
+  }
   template <class Enum>
   void choice(const char* key, Enum& value,
               const std::vector<std::pair<std::string, Enum>>& options) {
@@ -78,6 +102,33 @@ class FieldReader {
     list(reader);
     child.done();
   }
+  // May be absent (no items); when given, a non-empty list of sections, each read like section().
+  template <class Settings>
+  void sections(const char* key, std::vector<Settings>& items) {
+    if (!node_.has(key)) return;
+    items.clear();
+    for (const ConfigNode& child : node_.requireSectionList(key)) {
+      Settings item;
+      FieldReader reader(child);
+      item.fields(reader);
+      child.done();
+      items.push_back(std::move(item));
+    }
+  }
+  // A required, non-empty list of rows of finite numbers, each made an item by `fromRow`. The
+  // row is the std::array `toRow` returns (the echo's half), whose size is the row's width;
+  // `form` names its columns in messages ("[t, vx, vy, wz]").
+  template <class Item, class ToRow, class FromRow>
+  void rows(const char* key, std::vector<Item>& items, const char* form, ToRow, FromRow fromRow) {
+    using Row = std::invoke_result_t<ToRow, const Item&>;
+    items.clear();
+    for (const std::vector<double>& numbers :
+         node_.requireRows(key, form, std::tuple_size_v<Row>)) {
+      Row row;
+      std::copy(numbers.begin(), numbers.end(), row.begin());
+      items.push_back(fromRow(row));
+    }
+  }
 
  private:
   const ConfigNode& node_;
@@ -96,6 +147,14 @@ class FieldEcho {
   template <class T, class... Validation>
   void echoedWhenSet(const char* key, const T& value, const T& unset, const Validation&...) {
     if (!(value == unset)) out_[key] = value;
+  }
+  template <class T, class... Validation>
+  void required(const char* key, const T& value, const Validation&...) {
+    out_[key] = value;
+  }
+  template <class T, class... Validation>
+  void optional(const char* key, const std::optional<T>& value, const Validation&...) {
+    if (value) out_[key] = *value;
   }
   template <class Enum>
   void choice(const char* key, const Enum& value,
@@ -118,6 +177,25 @@ class FieldEcho {
     FieldEcho echo(child);
     list(echo);
     out_[key] = child;
+  }
+  // Only when there are items, as the reader takes an absent key for none.
+  template <class Settings>
+  void sections(const char* key, const std::vector<Settings>& items) {
+    if (items.empty()) return;
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (Settings item : items) {  // a copy: fields() takes its members by reference
+      nlohmann::ordered_json child = nlohmann::ordered_json::object();
+      FieldEcho echo(child);
+      item.fields(echo);
+      list.push_back(child);
+    }
+    out_[key] = list;
+  }
+  template <class Item, class ToRow, class FromRow>
+  void rows(const char* key, const std::vector<Item>& items, const char*, ToRow toRow, FromRow) {
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const Item& item : items) list.push_back(toRow(item));
+    out_[key] = list;
   }
 
  private:

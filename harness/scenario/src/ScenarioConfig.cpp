@@ -4,6 +4,8 @@
 
 #include "config/ConfigFields.h"
 #include "config/ConfigNode.h"
+#include "harness/scenario/DriveSection.h"
+#include "harness/scenario/RouteSection.h"
 #include "harness/scenario/SensorRegistry.h"
 #include "sim/StartPoseCheck.h"
 
@@ -11,7 +13,6 @@ namespace slamsim::harness {
 namespace {
 
 using config::ConfigNode;
-using config::formatNumber;
 using config::Range;
 
 std::string joined(const std::vector<std::string>& names) {
@@ -25,73 +26,28 @@ void readPhysics(const ConfigNode& node, sim::PhysicsSettings& physics) {
   node.done();
 }
 
+// `route:`, read into the scenario's route and control rate.
 void readRoute(const ConfigNode& node, ScenarioConfig& config) {
-  sim::RouteSpec& route = config.route;
-  for (const auto& p : node.requirePoints("waypoints")) route.waypoints.emplace_back(p[0], p[1]);
-  route.closed = node.getBool("closed", route.closed);
-  if (node.has("checkpoints")) {
-    const long long last = static_cast<long long>(route.waypoints.size()) - 1;
-    for (const ConfigNode& c : node.requireSectionList("checkpoints")) {
-      sim::RouteCheckpoint checkpoint;
-      checkpoint.waypoint =
-          static_cast<int>(c.requireInt("waypoint", Range::closed(0.0, double(last))));
-      checkpoint.dwell = c.getDouble("dwell", checkpoint.dwell, {0.0, 3600.0, true, false});
-      c.done();
-      route.checkpoints.push_back(checkpoint);
-    }
-  }
-  route.laps = static_cast<int>(node.getInt("laps", route.laps, {1, 1000}));
-  if (route.laps > 1 && !route.closed) node.fail("laps", "more than one lap needs closed: true");
-  route.speed = node.getDouble("speed", route.speed, {0.0, 2.0, true, false});
-  route.acceleration = node.getDouble("acceleration", route.acceleration, {0.0, 10.0, true, false});
-  route.yaw_rate = node.getDouble("yaw_rate", route.yaw_rate, {0.0, 10.0, true, false});
-  route.lookahead = node.getDouble("lookahead", route.lookahead, {0.0, 5.0, true, false});
-  route.goal_tolerance =
-      node.getDouble("goal_tolerance", route.goal_tolerance, {0.0, 1.0, true, false});
-  config.heading_name = node.getString("heading", "along_path", {"along_path", "fixed"});
-  route.heading =
-      config.heading_name == "fixed" ? sim::HeadingMode::kFixed : sim::HeadingMode::kAlongPath;
-  if (node.has("fixed_yaw")) {
-    if (route.heading != sim::HeadingMode::kFixed) {
-      node.fail("fixed_yaw", "only applies with heading: fixed");
-    }
-    route.has_fixed_yaw = true;
-    route.fixed_yaw = node.getDouble("fixed_yaw", 0.0, Range::closed(-M_PI, M_PI));
-  }
-  config.control_rate =
-      node.getDouble("control_rate", config.control_rate, {0.0, 1.0 / config.physics.dt, true});
+  RouteSection route;
+  route.max_control_rate = 1.0 / config.physics.dt;
+  config::readFields(node, route);
+  route.validate(node);
   node.done();
+  config.route = route.spec;
+  config.control_rate = route.control_rate;
 }
 
-// `drive:`, a scenario driven by recorded commands instead of a route.
+// `drive:`, a scenario driven by recorded commands instead of a route, or after one.
 void readDrive(const ConfigNode& node, ScenarioConfig& config) {
-  const std::vector<std::vector<double>> rows = node.requireRows("commands", "[t, vx, vy, wz]", 4);
-  for (size_t i = 0; i < rows.size(); ++i) {
-    const std::vector<double>& r = rows[i];
-    const std::string item = "commands[" + std::to_string(i) + "]";
-    if (r[0] < 0.0 || r[0] > config.duration) {
-      node.fail(item, "time " + formatNumber(r[0]) + " s lies outside the run (0 to duration)");
-    }
-    if (i > 0 && !(r[0] > config.drive[i - 1].time)) {
-      node.fail(item, "time " + formatNumber(r[0]) + " s is not later than the command before");
-    }
-    if (std::abs(r[1]) > kMaxDriveSpeed || std::abs(r[2]) > kMaxDriveSpeed) {
-      node.fail(item, "speeds must lie within +-" + formatNumber(kMaxDriveSpeed) + " m/s");
-    }
-    if (std::abs(r[3]) > kMaxDriveYawRate) {
-      node.fail(item, "yaw rate must lie within +-" + formatNumber(kMaxDriveYawRate) + " rad/s");
-    }
-    config.drive.push_back({r[0], {r[1], r[2], r[3]}});
-  }
-  // With a route, the route's control_rate holds for both.
-  if (!config.route.waypoints.empty() && node.has("control_rate")) {
-    node.fail("control_rate", "with a route, route.control_rate sets the rate for both");
-  }
-  if (config.route.waypoints.empty()) {
-    config.control_rate =
-        node.getDouble("control_rate", config.control_rate, {0.0, 1.0 / config.physics.dt, true});
-  }
+  DriveSection drive;
+  drive.control_rate = config.control_rate;
+  drive.after_route = !config.route.waypoints.empty();
+  drive.max_control_rate = 1.0 / config.physics.dt;
+  config::readFields(node, drive);
+  drive.validate(node, config.duration);
   node.done();
+  config.drive = drive.commands;
+  config.control_rate = drive.control_rate;
 }
 
 void readSensors(const ConfigNode& node, ScenarioConfig& config,
@@ -258,35 +214,17 @@ nlohmann::ordered_json ScenarioConfig::toJson() const {
   j["physics"] = config::echoFields(physics);
   j["start"] = {{"x", start.x}, {"y", start.y}, {"yaw", start.yaw}};
   if (!route.waypoints.empty()) {
-    nlohmann::ordered_json waypoints = nlohmann::ordered_json::array();
-    for (const auto& w : route.waypoints) waypoints.push_back({w.x(), w.y()});
-    j["route"] = {{"waypoints", waypoints},
-                  {"closed", route.closed},
-                  {"laps", route.laps},
-                  {"speed", route.speed},
-                  {"acceleration", route.acceleration},
-                  {"yaw_rate", route.yaw_rate},
-                  {"lookahead", route.lookahead},
-                  {"goal_tolerance", route.goal_tolerance},
-                  {"heading", heading_name},
-                  {"control_rate", control_rate}};
-    if (route.has_fixed_yaw) j["route"]["fixed_yaw"] = route.fixed_yaw;
-    // Only when set, so routes without checkpoints echo (and hash) as before.
-    if (!route.checkpoints.empty()) {
-      nlohmann::ordered_json checkpoints = nlohmann::ordered_json::array();
-      for (const sim::RouteCheckpoint& c : route.checkpoints) {
-        checkpoints.push_back({{"waypoint", c.waypoint}, {"dwell", c.dwell}});
-      }
-      j["route"]["checkpoints"] = checkpoints;
-    }
+    RouteSection section;
+    section.spec = route;
+    section.control_rate = control_rate;
+    j["route"] = config::echoFields(section);
   }
   if (!drive.empty()) {
-    nlohmann::ordered_json commands = nlohmann::ordered_json::array();
-    for (const sim::TimedTwist& c : drive) {
-      commands.push_back({c.time, c.twist.vx, c.twist.vy, c.twist.wz});
-    }
-    j["drive"] = {{"commands", commands}};
-    if (route.waypoints.empty()) j["drive"]["control_rate"] = control_rate;
+    DriveSection section;
+    section.commands = drive;
+    section.control_rate = control_rate;
+    section.after_route = !route.waypoints.empty();
+    j["drive"] = config::echoFields(section);
   }
   j["ground_truth"] = {{"rate", ground_truth_rate}};
   j["sensors"] = sensors.toJson();

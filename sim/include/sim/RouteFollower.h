@@ -1,8 +1,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
+#include "config/ConfigNode.h"
 #include "slam_core/geometry/Pose2.h"
 
 namespace slamsim::sim {
@@ -16,6 +18,13 @@ enum class HeadingMode {
 struct RouteCheckpoint {
   int waypoint = 0;    // index into RouteSpec::waypoints; on every lap
   double dwell = 3.0;  // s at rest
+
+  // The waypoint's range depends on the route's waypoints, so the route's reader checks it.
+  template <class Fields>
+  void fields(Fields& f) {
+    f.required("waypoint", waypoint);
+    f("dwell", dwell, config::Range{0.0, 3600.0, true, false});
+  }
 };
 
 struct RouteSpec {
@@ -29,8 +38,7 @@ struct RouteSpec {
   double lookahead = 0.25;       // m, pursuit point ahead of the robot's projection on the path
   double goal_tolerance = 0.01;  // m
   HeadingMode heading = HeadingMode::kAlongPath;
-  bool has_fixed_yaw = false;
-  double fixed_yaw = 0.0;
+  std::optional<double> fixed_yaw;  // rad, held with kFixed; the start yaw when not set
 };
 
 // Holonomic pure pursuit along a polyline that starts at the robot's start position. Each

@@ -51,7 +51,6 @@ struct ScenarioConfig {
   // `drive.commands`: body twists held from their times, as a hand-driven session recorded
   // them; with a route too, the route is followed until the first command.
   std::vector<sim::TimedTwist> drive;
-  std::string heading_name;  // as written, for run.json
   double control_rate = 100.0;
   double ground_truth_rate = 50.0;
   SensorsConfig sensors;
@@ -61,10 +60,6 @@ struct ScenarioConfig {
 
   nlohmann::ordered_json toJson() const;
 };
-
-// Bounds of a drive command: twice the robot's top speed, and a turn a robot cannot reach.
-constexpr double kMaxDriveSpeed = 2.0;     // m/s
-constexpr double kMaxDriveYawRate = 10.0;  // rad/s
 
 // Largest `seed` a scenario accepts (integers up to it are exact as doubles).
 constexpr double kMaxScenarioSeed = 9.0e15;
