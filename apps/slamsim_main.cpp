@@ -9,7 +9,9 @@
 
 #include "config/ConfigNode.h"
 #include "harness/dataset/DatasetRun.h"
+#include "harness/dataset/MatcherOption.h"
 #include "harness/outputs/OutputStaging.h"
+#include "harness/report/ProgressMeter.h"
 #include "slam_core/io/AtomicFile.h"
 #include "slam_core/io/MapServerFormat.h"
 #include "slam_core/io/PcdFile.h"
@@ -18,7 +20,6 @@
 #include "RunSummary.h"
 #include "SweepCommand.h"
 #include "ViewCommand.h"
-#include "harness/report/ProgressMeter.h"
 #include "harness/run/ReplayRun.h"
 #include "harness/run/ScenarioRunner.h"
 #include "harness/scenario/ScenarioConfig.h"
@@ -177,24 +178,41 @@ int truthCloudCommand(const std::string& world, const std::string& out, double s
 #endif  // SLAMSIM_WITH_SIM
 
 void printRelations(const char* label, const core::RelationsResult& r) {
-  std::printf("%s (%zu used, %zu missing): translation %.4f +- %.4f m, rotation %.3f +- %.3f deg\n",
-              label, r.used, r.missing, r.trans_mean, r.trans_std, r.rot_mean * 180 / M_PI,
-              r.rot_std * 180 / M_PI);
+  std::printf("%s: translation %.4f +- %.4f m, rotation %.3f +- %.3f deg\n", label, r.trans_mean,
+              r.trans_std, r.rot_mean * 180 / M_PI, r.rot_std * 180 / M_PI);
 }
 
 struct DatasetArgs {
   harness::DatasetOptions options;
-  std::string matcher;  // joins options.overrides once parsed, as the last of them
   std::string out;
   bool force = false;
 };
 
-int datasetCommand(DatasetArgs& args) {
-  if (!args.matcher.empty()) args.options.overrides.push_back("matcher=" + args.matcher);
+// The pipeline on the log, with a bar on stderr when it is a terminal: a run on Intel takes
+// minutes. Elsewhere (scripts, CI logs, the tests that read stderr) nothing is drawn.
+harness::DatasetResult runDatasetShowingProgress(harness::DatasetOptions options) {
+  std::optional<harness::ProgressMeter> meter;
+  if (::isatty(STDERR_FILENO) != 0) {
+    meter.emplace(stderr, true);
+    options.progress = [&meter](double done, double total) {
+      meter->update(done, total, "s of data");
+    };
+  }
+  try {
+    harness::DatasetResult result = harness::runDataset(options);
+    if (meter) meter->finish();
+    return result;
+  } catch (...) {
+    if (meter) meter->finish();  // the error message starts a line of its own
+    throw;
+  }
+}
+
+int datasetCommand(const DatasetArgs& args) {
   const harness::DatasetOptions& options = args.options;
   const std::string& out = args.out;
   harness::OutputStaging staging(out, args.force);
-  const harness::DatasetResult result = harness::runDataset(options);
+  const harness::DatasetResult result = runDatasetShowingProgress(options);
   harness::writeDatasetOutputs(staging.path(), options, result);
   staging.commit();
   std::printf("%s: %d scans, %.0f s of data in %.2f s wall (%.0fx real time), pipeline %s\n",
@@ -202,7 +220,7 @@ int datasetCommand(DatasetArgs& args) {
               result.wall_time > 0 ? result.data_duration / result.wall_time : 0.0,
               options.pipeline.c_str());
   if (result.relations) {
-    std::printf("relations: %s\n", result.relations_path.c_str());
+    std::printf("relations %s\n", result.relationsSummary(options).c_str());
     printRelations("  final trajectory", *result.relations);
     printRelations("  online poses    ", *result.online_relations);
     printRelations("  raw odometry    ", *result.odometry_relations);
@@ -211,18 +229,18 @@ int datasetCommand(DatasetArgs& args) {
   for (const core::PipelineFile& f : result.files) extra += "," + f.name;
   std::printf(
       "outputs: %s/{estimate.tum,estimate_online.tum,metrics.json,map.pgm,map.yaml,"
-      "map.png%s}\n",
+      "map.png,report.html%s}\n",
       out.c_str(), extra.c_str());
   return kExitOk;
 }
 
-std::string pipelineList() {
+std::string joined(const std::vector<std::string>& names) {
   std::string out;
-  for (const std::string& n : core::PipelineRegistry::instance().names()) {
-    out += (out.empty() ? "" : ", ") + n;
-  }
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
   return out;
 }
+
+std::string pipelineList() { return joined(core::PipelineRegistry::instance().names()); }
 
 // Errors are one line on stderr: a message from a library (MuJoCo, yaml-cpp) may hold newlines.
 void printError(const char* what) {
@@ -262,8 +280,15 @@ CLI::App* addDatasetCommand(CLI::App& cli, DatasetArgs& args) {
                       "SLAM pipeline: " + pipelineList() + " (default lidar_odom)");
   dataset->add_option("--set", args.options.overrides,
                       "override a key of the pipeline's slam: settings: key=value (repeatable)");
-  dataset->add_option("--matcher", args.matcher,
-                      "short for --set matcher=VALUE: icp or correlative (search, then ICP)");
+  dataset->add_option("--matcher", args.options.matcher,
+                      "the pipeline's scan matcher: icp or correlative (search, then ICP); for " +
+                          joined(harness::pipelinesWithMatcher()));
+  dataset->add_option("--stamp-tolerance", args.options.stamp_tolerance,
+                      "seconds a relation's stamp may be from the scan stamp it names; the "
+                      "nearest scan wins (default 0.001)");
+  dataset->add_option("--min-relations-used", args.options.min_relations_used,
+                      "refuse to score (exit 2) when a smaller fraction of the relations file "
+                      "names scans of the log (default 0.9)");
   dataset->add_option("--seed", args.options.seed,
                       "seed of the pipeline's random draws (particle filters)");
   dataset->add_option("--out", args.out, "output directory")->required();

@@ -2,6 +2,7 @@
 add_library(slam_core
   src/eval/CloudDistance.cpp
   src/eval/LoopClosureLabels.cpp
+  src/eval/RelationMatch.cpp
   src/eval/RelationsMetric.cpp
   src/eval/Trajectory3dMetrics.cpp
   src/eval/TrajectoryMetrics.cpp

@@ -58,6 +58,7 @@ slamsim_test(slam_core_tests
     slam_core/InertialOdometryEkf2dTest.cpp
     slam_core/EkfOdometryTest.cpp
     slam_core/Pose2Test.cpp
+    slam_core/RelationMatchTest.cpp
     slam_core/RelationsMetricTest.cpp
     slam_core/TrajectoryInterpolationTest.cpp
     slam_core/TumTrajectoryTest.cpp

@@ -6,8 +6,9 @@
 # beside the log; gmapping_improved (particle filter, 30 particles, seed 0) must beat the
 # original OpenSLAM GMapping's final path on this kind of machine (ROS defaults: Intel 0.039 m,
 # ACES 0.050 m), and with online_pose=weighted_mean (which changes nothing but the online poses)
-# its online poses must reach Intel 0.070 m and ACES 0.060 m. Bad input gives exit 2 and no
-# output.
+# its online poses must reach Intel 0.070 m and ACES 0.060 m. Every run scores every relation,
+# each stamp matched exactly. Bad input, the other log's relations among it, gives exit 2 and
+# no output.
 # Logs: $SLAMSIM_CARMEN_DIR, else ../shared/data/carmen beside the source tree.
 set -u
 bin=$1
@@ -39,7 +40,9 @@ m = json.load(open(sys.argv[1]))
 bar = float(sys.argv[2])
 r = m["relations"]
 lines = sum(1 for _ in open(sys.argv[3]))
-ok = r["missing"] == 0 and r["trans_abs_mean_m"] <= bar and lines == m["scans"]
+match = m["relations_match"]
+ok = (r["missing"] == 0 and match["used"] == match["in_file"] and match["max_stamp_offset_s"] == 0
+      and r["trans_abs_mean_m"] <= bar and lines == m["scans"])
 print(f"  {m['pipeline']}: relations {r['trans_abs_mean_m']:.4f} +- {r['trans_abs_std_m']:.4f} m (bar {bar}), {lines} poses")
 if sys.argv[4]:
     online = m["relations_online"]["trans_abs_mean_m"]
@@ -73,5 +76,9 @@ bad "bad online pose" "online_pose" "$bin" dataset "$data/aces.clf.bz2" --pipeli
 bad "KLD key on gmapping" "kld" "$bin" dataset "$data/aces.clf.bz2" --pipeline gmapping --set kld.epsilon=0.1 --out "$work/bad"
 bad "bad pipeline setting" "loop_closure.threshold" "$bin" dataset "$data/aces.clf.bz2" --pipeline graph --set loop_closure.threshold=2 --out "$work/bad"
 bad "missing relations" "cannot read" "$bin" dataset "$data/aces.clf.bz2" --relations "$work/none" --out "$work/bad"
+bad "relations of another log" "intel.relations: 0 of 2984 relations name scans of" \
+  "$bin" dataset "$data/aces.clf.bz2" --relations "$data/intel.relations" --out "$work/bad"
+bad "--matcher on a pipeline without one" "pipeline gmapping has no scan-matcher setting" \
+  "$bin" dataset "$data/aces.clf.bz2" --pipeline gmapping --matcher icp --out "$work/bad"
 echo "$passed passed, $failures failed"
 [ "$failures" -eq 0 ]

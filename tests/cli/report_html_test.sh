@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# report.html of a sweep and of a single run, loaded from disk in headless Chromium: every
-# image decodes (naturalWidth > 0) and a screenshot is saved to ARTIFACTS. Exit 77 (skipped)
-# when no Chromium is installed.
+# report.html of a sweep, of a single run and of a CARMEN log's run, loaded from disk in
+# headless Chromium: every image decodes (naturalWidth > 0) and a screenshot is saved to
+# ARTIFACTS. Exit 77 (skipped) when no Chromium is installed.
 set -u
 bin=$1
 tests=$2
@@ -47,5 +47,9 @@ check_page sweep_report "$work/sweep/report.html" "$plots"
 "$bin" run living_room_slam --set duration=20 --set 'expect={}' --out "$work/run" >/dev/null 2>&1 ||
   { echo "FAIL the run did not finish"; exit 1; }
 check_page run_report "$work/run/report.html" 3  # trajectory, error over time, overlay
+
+"$bin" dataset "$tests/data/logs/tiny.clf" --relations "$tests/data/logs/tiny_rounded.relations" \
+  --pipeline graph --out "$work/dataset" >/dev/null 2>&1 || { echo "FAIL the dataset run did not finish"; exit 1; }
+check_page dataset_report "$work/dataset/report.html" 2  # trajectory, map
 echo "$failures failed"
 [ "$failures" -eq 0 ]

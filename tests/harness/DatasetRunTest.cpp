@@ -2,16 +2,20 @@
 // every pipeline. Needs slam_core only (built with SLAMSIM_WITH_SIM=OFF too).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 
 #include "TestPaths.h"
 #include "config/ConfigNode.h"
 #include "harness/dataset/DatasetRun.h"
+#include "harness/dataset/MatcherOption.h"
 #include "slam_core/SyntheticRoom.h"
 #include "slam_core/geometry/TrajectoryInterpolation.h"
+#include "slam_core/io/AtomicFile.h"
 #include "slam_core/pipelines/PipelineRegistry.h"
 
 namespace slamsim::harness {
@@ -38,6 +42,13 @@ core::Pose2 odometryPose(int i) {
 constexpr int kScans = 180;
 constexpr double kLaserX = 0.1;  // laser mounted 10 cm ahead of the base
 
+// Each scan's stamp: 0.1 s apart, to the microsecond as in the Freiburg logs, and one that goes
+// 30 ms backwards as Intel's do.
+double stampOf(int i) {
+  const double jitter = 1e-6 * ((i * 7919) % 997);
+  return 100.0 + 0.1 * i + jitter - (i == 61 ? 0.13 : 0.0);
+}
+
 // FLASER lines: 180 beams, 1 degree steps from -90 degrees, the laser pose then the odometry.
 std::string syntheticLog() {
   std::string text = "# synthetic room\n";
@@ -56,7 +67,7 @@ std::string syntheticLog() {
     text += buf;
     std::snprintf(buf, sizeof buf, " %.6f %.6f %.6f", odom.x, odom.y, odom.yaw);
     text += buf;
-    std::snprintf(buf, sizeof buf, " %.3f host %.3f\n", 100.0 + 0.1 * i, 100.0 + 0.1 * i);
+    std::snprintf(buf, sizeof buf, " %.6f host %.6f\n", stampOf(i), stampOf(i));
     text += buf;
   }
   return text;
@@ -71,6 +82,18 @@ class DatasetRunTest : public ::testing::Test {
     fs::create_directories(dir_);
     log_ = (dir_ / "room.clf").string();
     std::ofstream(log_) << syntheticLog();
+  }
+  // Relations every 10 scans from the true path, stamps written with `decimals` decimals and
+  // moved by `shift` seconds; returns the path.
+  std::string writeRelations(const fs::path& path, int decimals, double shift = 0.0) const {
+    std::ofstream rel(path);
+    for (int i = 0; i + 10 < kScans; i += 10) {
+      const core::Pose2 m = truePose(i).between(truePose(i + 10));
+      rel << std::fixed << std::setprecision(decimals) << stampOf(i) + shift << " "
+          << stampOf(i + 10) + shift << std::setprecision(9) << " " << m.x << " " << m.y
+          << " 0 0 0 " << m.yaw << "\n";
+    }
+    return path.string();
   }
   DatasetOptions options(const std::string& pipeline) const {
     DatasetOptions o;
@@ -96,7 +119,8 @@ TEST_F(DatasetRunTest, EveryPipelineWithoutImuRunsOnTheLog) {
     ASSERT_EQ(r.estimate_online.size(), static_cast<size_t>(kScans));
     const core::Pose2 first = core::toPose2(r.estimate.front());
     EXPECT_NEAR(first.distanceTo(odometryPose(0)), 0.0, 1e-9) << name;
-    EXPECT_NEAR(r.estimate.back().time, 100.0 + 0.1 * (kScans - 1), 1e-9);
+    EXPECT_NEAR(r.estimate.back().time, stampOf(kScans - 1), 1e-9);
+    EXPECT_NEAR(r.estimate[61].time, stampOf(61), 1e-9);  // the stamp as written
     // The path's shape (not its frame): relative motion from the first scan matches the truth
     // to 2 cm, though the odometry's scale is 2 % off. The particle filters match a scan only
     // every metre and place the scans between by that odometry, on GMapping's coarser
@@ -150,20 +174,135 @@ TEST_F(DatasetRunTest, SettingsOverridesReachThePipelineAndItsEcho) {
 
 // A relations file beside the log (same stem) is scored without being named.
 TEST_F(DatasetRunTest, RelationsBesideTheLogAreScored) {
-  {
-    std::ofstream rel(dir_ / "room.relations");
-    for (int i = 0; i + 10 < kScans; i += 10) {
-      const core::Pose2 m = truePose(i).between(truePose(i + 10));
-      rel << std::fixed << 100.0 + 0.1 * i << " " << 100.0 + 0.1 * (i + 10) << " " << m.x << " "
-          << m.y << " 0 0 0 " << m.yaw << "\n";
-    }
-  }
+  writeRelations(dir_ / "room.relations", 6);
   const DatasetResult r = runDataset(options("lidar_odom"));
   EXPECT_EQ(r.relations_path, (dir_ / "room.relations").string());
   ASSERT_TRUE(r.relations.has_value());
-  EXPECT_EQ(r.relations->missing, 0u);
+  EXPECT_EQ(r.relation_match->in_file, 17u);
+  EXPECT_EQ(r.relation_match->matched.size(), 17u);
+  EXPECT_EQ(r.relation_match->unmatched, 0u);
+  EXPECT_EQ(r.relations->used, 17u);
   EXPECT_LT(r.relations->trans_mean, 0.01);
   EXPECT_GT(r.odometry_relations->trans_mean, 0.005);  // the odometry's 2 % scale error
+}
+
+// A file written with five decimals names the same scans: the same score, every relation used.
+TEST_F(DatasetRunTest, RelationsRoundedToFiveDecimalsScoreTheSame) {
+  DatasetOptions o = options("lidar_odom");
+  o.relations_path = writeRelations(dir_ / "full.relations", 6);
+  const DatasetResult full = runDataset(o);
+  o.relations_path = writeRelations(dir_ / "rounded.relations", 5);
+  const DatasetResult rounded = runDataset(o);
+  ASSERT_TRUE(full.relations && rounded.relations);
+  EXPECT_EQ(rounded.relations->used, full.relations->used);
+  EXPECT_EQ(rounded.relation_match->in_file, rounded.relations->used);
+  EXPECT_GT(rounded.relation_match->max_offset, 0.0);
+  EXPECT_LE(rounded.relation_match->max_offset, 5e-6 + 1e-9);
+  EXPECT_NEAR(rounded.relations->trans_mean, full.relations->trans_mean, 1e-12);
+  EXPECT_NEAR(rounded.relations->rot_mean, full.relations->rot_mean, 1e-12);
+  // Exact matching (tolerance 0) finds none of the rounded stamps, and refuses the file.
+  o.stamp_tolerance = 0.0;
+  EXPECT_THROW(runDataset(o), core::IoError);
+}
+
+// Relations of another log match no scan: refused, with the counts and the file named.
+TEST_F(DatasetRunTest, RelationsOfAnotherLogAreRefused) {
+  DatasetOptions o = options("lidar_odom");
+  o.relations_path = writeRelations(dir_ / "other.relations", 6, 1000.0);
+  try {
+    runDataset(o);
+    FAIL() << "expected an IoError";
+  } catch (const core::IoError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(o.relations_path + ": 0 of 17 relations name scans of " + log_),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("17 with a stamp no scan is within 0.001 s"), std::string::npos) << what;
+    EXPECT_NE(what.find("--min-relations-used 0.9"), std::string::npos) << what;
+  }
+}
+
+// Below the fraction the file is refused; a lower fraction scores the relations that match.
+TEST_F(DatasetRunTest, TooFewMatchingRelationsAreRefusedUnlessAllowed) {
+  const fs::path path = dir_ / "half.relations";
+  writeRelations(path, 6);
+  {
+    std::ofstream more(path, std::ios::app);  // 17 more, 50 s after the log's end
+    for (int i = 0; i < 17; ++i) more << 200.0 + i << " " << 201.0 + i << " 1 0 0 0 0 0\n";
+  }
+  DatasetOptions o = options("lidar_odom");
+  o.relations_path = path.string();
+  EXPECT_THROW(runDataset(o), core::IoError);
+  o.min_relations_used = 0.5;
+  const DatasetResult r = runDataset(o);
+  EXPECT_EQ(r.relation_match->in_file, 34u);
+  EXPECT_EQ(r.relation_match->unmatched, 17u);
+  EXPECT_EQ(r.relations->used, 17u);
+  EXPECT_EQ(r.metricsJson(o)["relations"]["missing"], 17);
+}
+
+TEST_F(DatasetRunTest, OptionsOutOfRangeAreBadInputs) {
+  DatasetOptions o = options("lidar_odom");
+  for (double tolerance : {-0.001, std::nan(""), HUGE_VAL}) {
+    o.stamp_tolerance = tolerance;
+    EXPECT_THROW(runDataset(o), config::ConfigError) << tolerance;
+  }
+  o = options("lidar_odom");
+  for (double fraction : {-0.1, 1.5, std::nan("")}) {
+    o.min_relations_used = fraction;
+    EXPECT_THROW(runDataset(o), config::ConfigError) << fraction;
+  }
+}
+
+// --matcher reaches each pipeline's own scan-matcher setting, and is refused by the others.
+TEST_F(DatasetRunTest, MatcherOptionMapsOntoEachPipelinesSetting) {
+  const core::PipelineRegistry& registry = core::PipelineRegistry::instance();
+  EXPECT_EQ(matcherOverride(registry.find("lidar_odom"), "correlative"), "matcher=correlative");
+  EXPECT_EQ(matcherOverride(registry.find("graph"), "correlative"),
+            "front_end.matcher=correlative");
+  EXPECT_EQ(pipelinesWithMatcher(), (std::vector<std::string>{"lidar_odom", "graph"}));
+  for (const char* name : {"ekf_le", "gmapping", "gmapping_improved", "lidar_odom_3d"}) {
+    try {
+      matcherOverride(registry.find(name), "icp");
+      FAIL() << name << ": expected a ConfigError";
+    } catch (const config::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("pipeline ") + name +
+                                           " has no scan-matcher setting (pipelines with one: "
+                                           "lidar_odom, graph)"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  DatasetOptions o = options("lidar_odom");
+  o.matcher = "correlative";
+  o.overrides = {"matcher=icp"};  // --matcher comes last and wins
+  EXPECT_EQ(runDataset(o).settings["matcher"], "correlative");
+  o = options("ekf_le");
+  o.matcher = "icp";
+  EXPECT_THROW(runDataset(o), config::ConfigError);
+  o = options("graph");
+  o.matcher = "magic";
+  EXPECT_THROW(runDataset(o), config::ConfigError);
+}
+
+// The progress callback sees the data seconds grow to the log's length; the results are the
+// same with it and without.
+TEST_F(DatasetRunTest, ProgressCountsTheLogsSecondsAndChangesNothing) {
+  DatasetOptions o = options("lidar_odom");
+  std::vector<double> done;
+  o.progress = [&](double d, double total) {
+    done.push_back(d);
+    EXPECT_NEAR(total, stampOf(kScans - 1) - stampOf(0), 1e-9);
+  };
+  const DatasetResult with = runDataset(o);
+  ASSERT_GE(done.size(), 17u);
+  EXPECT_TRUE(std::is_sorted(done.begin(), done.end()));
+  EXPECT_EQ(done.back(), with.data_duration);
+  const DatasetResult without = runDataset(options("lidar_odom"));
+  ASSERT_EQ(with.estimate.size(), without.estimate.size());
+  for (size_t i = 0; i < with.estimate.size(); ++i) {
+    EXPECT_EQ(with.estimate[i].position, without.estimate[i].position) << i;
+  }
 }
 
 TEST_F(DatasetRunTest, WritesEveryOutputFile) {
@@ -173,7 +312,7 @@ TEST_F(DatasetRunTest, WritesEveryOutputFile) {
   fs::create_directories(out);
   writeDatasetOutputs(out.string(), o, r);
   for (const char* f : {"estimate.tum", "estimate_online.tum", "map.pgm", "map.yaml", "map.png",
-                        "metrics.json", "graph.g2o"}) {
+                        "metrics.json", "report.html", "graph.g2o"}) {
     EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
   }
 }

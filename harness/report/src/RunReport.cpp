@@ -1,5 +1,7 @@
 #include "harness/report/RunReport.h"
 
+#include <cctype>
+
 #include "harness/report/HtmlPage.h"
 #include "harness/report/LinePlot.h"
 #include "slam_core/geometry/TrajectoryInterpolation.h"
@@ -37,7 +39,7 @@ std::string trajectoryPlot(const RunReportInput& in) {
   axes.y_label = "y (m)";
   axes.equal_aspect = true;
   LinePlot plot(axes);
-  plot.add(pathSeries("ground truth", in.ground_truth));
+  if (!in.ground_truth.empty()) plot.add(pathSeries("ground truth", in.ground_truth));
   if (!in.estimate.empty()) plot.add(pathSeries("estimate (final)", in.estimate));
   if (!in.estimate_online.empty()) plot.add(pathSeries("estimate (online)", in.estimate_online));
   return plot.renderPng(800, 640);
@@ -82,28 +84,38 @@ std::vector<std::pair<double, double>> positionErrorOverTime(
 }
 
 std::string runReportHtml(const RunReportInput& in) {
-  HtmlPage page("slamsim run: " + in.title);
-  page.heading(1, "Run " + in.title);
-  if (in.run.contains("scenario")) {
+  HtmlPage page("slamsim " + in.command + ": " + in.title);
+  std::string command = in.command;
+  if (!command.empty()) command[0] = static_cast<char>(std::toupper(command[0]));
+  page.heading(1, command + " " + in.title);
+  if (!in.summary.empty()) {
+    page.paragraph(in.summary);
+  } else if (in.run.contains("scenario")) {
     page.paragraph("Scenario " + in.run["scenario"].get<std::string>() + ", seed " +
                    in.run["seed"].dump());
   }
   page.heading(2, "Trajectory");
-  page.image(trajectoryPlot(in), "trajectory: ground truth and estimate");
-  if (!in.estimate.empty()) {
+  page.image(trajectoryPlot(in), in.ground_truth.empty() ? "trajectory: estimate"
+                                                         : "trajectory: ground truth and estimate");
+  if (!in.estimate.empty() && !in.ground_truth.empty()) {
     page.heading(2, "Error over time");
     page.image(errorPlot(in), "position error over time");
   }
   if (!in.overlay_png.empty()) {
     page.heading(2, "Map over the floor plan");
     page.image(in.overlay_png, "estimated map over the ground-truth floor plan");
+  } else if (!in.map_png.empty()) {
+    page.heading(2, "Map");
+    page.image(in.map_png, "estimated map");
   }
   page.heading(2, "Metrics");
   std::vector<std::vector<std::string>> rows;
   flatten(in.metrics, "", rows);
   page.table({"metric", "value"}, rows);
-  page.heading(2, "Configuration (run.json)");
-  page.preformatted(in.run.dump(2));
+  if (!in.run.is_null()) {
+    page.heading(2, "Configuration (run.json)");
+    page.preformatted(in.run.dump(2));
+  }
   return page.html();
 }
 

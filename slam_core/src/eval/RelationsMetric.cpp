@@ -56,18 +56,12 @@ std::vector<Relation> parseRelations(const std::string& content, const std::stri
   return relations;
 }
 
-RelationsResult evaluateRelations(const std::map<double, Pose2>& trajectory,
-                                  const std::vector<Relation>& relations) {
+RelationsResult evaluateRelations(const std::vector<Pose2>& poses,
+                                  const std::vector<MatchedRelation>& relations) {
   RelationsResult result;
   std::vector<double> trans, rot, trans_sq, rot_sq;
-  for (const Relation& r : relations) {
-    const auto a = trajectory.find(r.t1);
-    const auto b = trajectory.find(r.t2);
-    if (a == trajectory.end() || b == trajectory.end()) {
-      ++result.missing;
-      continue;
-    }
-    const Pose2 estimated = a->second.between(b->second);
+  for (const MatchedRelation& r : relations) {
+    const Pose2 estimated = poses.at(r.first).between(poses.at(r.second));
     const Pose2 error = estimated.compose(r.motion.inverse());
     const double t = std::hypot(error.x, error.y);
     const double w = std::abs(normalizeAngle(error.yaw));

@@ -1,7 +1,6 @@
 #pragma once
 
 #include <cstddef>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -22,9 +21,16 @@ std::vector<Relation> readRelations(const std::string& path);
 // The same from text in memory, `path` naming it in errors.
 std::vector<Relation> parseRelations(const std::string& content, const std::string& path);
 
+// A relation whose two stamps name scans of a trajectory (RelationMatch finds them): the
+// indices of those scans, in the trajectory's order.
+struct MatchedRelation {
+  size_t first = 0;   // the scan at t1
+  size_t second = 0;  // the scan at t2
+  Pose2 motion;       // the relation's motion, from the first scan to the second
+};
+
 struct RelationsResult {
-  size_t used = 0;     // relations whose two stamps are both in the trajectory
-  size_t missing = 0;  // relations skipped because a stamp has no estimate
+  size_t used = 0;  // relations scored
   // Mean and standard deviation (n - 1) of the absolute and the squared errors.
   double trans_mean = 0.0, trans_std = 0.0, trans_sq_mean = 0.0, trans_sq_std = 0.0;  // m, m^2
   double rot_mean = 0.0, rot_std = 0.0, rot_sq_mean = 0.0, rot_sq_std = 0.0;          // rad, rad^2
@@ -32,8 +38,9 @@ struct RelationsResult {
 
 // The relations metric of Kuemmerle et al. (2009) as Hess et al. (2016) report it: for each
 // relation, E = (P1^-1 P2) * R^-1; translational error |t(E)|, rotational error |angle(E)|.
-// `trajectory` maps a scan's original timestamp to the estimated pose at that scan.
-RelationsResult evaluateRelations(const std::map<double, Pose2>& trajectory,
-                                  const std::vector<Relation>& relations);
+// `poses` holds the estimated pose at each scan, `relations` the relations matched to those
+// scans; an index past `poses` throws std::out_of_range.
+RelationsResult evaluateRelations(const std::vector<Pose2>& poses,
+                                  const std::vector<MatchedRelation>& relations);
 
 }  // namespace slamsim::core
