@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Fault robustness table for docs/RESULTS.md: living_room_faults (every fault type in turn,
-# seed 42) with each pipeline, and the same run without faults as the baseline. Prints, per
-# fault, each pipeline's online position RMSE during the fault and in the settle window after
-# it, and each run's overall ATE.
+# Fault robustness table for docs/RESULTS.md: living_room_faults (every sensor and transport
+# fault type in turn, seed 42) with each pipeline, and the same run without faults as the
+# baseline. Prints, per fault, each pipeline's online position RMSE during the fault and in the
+# settle window after it, and each run's overall ATE.
 # Usage: bench/fault_robustness.sh [build/bin/slamsim]
 set -euo pipefail
 bin=$(realpath "${1:-build/bin/slamsim}")

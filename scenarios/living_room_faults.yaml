@@ -1,6 +1,8 @@
-# Two laps of the living room with every kind of fault, one after another, each followed by a
-# quiet stretch to recover in. metrics.json's `faults` gives the error before, during and after
-# each. Run it with any pipeline: --set slam.pipeline=lidar_odom | ekf_le | ekf_lei | graph.
+# Two laps of the living room with every kind of sensor and transport fault, one after another,
+# each followed by a quiet stretch to recover in (the odometry faults, which graph does not
+# survive yet, have scenarios of their own: living_room_odometry_stall and _spike).
+# metrics.json's `faults` gives the error before, during and after each. Run it with any
+# pipeline: --set slam.pipeline=lidar_odom | ekf_le | ekf_lei | graph.
 name: living_room_faults
 description: every fault type in turn on two laps of the living room, mapped by graph SLAM
 world: living_room

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Every SLAM pipeline runs the fault scenario (every fault type in turn) to the end: exit 0,
-# no NaN or infinity in any output, and metrics.json reports each fault with the messages it
-# touched and the error before, during and after it. Graph SLAM must still map the room.
+# Every SLAM pipeline runs the fault scenario (every sensor and transport fault type in turn)
+# to the end: exit 0, no NaN or infinity in any output, and metrics.json reports each fault
+# with the messages it touched and the error before, during and after it. Graph SLAM must
+# still map the room.
 set -u
 bin=$1
 scenario=$2

@@ -43,6 +43,38 @@ core::WheelEncoderSample encodersAt(double time, std::int64_t ticks) {
   return s;
 }
 
+// Odometry of a robot driving forward and turning: reading i at 0.1 i s, 0.1 i m along x,
+// heading 0.05 i rad, with its velocity.
+core::OdometryReading odometryAt(int i) {
+  core::OdometryReading r;
+  r.time = 0.1 * i;
+  r.pose = {0.1 * i, 0.0, 0.05 * i};
+  r.velocity = core::Twist2{1.0, 0.0, 0.5 + 0.01 * i};
+  return r;
+}
+
+void expectSameReading(const core::OdometryReading& a, const core::OdometryReading& b,
+                       const std::string& what) {
+  EXPECT_EQ(a.pose.x, b.pose.x) << what;
+  EXPECT_EQ(a.pose.y, b.pose.y) << what;
+  EXPECT_EQ(a.pose.yaw, b.pose.yaw) << what;
+  ASSERT_EQ(a.velocity.has_value(), b.velocity.has_value()) << what;
+  if (a.velocity) {
+    EXPECT_EQ(a.velocity->wz, b.velocity->wz) << what;
+  }
+}
+
+// Readings 0..n-1 through the injector.
+std::vector<core::OdometryReading> odometryThrough(FaultInjector& faults, int n) {
+  std::vector<core::OdometryReading> out;
+  for (int i = 0; i < n; ++i) {
+    core::OdometryReading r = odometryAt(i);
+    faults.odometry(r);
+    out.push_back(r);
+  }
+  return out;
+}
+
 TEST(FaultInjectorTest, LidarBlackoutEmptiesScansInsideItsIntervalOnly) {
   FaultInjector faults(planOf({fault(FaultType::kLidarBlackout, 1.0, 2.0)}), 7);
   core::LidarScan before = scanAt(0.99), during = scanAt(1.0), after = scanAt(2.0);
@@ -230,6 +262,89 @@ TEST(FaultInjectorTest, DropLosesMessagesOfItsStreamOnly) {
   EXPECT_TRUE(faults.arrival(core::MessageKind::kImu, 0.5).has_value());
 }
 
+TEST(FaultInjectorTest, OdometryStallRepeatsTheLastReadingThenJumpsToTheTruth) {
+  Fault f = fault(FaultType::kOdometryStall, 0.25, 0.35);  // only reading 3 may begin a stall
+  f.probability = 1.0;
+  f.messages = 4;
+  FaultInjector faults(planOf({f}), 7);
+  const std::vector<core::OdometryReading> out = odometryThrough(faults, 10);
+  for (int i : {0, 1, 2, 7, 8, 9})
+    expectSameReading(out[i], odometryAt(i), "truth " + std::to_string(i));
+  for (int i = 3; i <= 6; ++i) {
+    expectSameReading(out[i], odometryAt(2), "frozen " + std::to_string(i));
+    EXPECT_EQ(out[i].time, odometryAt(i).time);  // stale values, fresh stamps
+  }
+  EXPECT_EQ(faults.affected()[0], 4);
+  // The release carries the motion of readings 3 to 7 in one step: 0.5 m and 0.25 rad.
+  EXPECT_NEAR(faults.largestJumps()[0].translation, 0.5, 1e-12);
+  EXPECT_NEAR(faults.largestJumps()[0].rotation, 0.25, 1e-12);
+}
+
+TEST(FaultInjectorTest, OdometryStallsFollowEachOtherAndTheLastRunsPastTheEnd) {
+  Fault f = fault(FaultType::kOdometryStall, 0.15, 0.55);  // readings 2 to 5 may begin a stall
+  f.probability = 1.0;
+  f.messages = 2;
+  FaultInjector faults(planOf({f}), 7);
+  const std::vector<core::OdometryReading> out = odometryThrough(faults, 10);
+  // Stalls at 2-3 (release 4) and 5-6 (release 7): the release never begins a stall, and the
+  // stall begun at 5 s freezes reading 6 beyond the interval.
+  const std::vector<int> sent_as = {0, 1, 1, 1, 4, 4, 4, 7, 8, 9};
+  for (int i = 0; i < 10; ++i) expectSameReading(out[i], odometryAt(sent_as[i]), std::to_string(i));
+  EXPECT_EQ(faults.affected()[0], 4);
+  EXPECT_NEAR(faults.largestJumps()[0].translation, 0.3, 1e-12);
+}
+
+TEST(FaultInjectorTest, OdometryStallNeedsAReadingToRepeat) {
+  Fault f = fault(FaultType::kOdometryStall, 0.0, 0.05);
+  f.probability = 1.0;
+  f.messages = 3;
+  FaultInjector faults(planOf({f}), 7);
+  const std::vector<core::OdometryReading> out = odometryThrough(faults, 4);
+  for (int i = 0; i < 4; ++i) expectSameReading(out[i], odometryAt(i), std::to_string(i));
+  EXPECT_EQ(faults.affected()[0], 0);
+}
+
+TEST(FaultInjectorTest, OdometrySpikeOffsetsExactlyOneReading) {
+  Fault f = fault(FaultType::kOdometrySpike, 0.25, 0.45);  // readings 3 and 4
+  f.probability = 1.0;
+  f.translation = 0.5;
+  f.rotation = 1.5;
+  FaultInjector faults(planOf({f}), 7);
+  const std::vector<core::OdometryReading> out = odometryThrough(faults, 8);
+  // Reading 4 follows the spike, so it is the truth: the spike is isolated.
+  for (int i : {0, 1, 2, 4, 5, 6, 7}) expectSameReading(out[i], odometryAt(i), std::to_string(i));
+  const core::Pose2 offset = odometryAt(3).pose.between(out[3].pose);
+  EXPECT_NEAR(std::hypot(offset.x, offset.y), 0.5, 1e-12);
+  EXPECT_NEAR(std::abs(offset.yaw), 1.5, 1e-12);
+  EXPECT_EQ(out[3].velocity->wz, odometryAt(3).velocity->wz);  // only the pose is off
+  EXPECT_EQ(faults.affected()[0], 1);
+  // Into the spike or back out of it, the largest step is at least the spike's rotation.
+  EXPECT_GE(faults.largestJumps()[0].rotation, 1.5 - 0.05);
+}
+
+TEST(FaultInjectorTest, OdometrySpikesAreSeededAndNeverFollowEachOther) {
+  Fault f = fault(FaultType::kOdometrySpike, 0.0, 100.0);
+  f.probability = 1.0;
+  f.translation = 0.2;
+  f.rotation = 0.4;
+  FaultInjector one(planOf({f}), 7), two(planOf({f}), 7);
+  const std::vector<core::OdometryReading> a = odometryThrough(one, 40);
+  const std::vector<core::OdometryReading> b = odometryThrough(two, 40);
+  std::set<double> signs;
+  for (int i = 0; i < 40; ++i) {
+    expectSameReading(a[i], b[i], std::to_string(i));
+    const core::Pose2 offset = odometryAt(i).pose.between(a[i].pose);
+    if (i % 2 == 1) {
+      expectSameReading(a[i], odometryAt(i), std::to_string(i));
+    } else {
+      EXPECT_NEAR(std::hypot(offset.x, offset.y), 0.2, 1e-12);
+      signs.insert(offset.yaw > 0 ? 1.0 : -1.0);
+    }
+  }
+  EXPECT_EQ(signs, (std::set<double>{-1.0, 1.0}));
+  EXPECT_EQ(one.affected()[0], 20);
+}
+
 TEST(FaultInjectorTest, WithoutFaultsNothingChanges) {
   FaultInjector faults(FaultPlan{}, 7);
   core::ImuSample s = imuAt(1.0);
@@ -239,6 +354,9 @@ TEST(FaultInjectorTest, WithoutFaultsNothingChanges) {
   faults.encoders(e);
   EXPECT_EQ(e.ticks, encodersAt(1.0, 12345).ticks);
   EXPECT_EQ(*faults.arrival(core::MessageKind::kLidar2d, 3.25), 3.25);
+  core::OdometryReading o = odometryAt(3);
+  faults.odometry(o);
+  expectSameReading(o, odometryAt(3), "odometry");
 }
 
 }  // namespace

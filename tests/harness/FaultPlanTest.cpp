@@ -16,11 +16,20 @@ ScenarioConfig load(const std::vector<std::string>& overrides) {
   return loadScenario(faultScenario(), overrides, kResources);
 }
 
-TEST(FaultPlanTest, ShippedFaultScenarioHasEveryFaultType) {
+TEST(FaultPlanTest, ShippedFaultScenariosHaveEveryFaultType) {
   const ScenarioConfig c = load({});
   std::set<std::string> types;
   for (const Fault& f : c.faults.faults) types.insert(f.typeName());
-  EXPECT_EQ(types.size(), 9u);
+  EXPECT_EQ(types.size(), 9u);  // every sensor and transport fault
+  for (const char* odometry : {"stall", "spike"}) {
+    const std::string path =
+        test::sourceDir() + "/scenarios/living_room_odometry_" + odometry + ".yaml";
+    for (const Fault& f : loadScenario(path, {}, kResources).faults.faults) {
+      EXPECT_TRUE(f.isOdometry()) << path;
+      types.insert(f.typeName());
+    }
+  }
+  EXPECT_EQ(types.size(), 11u);
   const Fault& slip = c.faults.faults[3];
   EXPECT_EQ(slip.name, "wheel_slip");
   EXPECT_EQ(slip.type, FaultType::kEncoderSlip);
@@ -83,6 +92,67 @@ TEST(FaultPlanTest, BadFaultsNameTheirKey) {
   lidar3d.push_back("faults.x.stream=lidar3d");
   expectRejected(lidar3d, "drop acts on sensors.lidar3d, which is not enabled");
   expectRejected({"faults.lidar_dark.sensor=imu"}, "faults.lidar_dark.sensor: unknown value 'imu'");
+}
+
+// A stall and a spike on the wheel odometry, added to the shipped scenario.
+std::vector<std::string> odometryFaults() {
+  return {"faults.frozen.type=odometry_stall",
+          "faults.frozen.start=20",
+          "faults.frozen.end=22",
+          "faults.frozen.probability=0.5",
+          "faults.frozen.messages=4",
+          "faults.jolt.type=odometry_spike",
+          "faults.jolt.start=30",
+          "faults.jolt.end=31",
+          "faults.jolt.probability=1",
+          "faults.jolt.translation=0.5",
+          "faults.jolt.rotation=1.48"};
+}
+
+std::vector<std::string> with(std::vector<std::string> base, const std::string& more) {
+  base.push_back(more);
+  return base;
+}
+
+TEST(FaultPlanTest, OdometryFaultsActOnTheEncodersOdometryAndEchoBack) {
+  const ScenarioConfig c = load(odometryFaults());
+  const Fault& stall = c.faults.faults[c.faults.faults.size() - 2];
+  const Fault& spike = c.faults.faults.back();
+  EXPECT_EQ(stall.type, FaultType::kOdometryStall);
+  EXPECT_EQ(stall.sensor, "encoders");  // the one stream of odometry, by default
+  EXPECT_EQ(stall.stream, core::MessageKind::kOdometry);
+  EXPECT_EQ(stall.messages, 4);
+  EXPECT_DOUBLE_EQ(stall.probability, 0.5);
+  EXPECT_EQ(spike.type, FaultType::kOdometrySpike);
+  EXPECT_DOUBLE_EQ(spike.translation, 0.5);
+  EXPECT_DOUBLE_EQ(spike.rotation, 1.48);
+  EXPECT_FALSE(spike.isTransport());
+  const nlohmann::ordered_json echo = c.toJson()["faults"];
+  EXPECT_EQ(echo["frozen"].dump(),
+            R"({"type":"odometry_stall","start":20.0,"end":22.0,"settle":10.0,)"
+            R"("stream":"encoders","probability":0.5,"messages":4})");
+  EXPECT_EQ(echo["jolt"]["rotation"], 1.48);
+  const ScenarioConfig again = load({"faults=" + echo.dump()});
+  EXPECT_EQ(again.toJson()["faults"].dump(), echo.dump());
+}
+
+TEST(FaultPlanTest, BadOdometryFaultsNameTheirKey) {
+  const std::vector<std::string> ok = odometryFaults();
+  expectRejected(with(ok, "faults.frozen.messages=0"), "faults.frozen.messages: must be in [1");
+  expectRejected(with(ok, "faults.frozen.messages=2.5"),
+                 "faults.frozen.messages: expected an integer");
+  expectRejected(with(ok, "faults.jolt.translation=-0.1"), "faults.jolt.translation: must be in");
+  expectRejected(with(ok, "faults.jolt.rotation=-1"), "faults.jolt.rotation: must be in");
+  expectRejected(with(ok, "faults.jolt.rotation=4"), "faults.jolt.rotation: must be in");
+  expectRejected(with(ok, "faults.frozen.stream=imu"), "faults.frozen.stream: unknown value 'imu'");
+  expectRejected(with(ok, "faults.jolt.stream=lidar2d"), "faults.jolt.stream: unknown value");
+  expectRejected(with(ok, "faults.jolt.size=1"), "faults.jolt.size: unknown key");
+  expectRejected({"faults.x.type=odometry_stall", "faults.x.start=1", "faults.x.end=2",
+                  "faults.x.probability=1"},
+                 "faults.x.messages: missing required key for odometry_stall");
+  expectRejected({"faults.x.type=odometry_spike", "faults.x.start=1", "faults.x.end=2",
+                  "faults.x.probability=1", "faults.x.translation=0.1"},
+                 "faults.x.rotation: missing required key for odometry_spike");
 }
 
 TEST(FaultPlanTest, TransportFaultsActOnTheStreamOfTheSensorTheyName) {

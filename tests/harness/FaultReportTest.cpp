@@ -37,7 +37,7 @@ TEST(FaultReportTest, OutcomesGiveTheErrorBeforeDuringAndAfter) {
   f.settle = 5.0;
   plan.faults.push_back(f);
   const std::vector<core::PosePair> pairs = steps();
-  const std::vector<FaultOutcome> out = assessFaults(plan, {42}, &pairs, nullptr);
+  const std::vector<FaultOutcome> out = assessFaults(plan, {42}, {}, &pairs, nullptr);
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0].affected, 42);
   ASSERT_TRUE(out[0].final_estimate);
@@ -50,12 +50,26 @@ TEST(FaultReportTest, OutcomesGiveTheErrorBeforeDuringAndAfter) {
   EXPECT_EQ(j["type"], "lidar_blackout");
   EXPECT_EQ(j["slam"]["after"]["poses"], 5);
   EXPECT_FALSE(j.contains("slam_online"));
+  EXPECT_FALSE(j.contains("largest_jump_m"));  // only odometry faults move the odometry
+}
+
+TEST(FaultReportTest, OdometryFaultsReportTheirLargestJump) {
+  FaultPlan plan;
+  Fault f;
+  f.type = FaultType::kOdometryStall;
+  plan.faults.push_back(f);
+  const std::vector<FaultOutcome> out = assessFaults(plan, {4}, {{0.5, 1.5}}, nullptr, nullptr);
+  const nlohmann::ordered_json j = out[0].toJson();
+  EXPECT_EQ(j["type"], "odometry_stall");
+  EXPECT_EQ(j["affected_messages"], 4);
+  EXPECT_EQ(j["largest_jump_m"], 0.5);
+  EXPECT_EQ(j["largest_jump_rad"], 1.5);
 }
 
 TEST(FaultReportTest, WithoutSlamOnlyTheCountsAreReported) {
   FaultPlan plan;
   plan.faults.push_back(Fault{});
-  const std::vector<FaultOutcome> out = assessFaults(plan, {3}, nullptr, nullptr);
+  const std::vector<FaultOutcome> out = assessFaults(plan, {3}, {}, nullptr, nullptr);
   EXPECT_FALSE(out[0].toJson().contains("slam"));
   EXPECT_EQ(out[0].toJson()["affected_messages"], 3);
 }

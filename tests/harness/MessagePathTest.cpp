@@ -3,6 +3,7 @@
 // pipeline may consume.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -23,9 +24,11 @@ const sim::ResourceLocator kResources(test::sourceDir());
 struct CountingPipeline : core::SlamPipeline {
   std::map<core::MessageKind, int>* counts;
   std::map<std::string, int>* targets;
+  std::vector<core::OdometryReading>* odometry;
 
-  void addOdometry(const core::OdometryReading&) override {
+  void addOdometry(const core::OdometryReading& reading) override {
     ++(*counts)[core::MessageKind::kOdometry];
+    odometry->push_back(reading);
   }
   void addImu(const core::ImuSample&) override { ++(*counts)[core::MessageKind::kImu]; }
   core::PoseEstimate addScan(const core::LidarScan& scan, const core::Pose2&) override {
@@ -47,12 +50,14 @@ struct CountingPipeline : core::SlamPipeline {
 struct Counted {
   std::map<core::MessageKind, int> kinds;
   std::map<std::string, int> targets;
+  std::vector<core::OdometryReading> odometry;
   RunResult result;
 };
 
 // Three seconds of the living room with the total station, through a pipeline that declares
-// `inputs`.
-Counted runWith(const core::PipelineInputs& inputs, const std::vector<std::string>& overrides) {
+// `inputs`; recorded into `record_dir` when one is given.
+Counted runWith(const core::PipelineInputs& inputs, const std::vector<std::string>& overrides,
+                const std::string& record_dir = "") {
   Counted counted;
   core::PipelineEntry entry;
   entry.name = "counting";
@@ -61,6 +66,7 @@ Counted runWith(const core::PipelineInputs& inputs, const std::vector<std::strin
     auto p = std::make_unique<CountingPipeline>();
     p->counts = &counted.kinds;
     p->targets = &counted.targets;
+    p->odometry = &counted.odometry;
     return p;
   };
   std::vector<std::string> set = {"duration=3", "faults={}", "expect={}"};
@@ -68,7 +74,9 @@ Counted runWith(const core::PipelineInputs& inputs, const std::vector<std::strin
   ScenarioConfig config =
       loadScenario(test::sourceDir() + "/scenarios/living_room_faults.yaml", set, kResources);
   config.slam = SlamChoice{&entry, config.slam->settings};
-  LiveRun run(config, {});
+  RunOptions options;
+  options.record_dir = record_dir;
+  LiveRun run(config, options);
   while (!run.reachedEnd()) run.advance(500);
   counted.result = run.finish();
   return counted;
@@ -130,13 +138,68 @@ TEST(MessagePathTest, EveryConsumableKindHasOneSensorAndFaultTypesOneOwner) {
   for (const SensorEntry& e : registry.entries()) {
     for (FaultType t : e.faults) ++owners[t];
   }
-  for (FaultType t : {FaultType::kImuSpikes, FaultType::kImuSaturation, FaultType::kEncoderSlip,
-                      FaultType::kEncoderStuck, FaultType::kTotalStationOutliers,
-                      FaultType::kTotalStationOcclusion}) {
+  for (FaultType t :
+       {FaultType::kImuSpikes, FaultType::kImuSaturation, FaultType::kEncoderSlip,
+        FaultType::kEncoderStuck, FaultType::kTotalStationOutliers,
+        FaultType::kTotalStationOcclusion, FaultType::kOdometryStall, FaultType::kOdometrySpike}) {
     EXPECT_EQ(owners[t], 1) << static_cast<int>(t);
+  }
+  // Odometry faults change OdometryReading messages, so their sensor must send them.
+  const SensorEntry* odometry = registry.emitterOf(K::kOdometry);
+  for (FaultType t : {FaultType::kOdometryStall, FaultType::kOdometrySpike}) {
+    EXPECT_NE(std::find(odometry->faults.begin(), odometry->faults.end(), t),
+              odometry->faults.end());
   }
   EXPECT_EQ(owners[FaultType::kLidarBlackout], 2);
   EXPECT_EQ(owners.count(FaultType::kDelay) + owners.count(FaultType::kDrop), 0u);
+}
+
+// The odometry readings a recording's SLAM input log holds.
+struct OdometryOfLog : SlamInputSink {
+  std::vector<core::OdometryReading> readings;
+  void start3d(const Eigen::Isometry3d&) override {}
+  void scanTruth(double, const core::Pose2&, double, const core::Pose2&) override {}
+  void message(const core::SlamMessage& m, const MessageTruth&) override {
+    if (const auto* o = std::get_if<core::OdometryReading>(&m)) readings.push_back(*o);
+  }
+};
+
+bool samePose(const core::Pose2& a, const core::Pose2& b) {
+  return a.x == b.x && a.y == b.y && a.yaw == b.yaw;
+}
+
+// An odometry stall reaches the pipeline as the encoders' sensor sends it: the reading before
+// it repeated with new stamps, then the true reading; and the recording replays exactly that.
+TEST(MessagePathTest, OdometryFaultsReachThePipelineAndTheRecording) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "slamsim_message_path_odometry_stall";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const Counted c = runWith(
+      {{K::kLidar2d}, {K::kOdometry}},
+      {"faults.frozen.type=odometry_stall", "faults.frozen.start=1", "faults.frozen.end=1.01",
+       "faults.frozen.probability=1", "faults.frozen.messages=10"},
+      dir.string());
+  // The origin at t = 0, then the 50 Hz readings: the one at 0.98 s is index 50.
+  ASSERT_GT(c.odometry.size(), 62u);
+  const core::OdometryReading& before = c.odometry[50];
+  ASSERT_NEAR(before.time, 0.98, 1e-9);
+  for (size_t i = 51; i <= 60; ++i) {
+    EXPECT_TRUE(samePose(c.odometry[i].pose, before.pose)) << i;
+    EXPECT_GT(c.odometry[i].time, c.odometry[i - 1].time) << i;
+  }
+  EXPECT_FALSE(samePose(c.odometry[61].pose, before.pose));  // the robot moved meanwhile
+  ASSERT_EQ(c.result.faults.size(), 1u);
+  EXPECT_EQ(c.result.faults[0].affected, 10);
+  EXPECT_NEAR(c.result.faults[0].largest_jump.translation,
+              before.pose.distanceTo(c.odometry[61].pose), 1e-12);
+  OdometryOfLog log;
+  SlamInputLog::load((dir / "slam_inputs.bin").string()).replay(log);
+  ASSERT_EQ(log.readings.size(), c.odometry.size());
+  for (size_t i = 0; i < c.odometry.size(); ++i) {
+    EXPECT_TRUE(samePose(log.readings[i].pose, c.odometry[i].pose)) << i;
+  }
+  std::filesystem::remove_all(dir);
 }
 
 // A recording holds what the enabled sensors' entries say it holds, and nothing else but the

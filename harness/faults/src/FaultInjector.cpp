@@ -6,7 +6,10 @@
 namespace slamsim::harness {
 
 FaultInjector::FaultInjector(const FaultPlan& plan, std::uint64_t seed)
-    : faults_(plan.faults), affected_(plan.faults.size(), 0) {
+    : faults_(plan.faults),
+      affected_(plan.faults.size(), 0),
+      largest_jumps_(plan.faults.size()),
+      odometry_(plan.faults.size()) {
   rngs_.reserve(faults_.size());
   for (const Fault& f : faults_) rngs_.emplace_back(seed, "fault/" + f.name);
 }
@@ -100,6 +103,74 @@ bool FaultInjector::totalStation(core::TotalStationObservation& o, const Eigen::
     ++*a.affected;
   }
   return true;
+}
+
+void FaultInjector::odometry(core::OdometryReading& reading) {
+  std::vector<bool> changed(faults_.size(), false);
+  for (size_t i = 0; i < faults_.size(); ++i) {
+    if (faults_[i].type == FaultType::kOdometryStall) changed[i] = stall(i, reading);
+    if (faults_[i].type == FaultType::kOdometrySpike) changed[i] = spike(i, reading);
+  }
+  noteJumps(changed, reading);
+  last_odometry_ = reading;
+}
+
+// A stall that begins in the interval runs its `messages` readings and its release, even past
+// `end`: the accumulated motion always arrives. The first reading of a stream has nothing to
+// repeat, and the release never begins a stall, so every stall ends in one jump.
+bool FaultInjector::stall(size_t i, core::OdometryReading& reading) {
+  const Fault& f = faults_[i];
+  OdometryState& s = odometry_[i];
+  if (s.frozen_left == 0 && s.release_due) {
+    s.release_due = false;
+    return false;
+  }
+  if (s.frozen_left == 0) {
+    if (!f.activeAt(reading.time) || !last_odometry_ || !rngs_[i].bernoulli(f.probability)) {
+      return false;
+    }
+    s.frozen_left = f.messages;
+  }
+  reading.pose = last_odometry_->pose;
+  reading.velocity = last_odometry_->velocity;
+  --s.frozen_left;
+  s.release_due = s.frozen_left == 0;
+  return true;
+}
+
+// The offset is drawn in the robot's frame: a random direction for the translation, a random
+// sign for the rotation. Spikes stay isolated: the reading after one is never spiked.
+bool FaultInjector::spike(size_t i, core::OdometryReading& reading) {
+  const Fault& f = faults_[i];
+  OdometryState& s = odometry_[i];
+  if (s.spiked) {
+    s.spiked = false;
+    return false;
+  }
+  if (!f.activeAt(reading.time) || !rngs_[i].bernoulli(f.probability)) return false;
+  const double direction = 2.0 * M_PI * rngs_[i].uniform();
+  const core::Pose2 offset{f.translation * std::cos(direction), f.translation * std::sin(direction),
+                           f.rotation * randomSign(rngs_[i])};
+  reading.pose = reading.pose.compose(offset);
+  s.spiked = true;
+  return true;
+}
+
+// The steps of the stream where a fault begins or stops changing readings: a stall's release,
+// the steps into and out of a spike.
+void FaultInjector::noteJumps(const std::vector<bool>& changed,
+                              const core::OdometryReading& reading) {
+  for (size_t i = 0; i < faults_.size(); ++i) {
+    OdometryState& s = odometry_[i];
+    if ((changed[i] || s.changed) && last_odometry_) {
+      const core::Pose2 step = last_odometry_->pose.between(reading.pose);
+      OdometryStep& largest = largest_jumps_[i];
+      largest.translation = std::max(largest.translation, std::hypot(step.x, step.y));
+      largest.rotation = std::max(largest.rotation, std::abs(step.yaw));
+    }
+    s.changed = changed[i];
+    if (changed[i]) ++affected_[i];
+  }
 }
 
 std::optional<double> FaultInjector::arrival(core::MessageKind stream, double time) {

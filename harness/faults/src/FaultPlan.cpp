@@ -19,7 +19,9 @@ const std::vector<std::pair<std::string, FaultType>>& typeNames() {
       {"total_station_outliers", FaultType::kTotalStationOutliers},
       {"total_station_occlusion", FaultType::kTotalStationOcclusion},
       {"delay", FaultType::kDelay},
-      {"drop", FaultType::kDrop}};
+      {"drop", FaultType::kDrop},
+      {"odometry_stall", FaultType::kOdometryStall},
+      {"odometry_spike", FaultType::kOdometrySpike}};
   return names;
 }
 
@@ -50,9 +52,11 @@ struct KeyList {
   }
 };
 
-// Keys every fault may leave out; all others must be written, since no default would be a
-// meaningful fault (a saturation limit, a probability, a delay).
-bool hasDefault(const std::string& key) {
+// Keys a fault may leave out; all others must be written, since no default would be a
+// meaningful fault (a saturation limit, a probability, a delay). A transport fault's stream is
+// any stream, so it must be named; an odometry fault's is the odometry, which one sensor sends.
+bool hasDefault(const Fault& fault, const std::string& key) {
+  if (key == "stream") return !fault.isTransport();
   return key == "settle" || key == "sensor" || key == "wheel" || key == "jitter";
 }
 
@@ -72,7 +76,9 @@ Fault readFault(const config::ConfigNode& node, const std::string& name, double 
   KeyList listed;
   fault.fields(listed);
   for (const std::string& key : listed.keys) {
-    if (!hasDefault(key) && !node.has(key)) node.fail(key, "missing required key for " + type);
+    if (!hasDefault(fault, key) && !node.has(key)) {
+      node.fail(key, "missing required key for " + type);
+    }
   }
   config::readFields(node, fault);
   node.done();

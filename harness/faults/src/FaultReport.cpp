@@ -55,6 +55,10 @@ nlohmann::ordered_json FaultOutcome::toJson() const {
   j["end_s"] = fault.end;
   j["settle_s"] = fault.settle;
   j["affected_messages"] = affected;
+  if (fault.isOdometry()) {
+    j["largest_jump_m"] = largest_jump.translation;
+    j["largest_jump_rad"] = largest_jump.rotation;
+  }
   if (final_estimate) j["slam"] = windowsJson(*final_estimate);
   if (online_estimate) j["slam_online"] = windowsJson(*online_estimate);
   return j;
@@ -62,6 +66,7 @@ nlohmann::ordered_json FaultOutcome::toJson() const {
 
 std::vector<FaultOutcome> assessFaults(const FaultPlan& plan,
                                        const std::vector<std::int64_t>& affected,
+                                       const std::vector<OdometryStep>& largest_jumps,
                                        const std::vector<core::PosePair>* final_pairs,
                                        const std::vector<core::PosePair>* online_pairs) {
   std::vector<FaultOutcome> out;
@@ -69,6 +74,7 @@ std::vector<FaultOutcome> assessFaults(const FaultPlan& plan,
     FaultOutcome o;
     o.fault = plan.faults[i];
     o.affected = i < affected.size() ? affected[i] : 0;
+    if (i < largest_jumps.size()) o.largest_jump = largest_jumps[i];
     if (final_pairs) o.final_estimate = windowsOf(o.fault, *final_pairs);
     if (online_pairs) o.online_estimate = windowsOf(o.fault, *online_pairs);
     out.push_back(std::move(o));

@@ -131,7 +131,7 @@ RunResult LiveRun::finish() {
 // Each fault's count of affected messages and the error before, during and after it.
 void LiveRun::assessFaults() {
   const bool slam = feed_->pipeline() != nullptr;
-  result_.faults = harness::assessFaults(config_.faults, faults_.affected(),
+  result_.faults = harness::assessFaults(config_.faults, faults_.affected(), faults_.largestJumps(),
                                          slam ? &feed_->finalPairs() : nullptr,
                                          slam ? &feed_->onlinePairs() : nullptr);
 }

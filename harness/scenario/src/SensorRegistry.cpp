@@ -19,7 +19,8 @@ namespace {
 using config::ConfigNode;
 
 // The encoders' ticks are integrated into the wheel odometry the SLAM side receives, from the
-// start pose on.
+// start pose on. Encoder faults act on the ticks, odometry faults on the odometry computed from
+// them, which the recording's log.clf carries as a robot's log would.
 void attachEncoders(const sensors::WheelEncoderConfig& c, SensorWiring& run) {
   auto encoders = std::make_shared<sensors::WheelEncoderSensor>(c, run.scene(), run.seed());
   auto odometry = std::make_shared<core::WheelOdometry>(run.robot().kinematics(), run.start());
@@ -29,8 +30,12 @@ void attachEncoders(const sensors::WheelEncoderConfig& c, SensorWiring& run) {
     run.faults().encoders(sample);
     if (run.recorder()) run.recorder()->encoders(sample);
     odometry->update(sample);
-    if (run.recorder()) run.recorder()->odometry(t, odometry->pose(), odometry->velocity());
-    run.publish(core::OdometryReading{sample.time, odometry->pose(), odometry->velocity()}, {}, t);
+    core::OdometryReading reading{sample.time, odometry->pose(), odometry->velocity()};
+    run.faults().odometry(reading);
+    if (run.recorder()) {
+      run.recorder()->odometry(t, reading.pose, reading.velocity.value_or(core::Twist2{}));
+    }
+    run.publish(std::move(reading), {}, t);
     run.count("encoder_samples");
   });
 }
@@ -166,7 +171,8 @@ SensorRegistry makeRegistry() {
   r.add(contributing(makeSensorEntry<sensors::WheelEncoderConfig>(
                          "encoders", &SensorsConfig::encoders, 1, attachEncoders),
                      MessageKind::kOdometry, true,
-                     {FaultType::kEncoderSlip, FaultType::kEncoderStuck},
+                     {FaultType::kEncoderSlip, FaultType::kEncoderStuck, FaultType::kOdometryStall,
+                      FaultType::kOdometrySpike},
                      {"encoders.csv", "log.clf"}));
   r.add(contributing(totalStationEntry(), MessageKind::kTotalStation, true,
                      {FaultType::kTotalStationOutliers, FaultType::kTotalStationOcclusion},

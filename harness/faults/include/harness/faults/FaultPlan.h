@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -15,8 +16,10 @@ class ConfigNode;
 namespace slamsim::harness {
 
 // What goes wrong. Sensor faults change what a sensor measures (and so what is recorded);
-// transport faults (delay, drop) change only when, or whether, a measurement reaches the SLAM
-// pipeline, as a message bus between the sensors and the SLAM computer would.
+// odometry faults change the wheel odometry a sensor sends (recorded too, as the odometry of a
+// robot's log), not the ticks it is computed from; transport faults (delay, drop) change only
+// when, or whether, a measurement reaches the SLAM pipeline, as a message bus between the
+// sensors and the SLAM computer would.
 enum class FaultType {
   kLidarBlackout,          // every beam of every scan returns nothing
   kImuSpikes,              // random samples carry a large spike on every axis
@@ -27,6 +30,8 @@ enum class FaultType {
   kTotalStationOcclusion,  // nothing reaches the prism: no prism observations
   kDelay,                  // a stream arrives late, by a fixed delay plus random jitter
   kDrop,                   // random messages of a stream are lost
+  kOdometryStall,          // odometry readings repeat the last one sent, then jump to the truth
+  kOdometrySpike,          // one odometry reading's pose is off; the next is the truth again
 };
 
 enum class FaultWheel { kAll = -1, kFrontLeft = 0, kFrontRight = 1, kRearLeft = 2, kRearRight = 3 };
@@ -52,11 +57,12 @@ struct Fault {
   double end = 0.0;      // s
   double settle = 10.0;  // s
 
-  // The sensor it acts on: `sensor` of lidar_blackout, `stream` of delay and drop, and the one
-  // sensor that takes faults of its type otherwise. Transport faults act on its messages.
+  // The sensor it acts on: `sensor` of lidar_blackout, `stream` of delay, drop and the odometry
+  // faults, and the one sensor that takes faults of its type otherwise. Transport faults act on
+  // its messages, odometry faults on the odometry it sends.
   std::string sensor;
-  core::MessageKind stream = core::MessageKind::kLidar2d;  // delay, drop
-  double probability = 0.0;             // imu_spikes, total_station_outliers, drop
+  core::MessageKind stream = core::MessageKind::kLidar2d;  // delay, drop, odometry faults
+  double probability = 0.0;             // imu_spikes, total_station_outliers, drop, odometry faults
   double gyro = 0.0;                    // rad/s, imu_spikes
   double accel = 0.0;                   // m/s^2, imu_spikes
   double gyro_limit = 0.0;              // rad/s, imu_saturation
@@ -66,12 +72,18 @@ struct Fault {
   double magnitude = 0.0;               // m, total_station_outliers
   double delay = 0.0;                   // s, delay
   double jitter = 0.0;                  // s, delay: uniform extra in [0, jitter]
+  int messages = 1;                     // odometry_stall: readings frozen per stall
+  double translation = 0.0;             // m, odometry_spike
+  double rotation = 0.0;                // rad, odometry_spike
 
   // The sensors `sensor` or `stream` may name (set by the reader, from the scenario's sensors).
   std::vector<std::string> sensor_choices;
 
   bool activeAt(double time) const { return time >= start && time < end; }
   bool isTransport() const { return type == FaultType::kDelay || type == FaultType::kDrop; }
+  bool isOdometry() const {
+    return type == FaultType::kOdometryStall || type == FaultType::kOdometrySpike;
+  }
   const char* typeName() const;
 
   // The keys after `type`, which decides which of them exist.
@@ -115,6 +127,18 @@ struct Fault {
       case FaultType::kDrop:
         f("stream", sensor, sensor_choices);
         f("probability", probability, Range::closed(0.0, 1.0));
+        break;
+      case FaultType::kOdometryStall:
+        f("stream", sensor, sensor_choices);
+        f("probability", probability, Range::closed(0.0, 1.0));
+        f("messages", messages, Range::closed(1, 1e6));
+        break;
+      case FaultType::kOdometrySpike:
+        f("stream", sensor, sensor_choices);
+        f("probability", probability, Range::closed(0.0, 1.0));
+        f("translation", translation, Range::closed(0.0, 1e3));
+        // Beyond half a turn a rotation and its opposite look the same in the increments.
+        f("rotation", rotation, Range::closed(0.0, M_PI));
         break;
     }
   }

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "harness/faults/FaultInjector.h"
 #include "harness/faults/FaultPlan.h"
 #include "slam_core/eval/TrajectoryMetrics.h"
 
@@ -27,6 +28,7 @@ WindowErrors windowErrors(const std::vector<core::PosePair>& pairs, double from,
 struct FaultOutcome {
   Fault fault;
   std::int64_t affected = 0;  // messages changed, delayed or lost
+  OdometryStep largest_jump;  // odometry faults: the largest step they made the odometry take
   struct Windows {
     WindowErrors before, during, after;
   };
@@ -36,9 +38,11 @@ struct FaultOutcome {
   nlohmann::ordered_json toJson() const;
 };
 
-// One outcome per fault of `plan`; the windows only when there are estimates.
+// One outcome per fault of `plan` (`affected` and `largest_jumps` in its order, as the
+// FaultInjector counts them); the windows only when there are estimates.
 std::vector<FaultOutcome> assessFaults(const FaultPlan& plan,
                                        const std::vector<std::int64_t>& affected,
+                                       const std::vector<OdometryStep>& largest_jumps,
                                        const std::vector<core::PosePair>* final_pairs,
                                        const std::vector<core::PosePair>* online_pairs);
 
