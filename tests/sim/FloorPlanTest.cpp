@@ -68,6 +68,11 @@ TEST(FloorPlanTest, OfficeCorridorPlanAgreesWithRayCasts) {
   EXPECT_GE(agreement("office_corridor", 5000), 0.99);
 }
 
+// 1.2 km of corridors: rays run down 180 m wings, past door recesses and junctions.
+TEST(FloorPlanTest, LargeLoopPlanAgreesWithRayCasts) {
+  EXPECT_GE(agreement("large_loop", 5000), 0.99);
+}
+
 // The large worlds list their levels (floor plan and slice height) in levels.yaml.
 TEST(FloorPlanTest, EveryLevelOfTheLargeWorldsAgreesWithRayCasts) {
   int levels = 0;
