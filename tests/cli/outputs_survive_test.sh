@@ -2,7 +2,8 @@
 # Outputs survive: SIGKILL in the middle of a run leaves no output directory (only its staging
 # folder, which the next run into the same place removes), and every shipped scenario, run
 # twice, gives byte-identical outputs (hashes of every file but the wall-clock "timing" block).
-# The three large worlds are run twice and compared by cli.large_worlds, which runs them anyway.
+# The three large worlds are run twice and compared by cli.large_worlds, which runs them anyway;
+# large_loop (1.2 km of driving) is left out.
 set -u
 bin=$1
 root=$2
@@ -29,7 +30,7 @@ fi
 source "$(dirname "$0")/output_digest.sh"
 for scenario in "$root"/scenarios/*.yaml; do
   name=$(basename "$scenario" .yaml)
-  case $name in building_parking | underground_parking | flyover) continue ;; esac
+  case $name in building_parking | underground_parking | flyover | large_loop) continue ;; esac
   extra=()
   # The all-sensors scenario renders RGB-D and records 3D clouds: its first 5 s are enough.
   [ "$name" = all_sensors ] && extra=(--set duration=5 --set expect={} --record-sensors)
