@@ -113,5 +113,40 @@ TEST(ConfigFieldsTest, GroupReadsAndEchoesANestedSectionOfOwnMembers) {
   EXPECT_THROW(read<Flat>("noise: {typo: 1}\n"), ConfigError);
 }
 
+// A path and a box: a list of [x, y] points and a fixed-length list of numbers.
+struct Shape {
+  std::vector<std::array<double, 2>> path{{0.0, 0.0}, {1.0, 0.0}};
+  std::array<double, 3> size{1.0, 2.0, 3.0};
+  template <class Fields>
+  void fields(Fields& f) {
+    f("path", path);
+    f("size", size, Range::positive());
+  }
+};
+
+TEST(ConfigFieldsTest, PointListsAndFixedListsReadAndEcho) {
+  EXPECT_EQ(echoFields(read<Shape>("{}")).dump(),
+            R"({"path":[[0.0,0.0],[1.0,0.0]],"size":[1.0,2.0,3.0]})");
+  const Shape s = read<Shape>("path: [[1, 2], [3, 4], [5, 6]]\nsize: [0.5, 0.25, 4]\n");
+  EXPECT_EQ(s.path.size(), 3u);
+  EXPECT_EQ(s.path[2][1], 6.0);
+  EXPECT_EQ(s.size[1], 0.25);
+  const std::string echoed = echoFields(s).dump();
+  EXPECT_EQ(echoFields(read<Shape>(echoed)).dump(), echoed);
+  auto messageOf = [](const std::string& yaml) {
+    try {
+      read<Shape>(yaml);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_NE(messageOf("path: [[1, 2], [3]]\n").find("path[1]: expected a point [x, y]"),
+            std::string::npos);
+  EXPECT_NE(messageOf("size: [1, 2]\n").find("size: expected a list of 3 numbers"),
+            std::string::npos);
+  EXPECT_NE(messageOf("size: [1, 0, 2]\n").find("size: must be > 0"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace slamsim::config

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -42,6 +44,17 @@ class FieldReader {
   void operator()(const char* key, std::string& value) { value = node_.getString(key, value); }
   void operator()(const char* key, std::string& value, const std::vector<std::string>& allowed) {
     value = node_.getString(key, value, allowed);
+  }
+  // A non-empty list of [x, y] points (a path's waypoints).
+  void operator()(const char* key, std::vector<std::array<double, 2>>& value) {
+    if (node_.has(key)) value = node_.requirePoints(key);
+  }
+  // A fixed-length list of numbers, each in `range` (a box's size).
+  template <size_t N>
+  void operator()(const char* key, std::array<double, N>& value, Range range = Range::any()) {
+    const std::vector<double> read =
+        node_.getNumbers(key, std::vector<double>(value.begin(), value.end()), N, range);
+    std::copy(read.begin(), read.end(), value.begin());
   }
   // A key echoed only when its value is not `unset` (FieldEcho), so configurations written
   // before the key existed keep their echo, and the hash sweeps name their runs by.
