@@ -5,7 +5,9 @@ add_library(slamsim_sim
   src/LockstepScheduler.cpp
   src/MecanumDrive.cpp
   src/MujocoAllocator.cpp
+  src/MovingObstacle.cpp
   src/MujocoModel.cpp
+  src/ObstaclePath.cpp
   src/ResourceLocator.cpp
   src/RobotDescription.cpp
   src/RouteFollower.cpp

@@ -98,6 +98,8 @@ if(SLAMSIM_WITH_SIM)
       sim/FloorPlanTest.cpp
       sim/LockstepSchedulerTest.cpp
       sim/MecanumKinematicsTest.cpp
+      sim/MovingObstacleTest.cpp
+      sim/ObstaclePathTest.cpp
       sim/RouteFollowerTest.cpp
       sim/RobotDescriptionTest.cpp
       sim/SceneTest.cpp

@@ -33,22 +33,28 @@ Scene::Scene(MujocoModel mujoco, RobotDescription robot)
     : mujoco_(std::move(mujoco)), robot_(std::move(robot)) {}
 
 Scene Scene::create(const std::string& world_xml, const RobotDescription& robot,
-                    const core::Pose2& start, const PhysicsSettings& physics) {
+                    const core::Pose2& start, const PhysicsSettings& physics,
+                    const std::vector<MovingObstacle>& obstacles) {
   // Each part compiles alone first: MuJoCo reports errors inside an <include> without the
   // file's name or line, so a broken world would otherwise read as a broken scene.
   MujocoModel::fromFile(world_xml);
   const std::string what = world_xml + " with " + robot.mjcf_path;
+  const std::string bodies = movingObstaclesXml(obstacles);
   MujocoModel composed =
-      MujocoModel::fromXmlString(composeSceneXml(world_xml, robot.mjcf_path), what);
+      MujocoModel::fromXmlString(composeSceneXml(world_xml, robot.mjcf_path, bodies), what);
   if (physics.prune_contact_pairs) {
     // A second compile with the exclusions the first one shows to be safe.
     const std::string exclusions = contactExclusionXml(neverTouchingBodyPairs(composed.model()));
     if (!exclusions.empty()) {
-      composed =
-          MujocoModel::fromXmlString(composeSceneXml(world_xml, robot.mjcf_path, exclusions), what);
+      composed = MujocoModel::fromXmlString(
+          composeSceneXml(world_xml, robot.mjcf_path, bodies + exclusions), what);
     }
   }
   Scene scene(std::move(composed), robot);
+  for (const MovingObstacle& o : obstacles) {
+    const int body = mj_name2id(scene.model(), mjOBJ_BODY, obstacleBodyName(o).c_str());
+    scene.obstacles_.push_back({scene.model()->body_mocapid[body], ObstaclePath(o), o.z});
+  }
   mjModel* m = scene.model();
   m->opt.timestep = physics.dt;
   m->opt.integrator = physics.implicit ? mjINT_IMPLICIT : mjINT_EULER;
@@ -88,6 +94,7 @@ Scene Scene::create(const std::string& world_xml, const RobotDescription& robot,
   q[5] = 0.0;
   q[6] = std::sin(start.yaw / 2.0);
   scene.mujoco_.reset();
+  scene.placeObstacles(0.0);
   // Let the robot settle onto its rollers with the motors holding still, so t = 0 starts
   // from rest on the floor (an IMU then reads +g, not the free fall of the first contact).
   mjData* d = scene.data();
@@ -123,6 +130,22 @@ void Scene::step() {
   if (d->warning[mjWARN_BADQACC].number > 0) {
     throw SimError("physics became unstable at t = " + std::to_string(d->time) +
                    " s (try a smaller physics.dt)");
+  }
+}
+
+void Scene::placeObstacles(double time) {
+  mjData* d = data();
+  for (const PlacedObstacle& o : obstacles_) {
+    const core::Pose2 pose = o.path.poseAt(time);
+    mjtNum* p = d->mocap_pos + 3 * o.mocap;
+    mjtNum* q = d->mocap_quat + 4 * o.mocap;
+    p[0] = pose.x;
+    p[1] = pose.y;
+    p[2] = o.z;
+    q[0] = std::cos(pose.yaw / 2.0);
+    q[1] = 0.0;
+    q[2] = 0.0;
+    q[3] = std::sin(pose.yaw / 2.0);
   }
 }
 

@@ -5,7 +5,9 @@
 #include <vector>
 
 #include "config/ConfigFields.h"
+#include "sim/MovingObstacle.h"
 #include "sim/MujocoModel.h"
+#include "sim/ObstaclePath.h"
 #include "sim/RobotDescription.h"
 #include "slam_core/geometry/Pose2.h"
 #include "slam_core/geometry/StampedPose3.h"
@@ -52,14 +54,16 @@ struct PhysicsSettings {
 constexpr int kRobotGeomGroup = 3;
 
 // One world and one robot composed into a single MuJoCo model, the robot standing at its
-// start pose. Owns the model; knows the robot's joints, actuators and mount sites by index.
+// start pose, with the moving obstacles (people, carts) as mocap bodies. Owns the model; knows
+// the robot's joints, actuators and mount sites by index.
 class Scene {
  public:
   // Throws SimError naming the file: a world that does not compile or holds a NaN, a robot
   // that does not fit the world (clashing names), or, once settled, a robot that nothing holds
-  // up (no floor under the start pose).
+  // up (no floor under the start pose). The obstacles stand at their t = 0 poses meanwhile.
   static Scene create(const std::string& world_xml, const RobotDescription& robot,
-                      const core::Pose2& start, const PhysicsSettings& physics);
+                      const core::Pose2& start, const PhysicsSettings& physics,
+                      const std::vector<MovingObstacle>& obstacles = {});
 
   mjModel* model() const { return mujoco_.model(); }
   mjData* data() const { return mujoco_.data(); }
@@ -67,6 +71,11 @@ class Scene {
 
   // One physics step; throws SimError when MuJoCo reports the state went unstable.
   void step();
+  // Puts every moving obstacle where its path has it at `time`. Called before the step whose
+  // state the sensors see at `time`: mj_step's kinematics then place the obstacles' geoms
+  // there, for every ray caster and camera alike.
+  void placeObstacles(double time);
+  size_t obstacleCount() const { return obstacles_.size(); }
 
   // Ground truth: the robot's base frame in the world, as MuJoCo computed it last step.
   core::StampedPose3 basePose(double time) const;
@@ -86,14 +95,21 @@ class Scene {
 
   MujocoModel mujoco_;
   RobotDescription robot_;
+  struct PlacedObstacle {
+    int mocap = -1;  // index into mjData's mocap_pos and mocap_quat
+    ObstaclePath path;
+    double z = 0.0;
+  };
+
   int base_body_ = -1;
   std::array<int, 4> wheel_qpos_{};
   std::array<int, 4> wheel_dof_{};
   std::array<int, 4> wheel_actuator_{};
+  std::vector<PlacedObstacle> obstacles_;
 };
 
 // MJCF text that includes the world and the robot files into one model, followed by `extra`
-// (MJCF sections, e.g. contact exclusions).
+// (MJCF sections: the obstacles' bodies, contact exclusions).
 std::string composeSceneXml(const std::string& world_xml, const std::string& robot_xml,
                             const std::string& extra = "");
 
