@@ -112,6 +112,7 @@ if(SLAMSIM_WITH_SIM)
       sensors/Lidar2dSensorTest.cpp
       sensors/Lidar3dSensorTest.cpp
       sensors/NoiseTest.cpp
+      sensors/ObstacleSensingTest.cpp
       sensors/RangeNoiseTest.cpp
       sensors/RgbdCameraTest.cpp
       sensors/TotalStationSensorTest.cpp

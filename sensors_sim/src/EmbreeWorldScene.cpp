@@ -31,6 +31,20 @@ struct StreamContext {
   double* nearest;                    // indexed by the ray's id; -1 until a hit
 };
 
+// A body's geoms are consecutive in MuJoCo's model, so a geom joins the last entry or starts one.
+template <class MovingBody>
+void addMovingGeom(const mjModel* m, int geom, std::vector<MovingBody>& bodies) {
+  const int body = m->geom_bodyid[geom];
+  if (bodies.empty() || bodies.back().body != body) bodies.push_back({body, 0.0, {}});
+  MovingBody& b = bodies.back();
+  b.geoms.push_back(geom);
+  // geom_pos is in the body's frame, geom_rbound the geom's bounding sphere about its centre;
+  // the pad covers rounding in the test of the sphere, which must never reject a hit.
+  const double reach =
+      Eigen::Map<const Eigen::Vector3d>(m->geom_pos + 3 * geom).norm() + m->geom_rbound[geom];
+  b.radius = std::max(b.radius, reach * (1.0 + 1e-9) + 1e-6);
+}
+
 }  // namespace
 
 EmbreeWorldScene::EmbreeWorldScene(const mjModel* model, const mjData* data,
@@ -38,8 +52,13 @@ EmbreeWorldScene::EmbreeWorldScene(const mjModel* model, const mjData* data,
     : model_(model), data_(data) {
   for (int g = 0; g < model->ngeom; ++g) {
     if (!rayVisible(model, g, groups)) continue;
-    const bool always = model->geom_type[g] == mjGEOM_PLANE || onMovingBody(model, g);
-    (always ? always_tested_ : static_geoms_).push_back(g);
+    if (model->geom_type[g] == mjGEOM_PLANE) {
+      planes_.push_back(g);
+    } else if (onMovingBody(model, g)) {
+      addMovingGeom(model, g, moving_);
+    } else {
+      static_geoms_.push_back(g);
+    }
   }
   // One thread: the scene is built once per run and the simulator keeps to its core.
   device_ = rtcNewDevice("threads=1");
@@ -132,11 +151,37 @@ double EmbreeWorldScene::hitDistance(int geom, const double* origin,
   }
 }
 
+size_t EmbreeWorldScene::testedOnEveryRay() const {
+  size_t n = planes_.size();
+  for (const MovingBody& b : moving_) n += b.geoms.size();
+  return n;
+}
+
+bool EmbreeWorldScene::mayHit(const MovingBody& body, const double* origin, const double* direction,
+                              double nearest) const {
+  // |o + t v - c|^2 = r^2 for t: a t^2 + 2 b t + cc = 0.
+  const Eigen::Map<const Eigen::Vector3d> o(origin), v(direction);
+  const Eigen::Vector3d oc = o - Eigen::Map<const Eigen::Vector3d>(data_->xpos + 3 * body.body);
+  const double a = v.squaredNorm();
+  const double b = v.dot(oc);
+  const double cc = oc.squaredNorm() - body.radius * body.radius;
+  const double discriminant = b * b - a * cc;
+  if (discriminant < 0.0 || a <= 0.0) return false;
+  const double root = std::sqrt(discriminant);
+  if ((-b + root) / a < 0.0) return false;  // the sphere lies behind the origin
+  return nearest < 0.0 || (-b - root) / a <= nearest;
+}
+
 double EmbreeWorldScene::alwaysTestedDistance(const double* origin, const double* direction) const {
   double nearest = -1.0;
-  for (int g : always_tested_) {
+  auto test = [&](int g) {
     const double d = hitDistance(g, origin, direction);
     if (d >= 0.0 && (nearest < 0.0 || d < nearest)) nearest = d;
+  };
+  for (int g : planes_) test(g);
+  for (const MovingBody& body : moving_) {
+    if (!mayHit(body, origin, direction, nearest)) continue;
+    for (int g : body.geoms) test(g);
   }
   return nearest;
 }

@@ -17,6 +17,7 @@
 #include "sensors_sim/Lidar3dSensor.h"
 #include "sensors_sim/RayCaster.h"
 #include "sim/MujocoModel.h"
+#include "sim/ObstaclePath.h"
 #include "slam_core/io/MapServerFormat.h"
 
 namespace slamsim::sensors {
@@ -205,6 +206,42 @@ TEST(EmbreeWorldSceneTest, EveryLidarBeamInEveryWorldEqualsMjRay) {
     }
     EXPECT_GT(hits, 0) << name;
   }
+}
+
+// People and a cart walking through the living room: rays from around them, at times along
+// their walk, give mj_ray's distances; most rays are spared the obstacles' geoms by their
+// bodies' spheres, and that must never cost a hit.
+TEST(EmbreeWorldSceneTest, EqualsMjRayWithObstaclesWalkingThroughTheWorld) {
+  const sim::RobotDescription robot = sim::RobotDescription::load(slamsim::test::robotYaml());
+  std::vector<sim::MovingObstacle> obstacles(3);
+  obstacles[0].name = "across";
+  obstacles[0].waypoints = {{2.0, 0.4}, {2.0, 2.2}};
+  obstacles[1].name = "round";
+  obstacles[1].mode = sim::PathMode::kLoop;
+  obstacles[1].waypoints = {{5.0, 0.8}, {6.5, 0.8}, {6.5, 3.5}, {5.0, 3.5}};
+  obstacles[1].speed = 1.4;
+  obstacles[2].name = "trolley";
+  obstacles[2].kind = sim::ObstacleKind::kCart;
+  obstacles[2].waypoints = {{1.5, 4.0}, {3.5, 6.5}};
+  obstacles[2].speed = 0.6;
+  sim::Scene scene = sim::Scene::create(slamsim::test::worldXml("living_room"), robot,
+                                        {0.95, 1.2, 0.0}, {}, obstacles);
+  const RayCaster embree(scene.model(), scene.data());
+  const RayCaster mujoco(scene.model(), scene.data(), 1, RayCasterBackend::kMujoco);
+  const std::vector<Eigen::Vector3d> directions = randomDirections(11, 4000);
+  int hits = 0;
+  for (int k = 0; k < 8; ++k) {
+    const double t = 1.7 * k;
+    scene.placeObstacles(t);
+    mj_kinematics(scene.model(), scene.data());
+    for (const sim::MovingObstacle& o : obstacles) {
+      const core::Pose2 at = sim::ObstaclePath(o).poseAt(t);
+      const Eigen::Vector3d origin(at.x - 0.8, at.y + 0.3, 0.2 + 0.15 * k);
+      hits += expectSameRanges(embree, mujoco, origin, directions,
+                               o.name + " at t = " + std::to_string(t));
+    }
+  }
+  EXPECT_GT(hits, 8 * 3 * 1500);
 }
 
 void expectSameClouds(const core::PointCloud& p, const core::PointCloud& q) {

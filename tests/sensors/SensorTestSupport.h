@@ -9,10 +9,12 @@
 
 namespace slamsim::sensors::test {
 
-// A scene of a test world with the robot at `start`, settled on its rollers.
-inline sim::Scene makeScene(const std::string& world, const core::Pose2& start = {}) {
+// A scene of a test world with the robot at `start`, settled on its rollers, and `obstacles`.
+inline sim::Scene makeScene(const std::string& world, const core::Pose2& start = {},
+                            const std::vector<sim::MovingObstacle>& obstacles = {}) {
   const sim::RobotDescription robot = sim::RobotDescription::load(slamsim::test::robotYaml());
-  return sim::Scene::create(slamsim::test::testWorldDir(world) + "/world.xml", robot, start, {});
+  return sim::Scene::create(slamsim::test::testWorldDir(world) + "/world.xml", robot, start, {},
+                            obstacles);
 }
 
 inline double mean(const std::vector<double>& v) {

@@ -15,8 +15,10 @@ namespace slamsim::sensors {
 // primitive: Embree's bounding volume hierarchy (in single precision, boxes padded outwards)
 // only selects candidates, and the distance itself comes from MuJoCo's own double-precision
 // test of that geom (mju_rayGeom, mj_rayMesh, mj_rayHfield). The result therefore equals
-// mj_ray's to the last bit. Planes (often infinite) and geoms of moving bodies are tested on
-// every ray at their current pose, so motion never needs the static scene rebuilt.
+// mj_ray's to the last bit. Planes (often infinite) and geoms of moving bodies (the moving
+// obstacles' mocap bodies among them) are tested on every ray at their current pose, so motion
+// never needs the static scene rebuilt; a moving body's geoms are only tested when the ray
+// crosses the sphere around them all, so a person of four geoms costs most rays one test.
 //
 // Which geoms take part follows mj_ray with flg_static = 1 and no excluded body: geoms whose
 // colour or material is fully transparent are left out, planes and height fields are always
@@ -37,11 +39,22 @@ class EmbreeWorldScene {
                  double* out) const;
 
   size_t staticGeomCount() const { return static_geoms_.size(); }
-  size_t testedOnEveryRay() const { return always_tested_.size(); }
+  // Planes and the geoms of moving bodies.
+  size_t testedOnEveryRay() const;
 
  private:
+  // The ray-visible geoms of one moving body, within `radius` of the body's origin.
+  struct MovingBody {
+    int body = -1;
+    double radius = 0.0;  // padded: a ray that misses this sphere misses every geom in it
+    std::vector<int> geoms;
+  };
+
   // The double-precision test of one geom at its pose in data_ (mj_ray's dispatch).
   double hitDistance(int geom, const double* origin, const double* direction) const;
+  // Whether the ray can meet a geom of `body` nearer than `nearest` (-1: no hit yet).
+  bool mayHit(const MovingBody& body, const double* origin, const double* direction,
+              double nearest) const;
   // The nearest hit among planes and moving geoms, or -1.
   double alwaysTestedDistance(const double* origin, const double* direction) const;
 
@@ -53,7 +66,8 @@ class EmbreeWorldScene {
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
   std::vector<int> static_geoms_;            // Embree primitive id -> geom id
-  std::vector<int> always_tested_;           // planes and geoms of moving bodies
+  std::vector<int> planes_;                  // tested on every ray
+  std::vector<MovingBody> moving_;           // tested when the ray crosses their sphere
   std::vector<std::array<float, 6>> boxes_;  // per primitive: padded lower and upper corners
 };
 
