@@ -130,6 +130,7 @@ if(SLAMSIM_WITH_SIM)
       harness/FaultReportTest.cpp
       harness/LiveRunTest.cpp
       harness/MessagePathTest.cpp
+      harness/ObstaclesConfigTest.cpp
       harness/RunMetricsTest.cpp
       harness/ScenarioConfigTest.cpp
       harness/ScenarioRunTest.cpp

@@ -1,5 +1,6 @@
 # Scenario files: loading, validation and the sensor registry. Needs the simulator.
 add_library(slamsim_scenario
+  src/ObstaclesConfig.cpp
   src/ScenarioConfig.cpp
   src/SensorsConfig.cpp
   src/SensorRegistry.cpp

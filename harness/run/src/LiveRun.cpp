@@ -24,7 +24,8 @@ LiveRun::LiveRun(const ScenarioConfig& config, const RunOptions& options)
       options_(options),
       wall_start_(std::chrono::steady_clock::now()),
       robot_(sim::RobotDescription::load(config.robot_yaml)),
-      scene_(sim::Scene::create(config.world_xml, robot_, config.start, config.physics)),
+      scene_(sim::Scene::create(config.world_xml, robot_, config.start, config.physics,
+                                config.obstacles.active)),
       drive_(scene_),
       commands_(config.drive),
       clock_(config.physics.dt),
@@ -110,7 +111,13 @@ void LiveRun::addObservers() {
 void LiveRun::advance(std::int64_t steps) {
   if (finished_) throw std::logic_error("LiveRun::advance after finish");
   const std::int64_t n = std::min(steps, total_steps_ - clock_.stepCount());
-  if (n > 0) clock_.run(n, [this] { scene_.step(); });
+  // The obstacles stand where they are at the time the step's state is seen (t_{k+1}).
+  if (n > 0) {
+    clock_.run(n, [this] {
+      scene_.placeObstacles(clock_.timeOfStep(clock_.stepCount() + 1));
+      scene_.step();
+    });
+  }
 }
 
 RunResult LiveRun::finish() {

@@ -233,6 +233,8 @@ ScenarioConfig loadScenario(const ConfigNode& root, const std::string& source,
       gt.getDouble("rate", config.ground_truth_rate, {0.0, 1.0 / config.physics.dt, true, false});
   gt.done();
   readSensors(root.child("sensors"), config, resources);
+  config.obstacles =
+      readObstacles(root.child("obstacles"), resources.worldDir(config.world) + "/obstacles.yaml");
   config.faults = readFaultPlan(root.child("faults"), config.duration,
                                 SensorRegistry::instance().faultTargets(config.sensors));
   const ConfigNode slam = root.child("slam");
@@ -290,6 +292,7 @@ nlohmann::ordered_json ScenarioConfig::toJson() const {
   }
   j["ground_truth"] = {{"rate", ground_truth_rate}};
   j["sensors"] = sensors.toJson();
+  if (obstacles.echoed()) j["obstacles"] = obstacles.toJson();
   if (!faults.empty()) j["faults"] = faults.toJson();
   j["slam"] = {{"pipeline", slam ? slam->name() : "none"}};
   if (slam) j["slam"].update(slam->settings->echo());

@@ -10,6 +10,7 @@
 
 #include "harness/faults/FaultPlan.h"
 #include "harness/results/Expectations.h"
+#include "harness/scenario/ObstaclesConfig.h"
 #include "harness/scenario/SensorsConfig.h"
 #include "sim/ResourceLocator.h"
 #include "sim/RouteFollower.h"
@@ -55,6 +56,7 @@ struct ScenarioConfig {
   double control_rate = 100.0;
   double ground_truth_rate = 50.0;
   SensorsConfig sensors;
+  ObstaclesConfig obstacles;       // people and carts walking their paths (`obstacles:`)
   std::optional<SlamChoice> slam;  // empty when no pipeline runs
   FaultPlan faults;                // empty without a `faults:` section
   ExpectConfig expect;
