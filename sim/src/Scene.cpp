@@ -16,6 +16,28 @@ int requireId(const mjModel* m, mjtObj type, const std::string& name, const char
   return id;
 }
 
+// The world, the robot and the obstacles' mocap bodies in one model.
+MujocoModel composeModel(const std::string& world_xml, const RobotDescription& robot,
+                         const PhysicsSettings& physics,
+                         const std::vector<MovingObstacle>& obstacles) {
+  // Each part compiles alone first: MuJoCo reports errors inside an <include> without the
+  // file's name or line, so a broken world would otherwise read as a broken scene.
+  MujocoModel::fromFile(world_xml);
+  const std::string what = world_xml + " with " + robot.mjcf_path;
+  const std::string bodies = movingObstaclesXml(obstacles);
+  MujocoModel composed =
+      MujocoModel::fromXmlString(composeSceneXml(world_xml, robot.mjcf_path, bodies), what);
+  if (physics.prune_contact_pairs) {
+    // A second compile with the exclusions the first one shows to be safe.
+    const std::string exclusions = contactExclusionXml(neverTouchingBodyPairs(composed.model()));
+    if (!exclusions.empty()) {
+      composed = MujocoModel::fromXmlString(
+          composeSceneXml(world_xml, robot.mjcf_path, bodies + exclusions), what);
+    }
+  }
+  return composed;
+}
+
 }  // namespace
 
 std::string composeSceneXml(const std::string& world_xml, const std::string& robot_xml,
@@ -35,22 +57,7 @@ Scene::Scene(MujocoModel mujoco, RobotDescription robot)
 Scene Scene::create(const std::string& world_xml, const RobotDescription& robot,
                     const core::Pose2& start, const PhysicsSettings& physics,
                     const std::vector<MovingObstacle>& obstacles) {
-  // Each part compiles alone first: MuJoCo reports errors inside an <include> without the
-  // file's name or line, so a broken world would otherwise read as a broken scene.
-  MujocoModel::fromFile(world_xml);
-  const std::string what = world_xml + " with " + robot.mjcf_path;
-  const std::string bodies = movingObstaclesXml(obstacles);
-  MujocoModel composed =
-      MujocoModel::fromXmlString(composeSceneXml(world_xml, robot.mjcf_path, bodies), what);
-  if (physics.prune_contact_pairs) {
-    // A second compile with the exclusions the first one shows to be safe.
-    const std::string exclusions = contactExclusionXml(neverTouchingBodyPairs(composed.model()));
-    if (!exclusions.empty()) {
-      composed = MujocoModel::fromXmlString(
-          composeSceneXml(world_xml, robot.mjcf_path, bodies + exclusions), what);
-    }
-  }
-  Scene scene(std::move(composed), robot);
+  Scene scene(composeModel(world_xml, robot, physics, obstacles), robot);
   for (const MovingObstacle& o : obstacles) {
     const int body = mj_name2id(scene.model(), mjOBJ_BODY, obstacleBodyName(o).c_str());
     scene.obstacles_.push_back({scene.model()->body_mocapid[body], ObstaclePath(o), o.z});
