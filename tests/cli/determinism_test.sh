@@ -46,6 +46,15 @@ for f in estimate.tum estimate_online.tum particles.csv particles_initial.png pa
   cmp "$work/p1/$f" "$work/p2/$f"
 done
 cmp <(strip_timing "$work/p1/metrics.json") <(strip_timing "$work/p2/metrics.json")
+# People and a cart walking through the corridor (mocap bodies placed from the time alone),
+# seen by the lidar of a recorded run.
+people="$(dirname "$scenario")/office_corridor_people.yaml"
+"$bin" run "$people" --set duration=20 --set "expect={}" --record-sensors --out "$work/m1" >/dev/null
+"$bin" run "$people" --set duration=20 --set "expect={}" --record-sensors --out "$work/m2" >/dev/null
+for f in estimate.tum map.pgm gt.tum run.json sensors/log.clf sensors/slam_inputs.bin; do
+  cmp "$work/m1/$f" "$work/m2/$f"
+done
+cmp <(strip_timing "$work/m1/metrics.json") <(strip_timing "$work/m2/metrics.json")
 # The seed is echoed in run.json, so another seed gives another run.json.
 ! cmp -s "$work/a/run.json" "$work/c/run.json"
 echo "1 passed, 0 failed"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # sensors.raycaster: embree (the default) and mujoco (mj_ray, the reference) give byte-identical
-# outputs: every file of a run with every sensor recorded, and of a SLAM run. run.json differs
-# only in the echoed choice, metrics.json only in its timing block (report.html shows both).
+# outputs: every file of a run with every sensor recorded, of a SLAM run and of a run with people
+# walking past the robot. run.json differs only in the echoed choice, metrics.json only in its
+# timing block (report.html shows both).
 set -eu
 bin=$1
 scenarios=$2
@@ -37,4 +38,10 @@ compare_runs "$work/all_embree" "$work/all_mujoco"
 "$bin" run "$scenarios/living_room_slam.yaml" --set duration=40 --set "expect={}" --set sensors.raycaster=mujoco \
   --out "$work/slam_mujoco" >/dev/null
 compare_runs "$work/slam_embree" "$work/slam_mujoco"
-echo "2 passed, 0 failed"
+# People and a cart walking past: moving geoms tested per ray, behind their bodies' spheres.
+people=(--set duration=20 --set "expect={}" --record-sensors)
+"$bin" run "$scenarios/office_corridor_people.yaml" "${people[@]}" --out "$work/people_embree" >/dev/null
+"$bin" run "$scenarios/office_corridor_people.yaml" "${people[@]}" --set sensors.raycaster=mujoco \
+  --out "$work/people_mujoco" >/dev/null
+compare_runs "$work/people_embree" "$work/people_mujoco"
+echo "3 passed, 0 failed"
