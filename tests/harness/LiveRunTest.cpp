@@ -8,6 +8,7 @@
 #include "harness/run/LiveRun.h"
 #include "harness/run/ScenarioRunner.h"
 #include "harness/scenario/ScenarioConfig.h"
+#include "sim/ObstaclePath.h"
 
 namespace slamsim::harness {
 namespace {
@@ -41,6 +42,27 @@ TEST(LiveRunTest, AdvancingInOddChunksGivesWhatRunScenarioGives) {
   expectSamePoses(whole.ground_truth, stepped.ground_truth);
   expectSamePoses(whole.estimate, stepped.estimate);
   EXPECT_TRUE(run.driveLog().empty());  // the route follower drove; nothing to replay
+}
+
+// What the sensors see after each step is the obstacles at the run's time, wherever a chunk ends.
+TEST(LiveRunTest, ObstaclesStandWhereTheirPathsHaveThemAtTheRunsTime) {
+  const ScenarioConfig c = loadScenario(
+      test::sourceDir() + "/scenarios/living_room_slam.yaml",
+      {"duration=2", "expect={}", "obstacles={w: {kind: person, waypoints: [[2, 2], [5, 2]]}}"},
+      kResources);
+  ASSERT_EQ(c.obstacles.active.size(), 1u);
+  const sim::ObstaclePath path(c.obstacles.active.front());
+  LiveRun run(c, {});
+  const mjModel* m = run.liveScene().model();
+  const int body = mj_name2id(m, mjOBJ_BODY, "obstacle_w");
+  ASSERT_GE(body, 0);
+  for (const std::int64_t chunk : {0, 1, 36, 250}) {
+    run.advance(chunk);
+    const core::Pose2 expected = path.poseAt(run.time());
+    EXPECT_DOUBLE_EQ(run.liveScene().data()->xpos[3 * body], expected.x) << run.time();
+    EXPECT_DOUBLE_EQ(run.liveScene().data()->xpos[3 * body + 1], expected.y) << run.time();
+  }
+  EXPECT_GT(run.time(), 0.5);
 }
 
 TEST(LiveRunTest, ATakeOverIsLoggedAtItsTicksAndItsCommandsReplayIt) {
