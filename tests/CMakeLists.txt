@@ -102,6 +102,8 @@ if(SLAMSIM_WITH_SIM)
       sim/FloorPlanTest.cpp
       sim/LockstepSchedulerTest.cpp
       sim/MecanumKinematicsTest.cpp
+      sim/MovingObstacleTest.cpp
+      sim/ObstaclePathTest.cpp
       sim/RouteFollowerTest.cpp
       sim/RobotDescriptionTest.cpp
       sim/SceneTest.cpp
@@ -114,6 +116,7 @@ if(SLAMSIM_WITH_SIM)
       sensors/Lidar2dSensorTest.cpp
       sensors/Lidar3dSensorTest.cpp
       sensors/NoiseTest.cpp
+      sensors/ObstacleSensingTest.cpp
       sensors/RangeNoiseTest.cpp
       sensors/RgbdCameraTest.cpp
       sensors/TotalStationSensorTest.cpp
@@ -131,6 +134,7 @@ if(SLAMSIM_WITH_SIM)
       harness/FaultReportTest.cpp
       harness/LiveRunTest.cpp
       harness/MessagePathTest.cpp
+      harness/ObstaclesConfigTest.cpp
       harness/RunMetricsTest.cpp
       harness/ScenarioConfigTest.cpp
       harness/ScenarioRunTest.cpp

@@ -54,6 +54,17 @@ class FieldReader {
   void operator()(const char* key, std::string& value, const std::vector<std::string>& allowed) {
     value = node_.getString(key, value, allowed);
   }
+  // A non-empty list of [x, y] points (a path's waypoints).
+  void operator()(const char* key, std::vector<std::array<double, 2>>& value) {
+    if (node_.has(key)) value = node_.requirePoints(key);
+  }
+  // A fixed-length list of numbers, each in `range` (a box's size).
+  template <size_t N>
+  void operator()(const char* key, std::array<double, N>& value, Range range = Range::any()) {
+    const std::vector<double> read =
+        node_.getNumbers(key, std::vector<double>(value.begin(), value.end()), N, range);
+    std::copy(read.begin(), read.end(), value.begin());
+  }
   // A key echoed only when its value is not `unset` (FieldEcho), so configurations written
   // before the key existed keep their echo, and the hash sweeps name their runs by.
   template <class T, class... Validation>
