@@ -158,6 +158,10 @@ if(SLAMSIM_WITH_SIM)
                    ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_resources ${CMAKE_SOURCE_DIR})
   slamsim_cli_test(cli.bad_logs bad_logs_test.sh ${CMAKE_CURRENT_SOURCE_DIR})
   slamsim_cli_test(cli.faults faults_test.sh ${CMAKE_SOURCE_DIR}/scenarios/living_room_faults.yaml)
+  # Real robots' odometry stalls and spikes: the graph front end must hold through both.
+  slamsim_cli_test(cli.odometry_faults expectations_hold_test.sh
+                   ${CMAKE_SOURCE_DIR}/scenarios/living_room_odometry_stall.yaml
+                   ${CMAKE_SOURCE_DIR}/scenarios/living_room_odometry_spike.yaml)
   slamsim_cli_test(cli.outputs_survive outputs_survive_test.sh ${CMAKE_SOURCE_DIR})
   slamsim_cli_test(cli.basics basics_test.sh)
   slamsim_cli_test(cli.determinism determinism_test.sh
