@@ -57,6 +57,7 @@ slamsim_test(slam_core_tests
     slam_core/MotionPriorTest.cpp
     slam_core/LidarOdometryTest.cpp
     slam_core/PathUncertaintyTest.cpp
+    slam_core/SeenFreeSpaceTest.cpp
     slam_core/PoseEkf2dTest.cpp
     slam_core/InertialOdometryEkf2dTest.cpp
     slam_core/EkfOdometryTest.cpp
@@ -162,6 +163,9 @@ if(SLAMSIM_WITH_SIM)
   slamsim_cli_test(cli.odometry_faults expectations_hold_test.sh
                    ${CMAKE_SOURCE_DIR}/scenarios/living_room_odometry_stall.yaml
                    ${CMAKE_SOURCE_DIR}/scenarios/living_room_odometry_spike.yaml)
+  # People and a cart moving along the corridor: the front end that rejects moving points.
+  slamsim_cli_test(cli.moving_people expectations_hold_test.sh
+                   ${CMAKE_SOURCE_DIR}/scenarios/office_corridor_people.yaml)
   slamsim_cli_test(cli.outputs_survive outputs_survive_test.sh ${CMAKE_SOURCE_DIR})
   slamsim_cli_test(cli.basics basics_test.sh)
   slamsim_cli_test(cli.determinism determinism_test.sh

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -111,6 +112,47 @@ TEST(LidarOdometryTest, AScanOfWhichTooLittleFindsTheMapIsRefused) {
       expectNear(pose, {2.0, 2.0, 0.0}, 1e-9);  // the prior stands
       EXPECT_EQ(lo.refusedMatches(), 1);
     }
+  }
+}
+
+// The synthetic room with a person (a 0.2 m disc) walking from (4, 3) to (4, 0.6) at 1 m/s.
+LidarScan roomWithWalker(const Pose2& sensor, double t) {
+  const Eigen::Vector2d person(4.0, 3.0 - std::min(2.4, t));
+  LidarScan scan = test::roomScanAt(sensor);
+  for (size_t i = 0; i < scan.ranges.size(); ++i) {
+    const double a = sensor.yaw + scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    const Eigen::Vector2d d(std::cos(a), std::sin(a));
+    const Eigen::Vector2d o = Eigen::Vector2d(sensor.x, sensor.y) - person;
+    const double b = o.dot(d), c = o.squaredNorm() - 0.04, disc = b * b - c;
+    if (disc < 0.0) continue;
+    const double hit = -b - std::sqrt(disc);
+    if (hit > 0.0 && hit < scan.ranges[i]) scan.ranges[i] = hit;
+  }
+  scan.time = t;
+  return scan;
+}
+
+TEST(LidarOdometryTest, PointsOnAPersonWalkingByLeaveTheMatchAndTheMap) {
+  for (const bool reject : {false, true}) {
+    LidarOdometrySettings settings;
+    settings.reject_moving = reject;
+    settings.key_distance = 0.05;  // a key scan at every stride
+    LidarOdometry lo(settings);
+    const Pose2 start{1.5, 2.0, 0.0};
+    lo.setInitialPose(start);
+    Pose2 estimate;
+    for (int k = 0; k < 25; ++k) {
+      const Pose2 truth{1.5 + 0.06 * k, 2.0, 0.0};
+      estimate = lo.process(roomWithWalker(truth, 0.1 * k), std::nullopt, {});
+    }
+    if (reject) {
+      EXPECT_GT(lo.movingScanPoints(), 0u);
+      EXPECT_GT(lo.removedMapPoints(), 0u);
+    } else {
+      EXPECT_EQ(lo.movingScanPoints(), 0u);
+      EXPECT_EQ(lo.removedMapPoints(), 0u);
+    }
+    expectNear(estimate, {1.5 + 0.06 * 24, 2.0, 0.0}, 0.02);
   }
 }
 

@@ -224,6 +224,8 @@ std::vector<PipelineCounter> GraphSlamPipeline::counters() const {
           {"front_end_recovered_matches", static_cast<double>(front_end_.recoveredMatches())},
           {"stale_odometry_readings", static_cast<double>(prior.staleReadings())},
           {"rejected_odometry_readings", static_cast<double>(prior.rejectedReadings())},
+          {"front_end_moving_scan_points", static_cast<double>(front_end_.movingScanPoints())},
+          {"front_end_removed_map_points", static_cast<double>(front_end_.removedMapPoints())},
           {"optimization_time_s", optimization_seconds_, true},
           {"last_optimization_time_s", last_optimization_seconds_, true},
           {"loop_search_time_s", search.seconds, true}};

@@ -25,7 +25,9 @@ std::vector<PipelineCounter> LidarOdometryPipeline::counters() const {
           {"refused_matches", static_cast<double>(lo.refusedMatches())},
           {"recovered_matches", static_cast<double>(lo.recoveredMatches())},
           {"stale_odometry_readings", static_cast<double>(lo.motionPrior().staleReadings())},
-          {"rejected_odometry_readings", static_cast<double>(lo.motionPrior().rejectedReadings())}};
+          {"rejected_odometry_readings", static_cast<double>(lo.motionPrior().rejectedReadings())},
+          {"moving_scan_points", static_cast<double>(lo.movingScanPoints())},
+          {"removed_map_points", static_cast<double>(lo.removedMapPoints())}};
 }
 
 }  // namespace slamsim::core

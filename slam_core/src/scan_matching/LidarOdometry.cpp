@@ -1,5 +1,6 @@
 #include "slam_core/scan_matching/LidarOdometry.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace slamsim::core {
@@ -8,7 +9,9 @@ LidarOdometry::LidarOdometry(const LidarOdometrySettings& settings)
     : settings_(settings),
       map_(settings.key_scans, settings.voxel),
       correlative_(settings.correlative),
-      prior_(settings.motion_prior) {}
+      prior_(settings.motion_prior),
+      free_space_(settings.free_space_scans, settings.free_space_margin,
+                  settings.free_space_margin_per_m) {}
 
 std::vector<Eigen::Vector2d> LidarOdometry::scanPoints(const LidarScan& scan,
                                                        const std::optional<Twist2>& velocity,
@@ -47,6 +50,7 @@ void LidarOdometry::addKey(const std::vector<Eigen::Vector2d>& points, const Pos
   map_.addKeyScan(std::move(world));
   correlative_stale_ = true;
   recovery_stale_ = true;
+  if (settings_.reject_moving && pending_scan_ != nullptr) free_space_.add(*pending_scan_, laser);
   last_key_ = base_pose;
 }
 
@@ -59,7 +63,25 @@ IcpResult LidarOdometry::match(const LidarScan& scan, const Pose2& predicted_bas
   return result;
 }
 
-IcpResult LidarOdometry::matchFrom(const Pose2& predicted_base, const Pose2& laser_in_base) {
+IcpPrior LidarOdometry::odometryPrior(const Pose2& predicted_base,
+                                      const Pose2& laser_in_base) const {
+  const Pose2 step = pose_.between(predicted_base);
+  const double translation = settings_.prior_sigma_translation +
+                             settings_.prior_sigma_translation_per_m * std::hypot(step.x, step.y);
+  const double rotation =
+      settings_.prior_sigma_rotation + settings_.prior_sigma_rotation_per_rad * std::abs(step.yaw);
+  // In the units of the point residuals: the points' variance (the Huber scale squared) over
+  // the prior's.
+  const double points = settings_.icp.huber * settings_.icp.huber;
+  IcpPrior prior;
+  prior.pose = predicted_base.compose(laser_in_base);
+  prior.information.diagonal() << points / (translation * translation),
+      points / (translation * translation), points / (rotation * rotation);
+  return prior;
+}
+
+IcpResult LidarOdometry::matchFrom(const Pose2& predicted_base, const Pose2& laser_in_base,
+                                   const IcpPrior* prior) {
   IcpResult result;
   result.pose = predicted_base;
   if (!initialised_) return result;
@@ -71,7 +93,7 @@ IcpResult LidarOdometry::matchFrom(const Pose2& predicted_base, const Pose2& las
     }
     guess = correlative_.match(pending_points_, guess);
   }
-  result = matchPointToLine(pending_points_, map_, guess, settings_.icp);
+  result = matchPointToLine(pending_points_, map_, guess, settings_.icp, prior);
   const Pose2 laser = result.pose;
   result.pose = laser.compose(laser_in_base.inverse());
   return result;
@@ -99,6 +121,32 @@ bool fitsBetter(const IcpResult& a, const IcpResult& b) {
 }
 
 }  // namespace
+
+bool LidarOdometry::rejectMoving(const LidarScan& scan, const Pose2& laser_pose) {
+  if (!settings_.reject_moving || free_space_.empty()) return false;
+  const double c = std::cos(laser_pose.yaw), s = std::sin(laser_pose.yaw);
+  const size_t before = pending_points_.size();
+  pending_points_.erase(std::remove_if(pending_points_.begin(), pending_points_.end(),
+                                       [&](const Eigen::Vector2d& p) {
+                                         const Eigen::Vector2d world(
+                                             c * p.x() - s * p.y() + laser_pose.x,
+                                             s * p.x() + c * p.y() + laser_pose.y);
+                                         return free_space_.seenThrough(world);
+                                       }),
+                        pending_points_.end());
+  moving_scan_points_ += before - pending_points_.size();
+  const size_t map_before = map_.size();
+  const bool removed = map_.removeIf([&](const Eigen::Vector2d& p) {
+    return SeenFreeSpace::seenThrough(scan, laser_pose, p, settings_.free_space_margin,
+                                      settings_.free_space_margin_per_m);
+  });
+  if (removed) {
+    removed_map_points_ += map_before - std::min(map_before, map_.size());
+    correlative_stale_ = true;
+    recovery_stale_ = true;
+  }
+  return removed || pending_points_.size() != before;
+}
 
 bool LidarOdometry::acceptable(const IcpResult& result, const Pose2& prior, double linear_bound,
                                double angular_bound) const {
@@ -139,11 +187,10 @@ std::optional<IcpResult> LidarOdometry::recover(const Pose2& prior, const Pose2&
   return refined;
 }
 
-Pose2 LidarOdometry::process(const LidarScan& scan, const std::optional<Pose2>& odometry,
-                             const Pose2& laser_in_base,
-                             const std::optional<Twist2>& base_velocity) {
-  const PriorPose prior = prior_.predict(scan.time, odometry);
-  const IcpResult result = match(scan, prior.pose, laser_in_base, base_velocity);
+Pose2 LidarOdometry::matchPending(const PriorPose& prior, const Pose2& laser_in_base,
+                                  const IcpPrior* wheels) {
+  const IcpResult result = matchFrom(prior.pose, laser_in_base, wheels);
+  if (initialised_ && !result.ok) ++failed_;
   std::optional<IcpResult> best;
   if (acceptable(result, prior.pose, settings_.max_correction, settings_.max_correction_angle)) {
     best = result;
@@ -158,17 +205,30 @@ Pose2 LidarOdometry::process(const LidarScan& scan, const std::optional<Pose2>& 
       best = other;
     }
   }
-  Pose2 pose = prior.pose;
-  if (best) {
-    pose = best->pose;
-  } else if (initialised_) {
-    if (result.ok) ++refused_;
-    if (const std::optional<IcpResult> recovered = recover(prior.pose, laser_in_base)) {
-      pose = recovered->pose;
-      ++recovered_;
-    }
+  if (best) return best->pose;
+  if (!initialised_) return prior.pose;
+  if (result.ok) ++refused_;
+  if (const std::optional<IcpResult> recovered = recover(prior.pose, laser_in_base)) {
+    ++recovered_;
+    return recovered->pose;
   }
+  return prior.pose;
+}
+
+Pose2 LidarOdometry::process(const LidarScan& scan, const std::optional<Pose2>& odometry,
+                             const Pose2& laser_in_base,
+                             const std::optional<Twist2>& base_velocity) {
+  const PriorPose prior = prior_.predict(scan.time, odometry);
+  pending_points_ = scanPoints(scan, base_velocity, laser_in_base);
+  IcpPrior wheels;
+  const bool weighted = settings_.odometry_prior && prior.source == PriorSource::kOdometry;
+  if (weighted) wheels = odometryPrior(prior.pose, laser_in_base);
+  // What moved is told from the prior, before it can pull the match along.
+  if (initialised_) rejectMoving(scan, prior.pose.compose(laser_in_base));
+  const Pose2 pose = matchPending(prior, laser_in_base, weighted ? &wheels : nullptr);
+  pending_scan_ = &scan;
   commit(pose, laser_in_base);
+  pending_scan_ = nullptr;
   prior_.commit(scan.time, pose_);
   return pose_;
 }

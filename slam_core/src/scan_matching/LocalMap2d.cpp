@@ -1,6 +1,7 @@
 #include "slam_core/scan_matching/LocalMap2d.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <nanoflann.hpp>
@@ -70,6 +71,17 @@ void LocalMap2d::addKeyScan(std::vector<Eigen::Vector2d> points) {
   key_scans_.push_back(std::move(points));
   while (key_scans_.size() > max_key_scans_) key_scans_.pop_front();
   rebuild();
+}
+
+bool LocalMap2d::removeIf(const std::function<bool(const Eigen::Vector2d&)>& drop) {
+  bool removed = false;
+  for (std::vector<Eigen::Vector2d>& scan : key_scans_) {
+    const size_t before = scan.size();
+    scan.erase(std::remove_if(scan.begin(), scan.end(), drop), scan.end());
+    removed |= scan.size() != before;
+  }
+  if (removed) rebuild();
+  return removed;
 }
 
 void LocalMap2d::rebuild() {

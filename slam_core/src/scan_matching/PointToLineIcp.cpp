@@ -6,7 +6,7 @@
 namespace slamsim::core {
 
 IcpResult matchPointToLine(const std::vector<Eigen::Vector2d>& scan_points, const LocalMap2d& map,
-                           const Pose2& guess, const IcpSettings& settings) {
+                           const Pose2& guess, const IcpSettings& settings, const IcpPrior* prior) {
   IcpResult result;
   result.pose = guess;
   if (map.empty() || scan_points.empty()) return result;
@@ -54,6 +54,12 @@ IcpResult matchPointToLine(const std::vector<Eigen::Vector2d>& scan_points, cons
     result.matches = matches;
     result.iterations = it + 1;
     if (matches < settings.min_matches) break;
+    if (prior) {
+      const Eigen::Vector3d r(pose.x - prior->pose.x, pose.y - prior->pose.y,
+                              normalizeAngle(pose.yaw - prior->pose.yaw));
+      H += prior->information;
+      g += prior->information * r;
+    }
     result.rms = std::sqrt(weighted_sq / weight_sum);
     const double sigma2 = std::max(weighted_sq / std::max(1, matches - 3), 1e-6);
     result.covariance = sigma2 * (H + 1e-9 * Eigen::Matrix3d::Identity()).inverse();

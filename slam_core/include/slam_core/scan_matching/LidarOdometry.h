@@ -14,6 +14,7 @@
 #include "slam_core/scan_matching/LocalMap2d.h"
 #include "slam_core/scan_matching/MotionPrior.h"
 #include "slam_core/scan_matching/PointToLineIcp.h"
+#include "slam_core/scan_matching/SeenFreeSpace.h"
 
 namespace slamsim::core {
 
@@ -44,6 +45,24 @@ struct LidarOdometrySettings {
   double recovery_window = 1.0;          // m, half-width in x and y
   double recovery_angular_window = 0.6;  // rad
   double recovery_min_score = 0.4;       // mean point likelihood of the best pose
+  // A checked odometry step is also a prior in the match, with sigma = base + per_m * step
+  // length (translation, both axes) and base + per_rad * |turn| (rotation): where the scene
+  // leaves the pose free (a corridor's axis) the wheels decide; elsewhere the scan's hundreds
+  // of points outweigh it. Off: odometry only seeds the match.
+  bool odometry_prior = true;
+  // Points on what moves: a scan point in space one of the last free_space_scans key scans saw
+  // through is left out of the match and the map, and map points the scan sees through leave
+  // the map (SeenFreeSpace); the margin grows by margin_per_m of the range.
+  // Off by default: on the Freiburg ACES log it removes enough static structure (glass, door
+  // edges, 1-degree beams at grazing angles) to cost graph 4 mm of relations error.
+  bool reject_moving = false;
+  size_t free_space_scans = 5;
+  double free_space_margin = 0.3;  // m
+  double free_space_margin_per_m = 0.03;
+  double prior_sigma_translation = 0.02;  // m
+  double prior_sigma_translation_per_m = 0.05;
+  double prior_sigma_rotation = 0.01;  // rad
+  double prior_sigma_rotation_per_rad = 0.05;
 
   // The scenario keys of lidar_odom's slam: section (config/ConfigFields.h).
   template <class Fields>
@@ -64,6 +83,15 @@ struct LidarOdometrySettings {
     f("recovery_window", recovery_window, Range::nonNegative());
     f("recovery_angular_window", recovery_angular_window, Range::closed(0.0, M_PI));
     f("recovery_min_score", recovery_min_score, Range::closed(0.0, 1.0));
+    f("odometry_prior", odometry_prior);
+    f("reject_moving", reject_moving);
+    f("free_space_scans", free_space_scans, Range::closed(0, 100));
+    f("free_space_margin", free_space_margin, Range::nonNegative());
+    f("free_space_margin_per_m", free_space_margin_per_m, Range::nonNegative());
+    f("prior_sigma_translation", prior_sigma_translation, Range::positive());
+    f("prior_sigma_translation_per_m", prior_sigma_translation_per_m, Range::nonNegative());
+    f("prior_sigma_rotation", prior_sigma_rotation, Range::positive());
+    f("prior_sigma_rotation_per_rad", prior_sigma_rotation_per_rad, Range::nonNegative());
   }
 };
 
@@ -101,6 +129,9 @@ class LidarOdometry {
   int refusedMatches() const { return refused_; }
   int recoveredMatches() const { return recovered_; }
   const MotionPrior& motionPrior() const { return prior_; }
+  // Scan points left out as on something that moved, and map points removed as gone.
+  size_t movingScanPoints() const { return moving_scan_points_; }
+  size_t removedMapPoints() const { return removed_map_points_; }
   // Scan points in the sensor frame after range filtering and down-sampling. With a base
   // velocity and per-beam times, each point is first moved to where the sensor was at beam 0
   // (constant-velocity de-skew of a rotating scanner's motion distortion).
@@ -119,6 +150,10 @@ class LidarOdometry {
   Pose2 pose_;
   Pose2 last_key_;
   MotionPrior prior_;
+  SeenFreeSpace free_space_;
+  const LidarScan* pending_scan_ = nullptr;  // the scan being processed, for its key scan
+  size_t moving_scan_points_ = 0;
+  size_t removed_map_points_ = 0;
   std::unique_ptr<BranchAndBoundMatcher> recovery_;  // over the local map; rebuilt when stale
   bool recovery_stale_ = true;
   int failed_ = 0;
@@ -129,10 +164,19 @@ class LidarOdometry {
               const Pose2& laser_in_base);
   // ICP of the pending scan points from a predicted base pose (after the correlative search,
   // with that matcher).
-  IcpResult matchFrom(const Pose2& predicted_base, const Pose2& laser_in_base);
+  IcpResult matchFrom(const Pose2& predicted_base, const Pose2& laser_in_base,
+                      const IcpPrior* prior = nullptr);
+  // The odometry step from the last pose to `predicted_base` as a prior on the sensor pose.
+  IcpPrior odometryPrior(const Pose2& predicted_base, const Pose2& laser_in_base) const;
   // The match passed its checks against the prior (both base poses).
   bool acceptable(const IcpResult& result, const Pose2& prior, double linear_bound,
                   double angular_bound) const;
+  // Leaves out of the pending points those on something that moved, and out of the map what
+  // the scan at `laser_pose` sees through; true when anything went.
+  bool rejectMoving(const LidarScan& scan, const Pose2& laser_pose);
+  // The pending points matched from the prior: its pose, the rejected odometry step's, or the
+  // wide search's, whichever passes the checks and fits best; failing all, the prior.
+  Pose2 matchPending(const PriorPose& prior, const Pose2& laser_in_base, const IcpPrior* wheels);
   // The wide search around the prior after a refused match; nullopt when it fails too.
   std::optional<IcpResult> recover(const Pose2& prior, const Pose2& laser_in_base);
 };

@@ -29,11 +29,21 @@ struct IcpResult {
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
 };
 
+// A Gaussian prior on the sensor pose: the wheels' word where the scene says little (the axis
+// of a featureless corridor). `information` is in the units of the point residuals' sum, i.e.
+// the prior's inverse covariance times the points' variance.
+struct IcpPrior {
+  Pose2 pose;  // sensor pose in the map frame
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+};
+
 // Point-to-line ICP (Censi 2008 style, Gauss-Newton with a Huber loss): each scan point (sensor
 // frame) is paired with its nearest map point, and the residual is the distance along that
 // point's normal (point-to-point where the map is clutter without a line-like normal). Starts from
 // `guess` (the sensor pose predicted by odometry).
+// With `prior`, its term joins every Gauss-Newton step.
 IcpResult matchPointToLine(const std::vector<Eigen::Vector2d>& scan_points, const LocalMap2d& map,
-                           const Pose2& guess, const IcpSettings& settings = {});
+                           const Pose2& guess, const IcpSettings& settings = {},
+                           const IcpPrior* prior = nullptr);
 
 }  // namespace slamsim::core
