@@ -55,8 +55,9 @@ obstacles:
     waypoints: [[16.0, 1.55], [30.0, 1.55]]
     speed: 0.4
     size: [1.0, 0.6, 1.0]
-# Points on what moves are left out of the match and the map (off by default: see SLAM.md).
-slam: {pipeline: lidar_odom, reject_moving: true}
+# Points on what moves are left out of the match and the map, and the wheels hold the
+# corridor's axis (both off by default: see SLAM.md).
+slam: {pipeline: lidar_odom, reject_moving: true, odometry_prior: true}
 expect:
   route_complete: true
   ate_rmse_max: 0.1

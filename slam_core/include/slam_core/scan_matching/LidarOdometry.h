@@ -48,8 +48,9 @@ struct LidarOdometrySettings {
   // A checked odometry step is also a prior in the match, with sigma = base + per_m * step
   // length (translation, both axes) and base + per_rad * |turn| (rotation): where the scene
   // leaves the pose free (a corridor's axis) the wheels decide; elsewhere the scan's hundreds
-  // of points outweigh it. Off: odometry only seeds the match.
-  bool odometry_prior = true;
+  // of points outweigh it. Off by default: on the Freiburg Intel log, whose wheels are poor, it
+  // costs lidar_odom (0.18 -> 0.26 m), and sigmas loose enough to spare Intel cost ACES.
+  bool odometry_prior = false;
   // Points on what moves: a scan point in space one of the last free_space_scans key scans saw
   // through is left out of the match and the map, and map points the scan sees through leave
   // the map (SeenFreeSpace); the margin grows by margin_per_m of the range.
