@@ -33,7 +33,10 @@ add_library(slam_core
   src/mapping/OccupancyRaster.cpp
   src/mapping/ScanArchive.cpp
   src/messages/SlamMessage.cpp
+  src/odometry/DifferentialDriveOdometryModel.cpp
+  src/odometry/DriveKindDetector.cpp
   src/odometry/MecanumKinematics.cpp
+  src/odometry/MecanumOdometryModel.cpp
   src/odometry/OdometryBuffer.cpp
   src/odometry/WheelOdometry.cpp
   src/pipelines/EkfOdometryPipeline.cpp

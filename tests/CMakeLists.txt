@@ -60,6 +60,9 @@ slamsim_test(slam_core_tests
     slam_core/PoseEkf2dTest.cpp
     slam_core/InertialOdometryEkf2dTest.cpp
     slam_core/EkfOdometryTest.cpp
+    slam_core/MecanumOdometryModelTest.cpp
+    slam_core/DifferentialDriveOdometryModelTest.cpp
+    slam_core/DriveKindDetectorTest.cpp
     slam_core/Pose2Test.cpp
     slam_core/RelationsMetricTest.cpp
     slam_core/TrajectoryInterpolationTest.cpp

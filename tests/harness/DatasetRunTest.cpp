@@ -19,17 +19,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The robot's true pose along a 1 m circle in the room, one scan every 5 cm.
-core::Pose2 truePose(int i) {
+// The robot's true pose along a 1 m circle in the room, one scan every 5 cm: facing along the
+// circle (as any base drives), or with a fixed heading, strafing (as only a Mecanum base can).
+core::Pose2 truePose(int i, bool strafing = false) {
   const double a = 0.05 * i;
-  return {2.0 + std::cos(a), 2.0 + std::sin(a), core::normalizeAngle(a + M_PI / 2)};
+  return {2.0 + std::cos(a), 2.0 + std::sin(a),
+          strafing ? 0.3 : core::normalizeAngle(a + M_PI / 2)};
 }
 
 // Odometry in its own frame (it starts at (10, -5, 1), not at the robot's map pose) with a
 // 2 % scale error: what the pipelines must not depend on.
-core::Pose2 odometryPose(int i) {
+core::Pose2 odometryPose(int i, bool strafing = false) {
   const core::Pose2 odom_origin{10.0, -5.0, 1.0};
-  core::Pose2 step = truePose(0).between(truePose(i));
+  core::Pose2 step = truePose(0, strafing).between(truePose(i, strafing));
   step.x *= 1.02;
   step.y *= 1.02;
   return odom_origin.compose(step);
@@ -39,12 +41,12 @@ constexpr int kScans = 180;
 constexpr double kLaserX = 0.1;  // laser mounted 10 cm ahead of the base
 
 // FLASER lines: 180 beams, 1 degree steps from -90 degrees, the laser pose then the odometry.
-std::string syntheticLog() {
+std::string syntheticLog(bool strafing = false) {
   std::string text = "# synthetic room\n";
   char buf[64];
   for (int i = 0; i < kScans; ++i) {
-    const core::Pose2 laser_true = truePose(i).compose({kLaserX, 0.0, 0.0});
-    const core::Pose2 odom = odometryPose(i);
+    const core::Pose2 laser_true = truePose(i, strafing).compose({kLaserX, 0.0, 0.0});
+    const core::Pose2 odom = odometryPose(i, strafing);
     const core::Pose2 laser_odom = odom.compose({kLaserX, 0.0, 0.0});
     text += "FLASER 180";
     for (int b = 0; b < 180; ++b) {
@@ -109,6 +111,37 @@ TEST_F(DatasetRunTest, EveryPipelineWithoutImuRunsOnTheLog) {
     }
     EXPECT_GT(r.map.width(), 1);
   }
+}
+
+// ekf_le on a log says nothing of the robot: the odometry model is told from the log. The
+// circle driven facing along it is a differential drive's; driven with a fixed heading, the
+// base strafes and is a Mecanum base. Either way the path keeps its shape; a named model is
+// used as named.
+TEST_F(DatasetRunTest, EkfLeTellsTheDriveFromTheLog) {
+  auto differentialCounter = [](const DatasetResult& r) {
+    for (const core::PipelineCounter& c : r.counters) {
+      if (c.name == "differential_odometry") return c.value;
+    }
+    ADD_FAILURE() << "no differential_odometry counter";
+    return -1.0;
+  };
+  for (const bool strafing : {false, true}) {
+    DatasetOptions o = options("ekf_le");
+    o.log_path = (dir_ / (strafing ? "strafing.clf" : "circle.clf")).string();
+    std::ofstream(o.log_path) << syntheticLog(strafing);
+    const DatasetResult r = runDataset(o);
+    EXPECT_EQ(r.settings["odometry_model"], "auto");
+    EXPECT_EQ(differentialCounter(r), strafing ? 0.0 : 1.0);
+    const core::Pose2 first = core::toPose2(r.estimate.front());
+    for (int i = 0; i < kScans; i += 20) {
+      const core::Pose2 est = first.between(core::toPose2(r.estimate[i]));
+      const core::Pose2 truth = truePose(0, strafing).between(truePose(i, strafing));
+      EXPECT_LT(est.distanceTo(truth), 0.02) << "strafing " << strafing << " scan " << i;
+    }
+  }
+  DatasetOptions named = options("ekf_le");
+  named.overrides = {"odometry_model=mecanum"};
+  EXPECT_EQ(differentialCounter(runDataset(named)), 0.0);
 }
 
 TEST_F(DatasetRunTest, PipelineThatNeedsA3dLidarIsABadInput) {

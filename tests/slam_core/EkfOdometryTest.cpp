@@ -81,5 +81,42 @@ TEST(EkfOdometryTest, EkfLeiDeskewsWithTheGyroWhereTheWheelsSlip) {
   EXPECT_GT(wheels_only, 5.0 * with_gyro);
 }
 
+// Which odometry model predicts: `auto` takes the robot's drive when the run gives it, else
+// tells it from the increments (Mecanum until it has decided); a named model is kept whatever
+// the run says. Seen in the prediction's covariance: a differential drive's sideways step is
+// slip, trusted no more than itself, where the Mecanum model trusts a strafe to 4 %.
+TEST(EkfOdometryTest, OdometryModelFromTheSettingTheRobotOrTheData) {
+  auto ekfWith = [](OdometryModelSettings::Choice choice) {
+    EkfOdometrySettings settings;
+    settings.odometry.model = choice;
+    return EkfOdometry({0.0, 0.0, 0.0}, settings);
+  };
+  using Choice = OdometryModelSettings::Choice;
+  EkfOdometry detected = ekfWith(Choice::kAuto);
+  EXPECT_EQ(detected.drive(), DriveKind::kMecanum);
+  // 1.2 m straight ahead in 1 cm steps: no sideways travel, a differential drive.
+  for (int i = 0; i < 120; ++i) detected.addOdometry({0.01, 0.0, 0.0}, 0.02 * i);
+  EXPECT_EQ(detected.drive(), DriveKind::kDifferential);
+  const double before = detected.covariance()(1, 1);
+  detected.addOdometry({0.0, 0.05, 0.0}, 2.4);
+  const double floor = DifferentialDriveNoise{}.floor_xy;
+  EXPECT_NEAR(detected.covariance()(1, 1) - before, 0.05 * 0.05 + floor * floor, 1e-9);
+
+  EkfOdometry told = ekfWith(Choice::kAuto);
+  told.setDrive(DriveKind::kMecanum);
+  for (int i = 0; i < 120; ++i) told.addOdometry({0.01, 0.0, 0.0}, 0.02 * i);
+  EXPECT_EQ(told.drive(), DriveKind::kMecanum);
+  const double mecanum_before = told.covariance()(1, 1);
+  told.addOdometry({0.0, 0.05, 0.0}, 2.4);
+  EXPECT_LT(told.covariance()(1, 1) - mecanum_before, 0.1 * 0.05 * 0.05);
+
+  EkfOdometry named = ekfWith(Choice::kDifferential);
+  named.setDrive(DriveKind::kMecanum);
+  EXPECT_EQ(named.drive(), DriveKind::kDifferential);
+  EkfOdometry mecanum = ekfWith(Choice::kMecanum);
+  for (int i = 0; i < 120; ++i) mecanum.addOdometry({0.01, 0.0, 0.0}, 0.02 * i);
+  EXPECT_EQ(mecanum.drive(), DriveKind::kMecanum);
+}
+
 }  // namespace
 }  // namespace slamsim::core

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "SyntheticRoom.h"
+#include "slam_core/odometry/DifferentialDriveOdometryModel.h"
 #include "slam_core/pipelines/PipelineRegistry.h"
 
 namespace slamsim::core {
@@ -98,6 +99,44 @@ TEST(PipelineRegistryTest, BadSettingsAreConfigErrors) {
   } catch (const config::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("online_pose"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("weighted_mean"), std::string::npos) << e.what();
+  }
+}
+
+// ekf_le's and ekf_lei's odometry model: `auto` unless set, echoed with the differential
+// drive's noise, read back the same; a model it does not know, a negative alpha or an unknown
+// noise key is an error that names the key.
+TEST(PipelineRegistryTest, EkfOdometryModelSettings) {
+  for (const char* name : {"ekf_le", "ekf_lei"}) {
+    const PipelineEntry& entry = PipelineRegistry::instance().find(name);
+    const nlohmann::ordered_json defaults = readSettings(entry, "{}")->echo();
+    EXPECT_EQ(defaults["odometry_model"], "auto") << name;
+    EXPECT_EQ(defaults["differential_noise"]["alpha1"], DifferentialDriveNoise{}.alpha1);
+    const nlohmann::ordered_json set =
+        readSettings(entry, "{odometry_model: differential}",
+                     {"differential_noise.alpha3=0.2", "differential_noise.lateral=0.5"})
+            ->echo();
+    EXPECT_EQ(set["odometry_model"], "differential");
+    EXPECT_EQ(set["differential_noise"]["alpha3"], 0.2);
+    EXPECT_EQ(set["differential_noise"]["lateral"], 0.5);
+    EXPECT_EQ(set["differential_noise"]["alpha4"], DifferentialDriveNoise{}.alpha4);
+    EXPECT_EQ(readSettings(entry, set.dump())->echo(), set) << name;
+    EXPECT_EQ(readSettings(entry, "{odometry_model: mecanum}")->echo()["odometry_model"],
+              "mecanum");
+    try {
+      readSettings(entry, "{odometry_model: omni}");
+      ADD_FAILURE() << name << ": odometry_model: omni was accepted";
+    } catch (const config::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("odometry_model"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("differential"), std::string::npos) << e.what();
+    }
+    try {
+      readSettings(entry, "{}", {"differential_noise.alpha2=-1"});
+      ADD_FAILURE() << name << ": a negative alpha2 was accepted";
+    } catch (const config::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("differential_noise.alpha2"), std::string::npos)
+          << e.what();
+    }
+    EXPECT_THROW(readSettings(entry, "{differential_noise: {alpha5: 1}}"), config::ConfigError);
   }
 }
 

@@ -50,19 +50,5 @@ TEST(PoseEkf2dTest, YawInnovationIsWrappedAndGateRejects) {
   EXPECT_DOUBLE_EQ(gated.pose().x, 0.0);
 }
 
-// The Mecanum increment model: strafing is trusted less than driving forward, and driving
-// straight still grows the heading's uncertainty (roller wobble the wheels do not see).
-TEST(PoseEkf2dTest, MecanumIncrementCovariance) {
-  const Eigen::Matrix3d forward = mecanumOdometryCovariance({0.01, 0.0, 0.0});
-  EXPECT_NEAR(std::sqrt(forward(0, 0)), 0.02 * 0.01 + 1e-4, 1e-15);
-  EXPECT_NEAR(std::sqrt(forward(1, 1)), 0.01 * 0.01 + 1e-4, 1e-15);
-  EXPECT_NEAR(std::sqrt(forward(2, 2)), 0.1 * 0.01 + 1e-4, 1e-15);
-  const Eigen::Matrix3d strafe = mecanumOdometryCovariance({0.0, 0.01, 0.0});
-  EXPECT_GT(strafe(1, 1), forward(0, 0));
-  const Eigen::Matrix3d turn = mecanumOdometryCovariance({0.0, 0.0, 0.1});
-  EXPECT_NEAR(std::sqrt(turn(2, 2)), 0.03 * 0.1 + 1e-4, 1e-15);
-  EXPECT_EQ(turn(0, 1), 0.0);
-}
-
 }  // namespace
 }  // namespace slamsim::core

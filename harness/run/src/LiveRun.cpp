@@ -56,6 +56,7 @@ void LiveRun::createPipeline() {
   if (config_.slam) {
     // The harness shares the start frame: the map's origin is the start pose.
     pipeline = config_.slam->entry->create(*config_.slam->settings, config_.start, config_.seed);
+    pipeline->setDrive(robot_.drive());
     inputs = config_.slam->entry->inputs;
   }
   if (recorder_) {

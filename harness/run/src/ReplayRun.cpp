@@ -8,6 +8,7 @@
 #include "harness/outputs/SlamOutputs.h"
 #include "harness/run/SlamFeed.h"
 #include "sim/MujocoModel.h"
+#include "sim/RobotDescription.h"
 #include "slam_core/io/AtomicFile.h"
 #include "slam_core/pipelines/PipelineRegistry.h"
 
@@ -18,6 +19,7 @@ namespace {
 // What a replay needs of the recorded run's run.json.
 struct RecordedRun {
   std::string world;
+  std::string robot;
   core::Pose2 start;
   std::uint64_t seed = 0;
   nlohmann::ordered_json slam;          // the slam: section as it ran
@@ -42,6 +44,7 @@ RecordedRun readRecordedRun(const std::string& dir) {
     const nlohmann::ordered_json j = nlohmann::ordered_json::parse(in);
     const nlohmann::ordered_json& c = j.at("config");
     run.world = c.at("world").get<std::string>();
+    run.robot = c.value("robot", "mecanum");
     run.start = {c.at("start").at("x").get<double>(), c.at("start").at("y").get<double>(),
                  c.at("start").at("yaw").get<double>()};
     run.seed = j.at("seed").get<std::uint64_t>();
@@ -117,7 +120,10 @@ ReplayResult runReplay(const ReplayOptions& options, const sim::ResourceLocator&
   const SlamInputLog log = SlamInputLog::load(inputs);
   checkInputs(entry, log.counts(), options.run_dir);
 
-  SlamFeed feed(entry.create(*settings, run.start, replay.seed), entry.inputs, nullptr);
+  std::unique_ptr<core::SlamPipeline> pipeline = entry.create(*settings, run.start, replay.seed);
+  // The recording is of a simulated robot, whose drive its description gives.
+  pipeline->setDrive(sim::RobotDescription::load(resources.robotYaml(run.robot)).drive());
+  SlamFeed feed(std::move(pipeline), entry.inputs, nullptr);
   log.replay(feed);
   replay.inputs = log.counts();
   // The world without the robot: the same static surfaces the live run's map was scored on.

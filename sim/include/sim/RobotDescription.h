@@ -5,6 +5,7 @@
 #include <string>
 
 #include "slam_core/odometry/MecanumKinematics.h"
+#include "slam_core/odometry/OdometryModel.h"
 
 namespace slamsim::sim {
 
@@ -33,6 +34,9 @@ struct RobotDescription {
   RobotFootprint footprint;                    // measured from the MJCF
 
   core::MecanumKinematics kinematics() const { return {wheel_radius, lx, ly}; }
+  // How the base moves, for the SLAM pipelines' odometry model: robot.yaml describes four
+  // Mecanum wheels (kinematics()), so every robot is a Mecanum base.
+  core::DriveKind drive() const { return core::DriveKind::kMecanum; }
 
   // Reads and validates robots/<name>/robot.yaml, and checks it against its MJCF: the file
   // compiles, and the base body, wheel joints, actuators and mount sites it names exist. Throws

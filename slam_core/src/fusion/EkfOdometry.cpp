@@ -13,12 +13,29 @@ constexpr double kTurnHistory = 1.0;  // s of gyro turn kept for de-skewing (a s
 EkfOdometry::EkfOdometry(const Pose2& start, const EkfOdometrySettings& settings)
     : settings_(settings),
       pose_ekf_(start, Eigen::Matrix3d::Identity() * kStartSigma * kStartSigma),
-      matcher_(settings.lidar) {
+      matcher_(settings.lidar),
+      differential_(settings.odometry.differential) {
   if (settings.use_imu) inertial_.emplace(start, kStartSigma, settings.imu);
+  using Choice = OdometryModelSettings::Choice;
+  if (settings.odometry.model == Choice::kMecanum) drive_ = DriveKind::kMecanum;
+  if (settings.odometry.model == Choice::kDifferential) drive_ = DriveKind::kDifferential;
+}
+
+void EkfOdometry::setDrive(DriveKind drive) {
+  if (settings_.odometry.model == OdometryModelSettings::Choice::kAuto) drive_ = drive;
+}
+
+const OdometryModel& EkfOdometry::odometryModel(const Pose2& delta) {
+  if (!drive_) {
+    detector_.add(delta);
+    drive_ = detector_.decided();
+  }
+  if (drive() == DriveKind::kDifferential) return differential_;
+  return mecanum_;
 }
 
 void EkfOdometry::addOdometry(const Pose2& delta, double time) {
-  const Eigen::Matrix3d Q = mecanumOdometryCovariance(delta);
+  const Eigen::Matrix3d Q = odometryModel(delta).covariance(delta);
   if (!inertial_) {
     pose_ekf_.predict(delta, Q);
     return;

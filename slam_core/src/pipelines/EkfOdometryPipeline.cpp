@@ -24,7 +24,10 @@ PoseEstimate EkfOdometryPipeline::addScan(const LidarScan& scan, const Pose2& la
 }
 
 std::vector<PipelineCounter> EkfOdometryPipeline::counters() const {
-  return {{"rejected_matches", static_cast<double>(ekf_.rejected())}};
+  // Which model predicted at the end: what `auto` chose.
+  const bool differential = ekf_.drive() == DriveKind::kDifferential;
+  return {{"rejected_matches", static_cast<double>(ekf_.rejected())},
+          {"differential_odometry", differential ? 1.0 : 0.0}};
 }
 
 }  // namespace slamsim::core

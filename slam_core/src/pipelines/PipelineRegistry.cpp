@@ -22,8 +22,10 @@ PipelineRegistry makeRegistry() {
   r.add(makePipelineEntry<EkfLeSettings>(
       "ekf_le", "EKF of wheel odometry and scan matches",
       {{MessageKind::kOdometry, MessageKind::kLidar2d}, {}},
-      [](const EkfLeSettings&, const Pose2& origin, std::uint64_t) {
-        return std::make_unique<EkfOdometryPipeline>(EkfOdometrySettings{}, origin);
+      [](const EkfLeSettings& s, const Pose2& origin, std::uint64_t) {
+        EkfOdometrySettings settings;
+        settings.odometry = s.odometry;
+        return std::make_unique<EkfOdometryPipeline>(settings, origin);
       }));
   r.add(makePipelineEntry<EkfLeiSettings>(
       "ekf_lei", "EKF of IMU, wheel odometry and scan matches",
@@ -32,6 +34,7 @@ PipelineRegistry makeRegistry() {
         EkfOdometrySettings settings;
         settings.use_imu = true;
         settings.imu = s.imu_noise;
+        settings.odometry = s.odometry;
         return std::make_unique<EkfOdometryPipeline>(settings, origin);
       }));
   r.add(makePipelineEntry<GraphSlamSettings>(

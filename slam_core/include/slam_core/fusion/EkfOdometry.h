@@ -8,9 +8,31 @@
 #include "slam_core/fusion/PoseEkf2d.h"
 #include "slam_core/messages/ImuSample.h"
 #include "slam_core/messages/LidarScan.h"
+#include "slam_core/odometry/DifferentialDriveOdometryModel.h"
+#include "slam_core/odometry/DriveKindDetector.h"
+#include "slam_core/odometry/MecanumOdometryModel.h"
 #include "slam_core/scan_matching/LidarOdometry.h"
 
 namespace slamsim::core {
+
+// Which model says how far to trust the wheels (docs/SLAM.md): the one named, or with `auto`
+// the robot's drive when the run knows the robot (EkfOdometry::setDrive), else the drive
+// DriveKindDetector tells from the odometry.
+struct OdometryModelSettings {
+  enum class Choice { kAuto, kMecanum, kDifferential };
+  Choice model = Choice::kAuto;
+  DifferentialDriveNoise differential;
+
+  // The scenario keys of ekf_le's and ekf_lei's slam: section (config/ConfigFields.h).
+  template <class Fields>
+  void fields(Fields& f) {
+    f.choice("odometry_model", model,
+             {{"auto", Choice::kAuto},
+              {"mecanum", Choice::kMecanum},
+              {"differential", Choice::kDifferential}});
+    f.section("differential_noise", differential);
+  }
+};
 
 struct EkfOdometrySettings {
   bool use_imu = false;  // ekf_lei: gyro and accelerometer drive the prediction
@@ -19,6 +41,7 @@ struct EkfOdometrySettings {
   Eigen::Vector3d measurement_floor{0.002, 0.002, 0.002};  // sigma added to a match (m, m, rad)
   double gate = 1e9;  // Mahalanobis gate on matches; ICP already rejects what it cannot pair
   LidarOdometrySettings lidar;
+  OdometryModelSettings odometry;
 };
 
 // `ekf_le` (laser + encoder) and `ekf_lei` (laser + encoder + IMU): loosely coupled EKF fusion
@@ -34,6 +57,12 @@ struct EkfOdometrySettings {
 class EkfOdometry {
  public:
   EkfOdometry(const Pose2& start, const EkfOdometrySettings& settings = {});
+
+  // The robot's drive, when the run knows the robot (a simulated base): with odometry_model
+  // `auto` it chooses the model instead of the odometry. Before the first increment.
+  void setDrive(DriveKind drive);
+  // The drive whose odometry model predicts now (Mecanum until `auto` has decided).
+  DriveKind drive() const { return drive_.value_or(DriveKind::kMecanum); }
 
   // Wheel-odometry increment since the previous call, in the body frame of that call, ending
   // at `time`.
@@ -56,6 +85,8 @@ class EkfOdometry {
   void propagateTo(double time);
   // ekf_lei: the gyro's bias-corrected turn accumulated up to `time` (interpolated).
   double turnAt(double time) const;
+  // The model for this increment; `auto` without a known drive first shows it to the detector.
+  const OdometryModel& odometryModel(const Pose2& delta);
 
   EkfOdometrySettings settings_;
   PoseEkf2d pose_ekf_;
@@ -65,6 +96,10 @@ class EkfOdometry {
   double turn_ = 0.0;
   std::deque<std::pair<double, double>> turn_history_;  // (time, turn_)
   LidarOdometry matcher_;
+  MecanumOdometryModel mecanum_;
+  DifferentialDriveOdometryModel differential_;
+  std::optional<DriveKind> drive_;  // named by the setting, given by the run, or detected
+  DriveKindDetector detector_;
   int rejected_ = 0;
 };
 

@@ -26,8 +26,4 @@ class PoseEkf2d {
   Eigen::Matrix3d P_;
 };
 
-// Covariance of a wheel-odometry increment of a Mecanum base (body frame), growing with the
-// distance and angle travelled. Lateral motion relies on roller slip and is trusted less.
-Eigen::Matrix3d mecanumOdometryCovariance(const Pose2& delta);
-
 }  // namespace slamsim::core

@@ -8,18 +8,23 @@
 
 namespace slamsim::core {
 
-// ekf_le's keys: none yet beyond the pipeline's name.
+// ekf_le's keys: the odometry model.
 struct EkfLeSettings {
+  OdometryModelSettings odometry;
   template <class Fields>
-  void fields(Fields&) {}
+  void fields(Fields& f) {
+    odometry.fields(f);
+  }
 };
 
-// ekf_lei's keys: the filter's model of the IMU.
+// ekf_lei's keys: the filter's model of the IMU, and the odometry model.
 struct EkfLeiSettings {
   InertialNoise imu_noise;
+  OdometryModelSettings odometry;
   template <class Fields>
   void fields(Fields& f) {
     f.section("imu_noise", imu_noise);
+    odometry.fields(f);
   }
 };
 
@@ -30,6 +35,7 @@ class EkfOdometryPipeline : public SlamPipeline {
  public:
   EkfOdometryPipeline(const EkfOdometrySettings& settings, const Pose2& origin);
 
+  void setDrive(DriveKind drive) override { ekf_.setDrive(drive); }
   void addOdometry(const OdometryReading& reading) override;
   void addImu(const ImuSample& sample) override { ekf_.addImu(sample); }
   PoseEstimate addScan(const LidarScan& scan, const Pose2& laser_in_base) override;

@@ -10,6 +10,7 @@
 #include "slam_core/geometry/StampedPose3.h"
 #include "slam_core/mapping/OccupancyRaster.h"
 #include "slam_core/messages/SlamMessage.h"
+#include "slam_core/odometry/OdometryModel.h"
 
 namespace slamsim::core {
 
@@ -77,6 +78,10 @@ class SlamPipeline {
   // origin is its planar part (the origin the pipeline was created with) at this height and
   // attitude. Given before the first message.
   virtual void setStart3d(const Eigen::Isometry3d& base_at_start) { (void)base_at_start; }
+  // How the robot's base moves, when the run knows the robot (a simulated one); a recorded log
+  // does not say. Given before the first message, to pipelines whose odometry model depends on
+  // the base.
+  virtual void setDrive(DriveKind drive) { (void)drive; }
   // After the last message: a back end's final optimisation.
   virtual void finish() {}
 
