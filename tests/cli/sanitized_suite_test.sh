@@ -19,7 +19,7 @@ if [ "${2:-}" = --all ]; then skip=(); fi
 supp=$(cd "$(dirname "$0")" && pwd)/sanitizer_suppressions
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp"
-renders='RgbdCamera|cli.recording|cli.viewer|MessagePathTest.ARecordingHoldsWhatEachSensorDeclares'
+renders='RgbdCamera|cli.recording|cli.viewer|MessagePathTest.ARecordingHoldsWhatEachSensorDeclares|ObstacleSensingTest.TheCameraSeesAPersonBetweenItAndTheWall'
 long_drives='ScenarioRunTest.LidarOdometry3dFollowsTheParkingDeck'
 if [ "${2:-}" = --all ]; then long_drives='^$'; fi
 ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:check_initialization_order=1" \

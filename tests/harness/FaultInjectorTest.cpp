@@ -55,12 +55,13 @@ core::OdometryReading odometryAt(int i) {
 
 void expectSameReading(const core::OdometryReading& a, const core::OdometryReading& b,
                        const std::string& what) {
-  EXPECT_EQ(a.pose.x, b.pose.x) << what;
-  EXPECT_EQ(a.pose.y, b.pose.y) << what;
-  EXPECT_EQ(a.pose.yaw, b.pose.yaw) << what;
+  // To the last few bits: a compiler may contract 0.5 + 0.01 i differently in two places.
+  EXPECT_DOUBLE_EQ(a.pose.x, b.pose.x) << what;
+  EXPECT_DOUBLE_EQ(a.pose.y, b.pose.y) << what;
+  EXPECT_DOUBLE_EQ(a.pose.yaw, b.pose.yaw) << what;
   ASSERT_EQ(a.velocity.has_value(), b.velocity.has_value()) << what;
   if (a.velocity) {
-    EXPECT_EQ(a.velocity->wz, b.velocity->wz) << what;
+    EXPECT_DOUBLE_EQ(a.velocity->wz, b.velocity->wz) << what;
   }
 }
 
@@ -316,7 +317,7 @@ TEST(FaultInjectorTest, OdometrySpikeOffsetsExactlyOneReading) {
   const core::Pose2 offset = odometryAt(3).pose.between(out[3].pose);
   EXPECT_NEAR(std::hypot(offset.x, offset.y), 0.5, 1e-12);
   EXPECT_NEAR(std::abs(offset.yaw), 1.5, 1e-12);
-  EXPECT_EQ(out[3].velocity->wz, odometryAt(3).velocity->wz);  // only the pose is off
+  EXPECT_DOUBLE_EQ(out[3].velocity->wz, odometryAt(3).velocity->wz);  // only the pose is off
   EXPECT_EQ(faults.affected()[0], 1);
   // Into the spike or back out of it, the largest step is at least the spike's rotation.
   EXPECT_GE(faults.largestJumps()[0].rotation, 1.5 - 0.05);
