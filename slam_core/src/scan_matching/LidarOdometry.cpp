@@ -135,17 +135,16 @@ bool LidarOdometry::rejectMoving(const LidarScan& scan, const Pose2& laser_pose)
                                        }),
                         pending_points_.end());
   moving_scan_points_ += before - pending_points_.size();
-  const size_t map_before = map_.size();
-  const bool removed = map_.removeIf([&](const Eigen::Vector2d& p) {
+  const size_t removed = map_.removeIf([&](const Eigen::Vector2d& p) {
     return SeenFreeSpace::seenThrough(scan, laser_pose, p, settings_.free_space_margin,
                                       settings_.free_space_margin_per_m);
   });
-  if (removed) {
-    removed_map_points_ += map_before - std::min(map_before, map_.size());
+  if (removed > 0) {
+    removed_map_points_ += removed;
     correlative_stale_ = true;
     recovery_stale_ = true;
   }
-  return removed || pending_points_.size() != before;
+  return removed > 0 || pending_points_.size() != before;
 }
 
 bool LidarOdometry::acceptable(const IcpResult& result, const Pose2& prior, double linear_bound,

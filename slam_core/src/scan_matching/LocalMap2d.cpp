@@ -73,14 +73,14 @@ void LocalMap2d::addKeyScan(std::vector<Eigen::Vector2d> points) {
   rebuild();
 }
 
-bool LocalMap2d::removeIf(const std::function<bool(const Eigen::Vector2d&)>& drop) {
-  bool removed = false;
+size_t LocalMap2d::removeIf(const std::function<bool(const Eigen::Vector2d&)>& drop) {
+  size_t removed = 0;
   for (std::vector<Eigen::Vector2d>& scan : key_scans_) {
     const size_t before = scan.size();
     scan.erase(std::remove_if(scan.begin(), scan.end(), drop), scan.end());
-    removed |= scan.size() != before;
+    removed += before - scan.size();
   }
-  if (removed) rebuild();
+  if (removed > 0) rebuild();
   return removed;
 }
 

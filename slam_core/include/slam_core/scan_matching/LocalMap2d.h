@@ -19,8 +19,8 @@ class LocalMap2d {
 
   // Adds a key scan (points already in the map frame); the oldest beyond the limit drops out.
   void addKeyScan(std::vector<Eigen::Vector2d> points);
-  // Drops the key scans' points for which `drop` holds (what moved away); true when any went.
-  bool removeIf(const std::function<bool(const Eigen::Vector2d&)>& drop);
+  // Drops the key scans' points for which `drop` holds (what moved away); returns how many went.
+  size_t removeIf(const std::function<bool(const Eigen::Vector2d&)>& drop);
   bool empty() const { return points_.empty(); }
   size_t size() const { return points_.size(); }
 
