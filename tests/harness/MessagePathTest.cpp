@@ -26,20 +26,25 @@ struct CountingPipeline : core::SlamPipeline {
   std::map<std::string, int>* targets;
   std::vector<core::OdometryReading>* odometry;
 
-  void addOdometry(const core::OdometryReading& reading) override {
+  core::OnlineEstimate consume(const core::OdometryReading& reading) override {
     ++(*counts)[core::MessageKind::kOdometry];
     odometry->push_back(reading);
+    return {};
   }
-  void addImu(const core::ImuSample&) override { ++(*counts)[core::MessageKind::kImu]; }
-  core::PoseEstimate addScan(const core::LidarScan& scan, const core::Pose2&) override {
+  core::OnlineEstimate consume(const core::ImuSample&) override {
+    ++(*counts)[core::MessageKind::kImu];
+    return {};
+  }
+  core::OnlineEstimate consume(const core::ScanMessage& m) override {
     ++(*counts)[core::MessageKind::kLidar2d];
-    poses.push_back({scan.time, {}});
+    poses.push_back({m.scan.time, {}});
     return poses.back();
   }
-  void addTotalStation(const core::TotalStationMessage& m) override {
+  core::OnlineEstimate consume(const core::TotalStationMessage& m) override {
     ++(*counts)[core::MessageKind::kTotalStation];
     ++(*targets)[m.observation.target];
     EXPECT_GT((m.observation.position - m.station_position).norm(), 0.1);
+    return {};
   }
   std::vector<core::PoseEstimate> trajectory() const override { return poses; }
   core::OccupancyRaster map() const override { return {}; }

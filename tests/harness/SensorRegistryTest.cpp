@@ -4,6 +4,8 @@
 
 #include "TestPaths.h"
 #include "harness/scenario/SensorRegistry.h"
+#include "sensors_sim/ImuSensor.h"
+#include "sensors_sim/Lidar2dSensor.h"
 #include "sim/ResourceLocator.h"
 
 namespace slamsim::harness {
@@ -155,6 +157,24 @@ TEST(SensorRegistryTest, ChecksAcrossKeysNameTheKey) {
   EXPECT_NE(errorOf(r.find("total_station"), "{total_station: {station: TS9}}")
                 .find("total_station.station: no station 'TS9'"),
             std::string::npos);
+}
+
+// Each enabled sensor's config is kept under its name with its own type; asking for it with
+// another type is a programming error, not a silent "not enabled".
+TEST(SensorRegistryTest, SensorsConfigKeepsEachSensorUnderItsName) {
+  SensorsConfig sensors;
+  EXPECT_FALSE(sensors.enabled("imu"));
+  EXPECT_EQ(sensors.find<sensors::ImuConfig>("imu"), nullptr);
+  sensors::ImuConfig imu;
+  imu.rate = 123.0;
+  sensors.enable("imu", imu);
+  ASSERT_NE(sensors.find<sensors::ImuConfig>("imu"), nullptr);
+  EXPECT_EQ(sensors.find<sensors::ImuConfig>("imu")->rate, 123.0);
+  EXPECT_TRUE(sensors.enabled("imu"));
+  EXPECT_FALSE(sensors.enabled("lidar2d"));
+  EXPECT_THROW(sensors.find<sensors::Lidar2dConfig>("imu"), std::logic_error);
+  const SensorsConfig copy = sensors;
+  EXPECT_EQ(copy.find<sensors::ImuConfig>("imu")->rate, 123.0);
 }
 
 }  // namespace

@@ -63,7 +63,7 @@ LapDrive drive(const GmappingSettings& settings,
     }
     run.truth.push_back(kMapFrame.compose(pose));
     run.odometry.push_back(odometry);
-    run.pipeline->addOdometry({0.1 * i, odometry, std::nullopt});
+    run.pipeline->add(OdometryReading{0.1 * i, odometry, std::nullopt});
     LidarScan scan = test::roomScanAt(pose);
     scan.time = 0.1 * i;
     run.online.push_back(run.pipeline->addScan(scan, {}));
@@ -241,7 +241,7 @@ TEST(GmappingPipelineTest, WeightedMeanOnlinePoseChangesOnlyTheOnlinePoses) {
   // After the first scan the weights are equal: the mean of the drawn poses. The first online
   // pose of `best` is one of them (all equal weight: the first particle).
   GmappingPipeline first(mean, kMapFrame.compose(circlePose(0)), 17);
-  first.addOdometry({0.0, circlePose(0), std::nullopt});
+  first.add(OdometryReading{0.0, circlePose(0), std::nullopt});
   LidarScan scan = test::roomScanAt(circlePose(0));
   scan.time = 0.0;
   const Pose2 online = first.addScan(scan, {}).pose;

@@ -39,7 +39,7 @@ LoopDrive drive(const GraphSlamSettings& settings) {
   for (int i = 0; i < kScans; ++i) {
     const Pose2 pose = circlePose(i);
     run.truth.push_back(pose);
-    run.pipeline->addOdometry({0.1 * i, pose, std::nullopt});
+    run.pipeline->add(OdometryReading{0.1 * i, pose, std::nullopt});
     LidarScan scan = test::roomScanAt(pose);
     scan.time = 0.1 * i;
     run.online.push_back(run.pipeline->addScan(scan, {}));

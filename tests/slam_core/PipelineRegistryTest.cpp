@@ -150,11 +150,11 @@ TEST(PipelineRegistryTest, EveryPipelineRunsFromItsEntry) {
     auto settings = entry.read(config::ConfigNode::loadString("{}", "d"));
     std::unique_ptr<SlamPipeline> p = entry.create(*settings, origin, 0);
     for (int i = 0; i < 5; ++i) {
-      p->addOdometry({0.1 * i, {0.0, 0.0, 0.0}, Twist2{}});
+      p->add(OdometryReading{0.1 * i, {0.0, 0.0, 0.0}, Twist2{}});
       ImuSample imu;
       imu.time = 0.1 * i;
       imu.accel.z() = 9.81;
-      p->addImu(imu);
+      p->add(imu);
       LidarScan scan = test::roomScanAt(origin);
       scan.time = 0.1 * i;
       const PoseEstimate online = p->addScan(scan, {});

@@ -40,6 +40,10 @@ TEST(SlamMessageTest, StampIsTheMeasurementTime) {
   cloud.cloud.time = 3.0;
   EXPECT_EQ(stampOf(cloud), 3.0);
   EXPECT_EQ(stampOf(ImuSample{4.0, {}, {}}), 4.0);
+  RgbdFrame frame;
+  frame.time = 4.5;
+  EXPECT_EQ(stampOf(frame), 4.5);
+  EXPECT_EQ(stampOf(OdometryReading{0.5, {}, std::nullopt}), 0.5);
 }
 
 TEST(SlamMessageTest, KindSetsHoldWhatIsAdded) {
@@ -55,44 +59,63 @@ TEST(SlamMessageTest, KindSetsHoldWhatIsAdded) {
   EXPECT_TRUE(set == both);
 }
 
-// dispatch() calls the pipeline's method of the message's kind and passes its estimate on.
+// add() hands each message to the pipeline's consumer of its kind and passes its estimate on.
 struct Recorder : SlamPipeline {
   std::string calls;
-  void addOdometry(const OdometryReading&) override { calls += "O"; }
-  void addImu(const ImuSample&) override { calls += "I"; }
-  PoseEstimate addScan(const LidarScan& s, const Pose2& mount) override {
-    calls += "L";
-    return {s.time, mount};
+  OnlineEstimate consume(const OdometryReading&) override { return note("O"); }
+  OnlineEstimate consume(const ImuSample&) override { return note("I"); }
+  OnlineEstimate consume(const ScanMessage& m) override {
+    note("L");
+    return PoseEstimate{m.scan.time, m.laser_in_base};
   }
-  StampedPose3 addCloud(const PointCloud& c, const Eigen::Isometry3d&) override {
-    calls += "C";
+  OnlineEstimate consume(const CloudMessage& m) override {
+    note("C");
     StampedPose3 p;
-    p.time = c.time;
+    p.time = m.cloud.time;
     return p;
   }
-  void addTotalStation(const TotalStationMessage&) override { calls += "P"; }
-  void addRgbd(const RgbdFrame&) override { calls += "R"; }
+  OnlineEstimate consume(const TotalStationMessage&) override { return note("P"); }
+  OnlineEstimate consume(const RgbdFrame&) override { return note("R"); }
   std::vector<PoseEstimate> trajectory() const override { return {}; }
   OccupancyRaster map() const override { return {}; }
+  OnlineEstimate note(const char* call) {
+    calls += call;
+    return {};
+  }
 };
 
-TEST(SlamMessageTest, DispatchReachesTheMethodOfTheKind) {
+TEST(SlamMessageTest, AddReachesTheConsumerOfTheKind) {
   Recorder r;
-  EXPECT_TRUE(std::holds_alternative<std::monostate>(dispatch(r, OdometryReading{})));
-  dispatch(r, ImuSample{});
+  EXPECT_TRUE(std::holds_alternative<std::monostate>(r.add(OdometryReading{})));
+  r.add(ImuSample{});
   ScanMessage scan;
   scan.scan.time = 7.0;
   scan.laser_in_base = {0.1, 0.2, 0.3};
-  const OnlineEstimate e = dispatch(r, scan);
+  const OnlineEstimate e = r.add(scan);
   ASSERT_TRUE(std::holds_alternative<PoseEstimate>(e));
   EXPECT_EQ(std::get<PoseEstimate>(e).time, 7.0);
   EXPECT_EQ(std::get<PoseEstimate>(e).pose.yaw, 0.3);
   CloudMessage cloud;
   cloud.cloud.time = 8.0;
-  EXPECT_EQ(std::get<StampedPose3>(dispatch(r, cloud)).time, 8.0);
-  dispatch(r, TotalStationMessage{});
-  dispatch(r, RgbdFrame{});
-  EXPECT_EQ(r.calls, "OILCPR");
+  EXPECT_EQ(std::get<StampedPose3>(r.add(cloud)).time, 8.0);
+  EXPECT_EQ(r.addCloud(cloud.cloud, {}).time, 8.0);
+  r.add(TotalStationMessage{});
+  r.add(RgbdFrame{});
+  EXPECT_EQ(r.calls, "OILCCPR");
+}
+
+// A pipeline that does not take a kind of message ignores it; asking one for the estimate of
+// a scan kind it does not take is a programming error, reported as one.
+TEST(SlamMessageTest, KindsAPipelineDoesNotTakeAreIgnored) {
+  struct ScansOnly : SlamPipeline {
+    OnlineEstimate consume(const ScanMessage& m) override { return PoseEstimate{m.scan.time, {}}; }
+    std::vector<PoseEstimate> trajectory() const override { return {}; }
+    OccupancyRaster map() const override { return {}; }
+  } p;
+  EXPECT_TRUE(std::holds_alternative<std::monostate>(p.add(ImuSample{})));
+  EXPECT_TRUE(std::holds_alternative<std::monostate>(p.add(CloudMessage{})));
+  EXPECT_THROW(p.addCloud(PointCloud{}, {}), std::logic_error);
+  EXPECT_EQ(p.addScan(LidarScan{}, {}).time, 0.0);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <thread>
 #include <utility>
 
+#include "sensors_sim/RgbdCamera.h"
 #include "slam_core/io/AtomicFile.h"
 #include "slam_core/io/PngImage.h"
 
@@ -78,6 +79,13 @@ std::optional<double> speedAfterKey(int key, double speed) {
   }
 }
 
+// Whether the scenario's RGB-D camera renders colour, through an EGL context of its own beside
+// the window's.
+bool colourCamera(const harness::SensorsConfig& sensors) {
+  const auto* camera = sensors.find<sensors::RgbdConfig>("rgbd");
+  return camera != nullptr && camera->color;
+}
+
 }  // namespace
 
 ViewerSession::ViewerSession(const harness::ScenarioConfig& config, const ViewerOptions& options)
@@ -102,9 +110,9 @@ void ViewerSession::startRun() {
 
 SessionEnd ViewerSession::run() {
   startRun();
-  window_ = std::make_unique<ViewerWindow>(
-      run_->liveScene().model(), options_.width, options_.height, "slamsim view: " + config_.name,
-      kOverlayGeoms, config_.sensors.rgbd && config_.sensors.rgbd->color);
+  window_ = std::make_unique<ViewerWindow>(run_->liveScene().model(), options_.width,
+                                           options_.height, "slamsim view: " + config_.name,
+                                           kOverlayGeoms, colourCamera(config_.sensors));
   if (options_.follow) window_->follow(run_->liveScene().baseBody());
   Clock::time_point last = Clock::now();
   Clock::time_point rtf_since = last;

@@ -147,7 +147,8 @@ void runPipeline(const core::PipelineEntry& entry, const core::PipelineSettings&
     // The map frame is the first odometry pose; the filters integrate the monotonic time
     // (Intel's stamps jitter backwards), the outputs keep the original stamps.
     if (!pipeline) pipeline = entry.create(settings, m.odometry, options.seed);
-    if (uses_odometry) pipeline->addOdometry({m.monotonic_time, m.odometry, std::nullopt});
+    if (uses_odometry)
+      pipeline->add(core::OdometryReading{m.monotonic_time, m.odometry, std::nullopt});
     core::LidarScan scan = m.scan;
     scan.time = m.monotonic_time;
     online.push_back(pipeline->addScan(scan, m.odometry.between(m.laser)));

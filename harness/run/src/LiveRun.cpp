@@ -6,6 +6,7 @@
 
 #include "harness/faults/FaultReport.h"
 #include "harness/scenario/SensorRegistry.h"
+#include "sensors_sim/Lidar2dSensor.h"
 #include "sensors_sim/SiteFrame.h"
 #include "slam_core/geometry/StampedPose3.h"
 
@@ -199,9 +200,10 @@ MessageTruth LiveRun::truthNow() const {
 
 void LiveRun::show(const core::SlamMessage& message) {
   if (const auto* m = std::get_if<core::ScanMessage>(&message)) {
-    if (!config_.sensors.lidar2d) return;
+    const auto* lidar = config_.sensors.find<sensors::Lidar2dConfig>("lidar2d");
+    if (lidar == nullptr) return;
     const sensors::SiteFrame site =
-        sensors::SiteFrame::of(scene_.data(), scene_.mountSite(config_.sensors.lidar2d->mount));
+        sensors::SiteFrame::of(scene_.data(), scene_.mountSite(lidar->mount));
     live_.scan = m->scan;
     live_.laser_in_world.linear() = site.rotation;
     live_.laser_in_world.translation() = site.position;

@@ -48,7 +48,7 @@ void SlamFeed::scanTruth(double start, const core::Pose2& at_start, double end,
 void SlamFeed::message(const core::SlamMessage& message, const MessageTruth& truth) {
   if (log_) log_->message(message, truth);
   if (!pipeline_ || !inputs_.used().contains(core::kindOf(message))) return;
-  const core::OnlineEstimate estimate = core::dispatch(*pipeline_, message);
+  const core::OnlineEstimate estimate = pipeline_->add(message);
   if (const auto* e = std::get_if<core::PoseEstimate>(&estimate)) keepOnline2d(*e, truth);
   if (const auto* e = std::get_if<core::StampedPose3>(&estimate)) keepOnline3d(*e, truth);
 }

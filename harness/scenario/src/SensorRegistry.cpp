@@ -95,14 +95,14 @@ void attachRgbd(const sensors::RgbdConfig& c, SensorWiring& run) {
 // The total station also needs the world's survey and, when one is named, its station.
 SensorEntry totalStationEntry() {
   SensorEntry entry = makeSensorEntry<sensors::TotalStationConfig>(
-      "total_station", &SensorsConfig::total_station, 6,
-      [](const sensors::TotalStationConfig&, SensorWiring&) {});
-  entry.attach = [](const SensorsConfig& enabled, SensorWiring& run) {
-    if (!enabled.total_station) return;
+      "total_station", 6, [](const sensors::TotalStationConfig&, SensorWiring&) {});
+  entry.attach = [name = entry.name](const SensorsConfig& enabled, SensorWiring& run) {
+    const auto* config = enabled.find<sensors::TotalStationConfig>(name);
+    if (config == nullptr) return;
     const auto survey =
         std::make_shared<sensors::Survey>(sensors::Survey::load(enabled.survey_yaml));
-    auto station = std::make_shared<sensors::TotalStationSensor>(
-        *enabled.total_station, *survey, run.scene(), run.seed(), run.rays());
+    auto station = std::make_shared<sensors::TotalStationSensor>(*config, *survey, run.scene(),
+                                                                 run.seed(), run.rays());
     run.observe("total_station", run.physicsRate(), [station, survey, &run](double t) {
       for (core::TotalStationObservation o : station->update(t)) {
         const Eigen::Vector3d station_position = survey->station(o.station)->position;
@@ -129,7 +129,7 @@ SensorEntry totalStationEntry() {
     }
     if (parsed.stations.empty()) section.fail(name, survey + " lists no station");
     if (enabled) {
-      out.total_station = value;
+      out.enable(name, value);
       out.survey_yaml = survey;
     }
   };
@@ -154,22 +154,18 @@ SensorRegistry makeRegistry() {
   // a lockstep step, how it takes part in a run; then the message it sends the SLAM side,
   // whether a pipeline may consume it, the sensor faults that act on it and what its
   // recording holds.
-  r.add(contributing(
-      makeSensorEntry<sensors::Lidar2dConfig>("lidar2d", &SensorsConfig::lidar2d, 3, attachLidar2d),
-      MessageKind::kLidar2d, true, {FaultType::kLidarBlackout},
-      {"log.clf", "laser_beam_times.csv"}));
-  r.add(contributing(
-      makeSensorEntry<sensors::Lidar3dConfig>("lidar3d", &SensorsConfig::lidar3d, 4, attachLidar3d),
-      MessageKind::kLidar3d, true, {FaultType::kLidarBlackout}, {"lidar3d/", "lidar3d.csv"}));
+  r.add(contributing(makeSensorEntry<sensors::Lidar2dConfig>("lidar2d", 3, attachLidar2d),
+                     MessageKind::kLidar2d, true, {FaultType::kLidarBlackout},
+                     {"log.clf", "laser_beam_times.csv"}));
+  r.add(contributing(makeSensorEntry<sensors::Lidar3dConfig>("lidar3d", 4, attachLidar3d),
+                     MessageKind::kLidar3d, true, {FaultType::kLidarBlackout},
+                     {"lidar3d/", "lidar3d.csv"}));
   // No pipeline reads RGB-D frames yet: they are recorded, not handed on.
-  r.add(contributing(
-      makeSensorEntry<sensors::RgbdConfig>("rgbd", &SensorsConfig::rgbd, 5, attachRgbd),
-      MessageKind::kRgbd, false, {}, {"depth/", "rgb/", "rgbd.csv"}));
-  r.add(contributing(makeSensorEntry<sensors::ImuConfig>("imu", &SensorsConfig::imu, 2, attachImu),
-                     MessageKind::kImu, true, {FaultType::kImuSpikes, FaultType::kImuSaturation},
-                     {"imu.csv"}));
-  r.add(contributing(makeSensorEntry<sensors::WheelEncoderConfig>(
-                         "encoders", &SensorsConfig::encoders, 1, attachEncoders),
+  r.add(contributing(makeSensorEntry<sensors::RgbdConfig>("rgbd", 5, attachRgbd),
+                     MessageKind::kRgbd, false, {}, {"depth/", "rgb/", "rgbd.csv"}));
+  r.add(contributing(makeSensorEntry<sensors::ImuConfig>("imu", 2, attachImu), MessageKind::kImu,
+                     true, {FaultType::kImuSpikes, FaultType::kImuSaturation}, {"imu.csv"}));
+  r.add(contributing(makeSensorEntry<sensors::WheelEncoderConfig>("encoders", 1, attachEncoders),
                      MessageKind::kOdometry, true,
                      {FaultType::kEncoderSlip, FaultType::kEncoderStuck, FaultType::kOdometryStall,
                       FaultType::kOdometrySpike},

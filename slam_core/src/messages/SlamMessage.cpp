@@ -23,16 +23,6 @@ constexpr auto kTraits = traitsOf(std::make_index_sequence<kMessageKindCount>())
 
 const KindTraits& traits(MessageKind kind) { return kTraits.at(static_cast<size_t>(kind)); }
 
-// The stamp of each alternative.
-struct Stamp {
-  double operator()(const OdometryReading& m) const { return m.time; }
-  double operator()(const ImuSample& m) const { return m.time; }
-  double operator()(const ScanMessage& m) const { return m.scan.time; }
-  double operator()(const CloudMessage& m) const { return m.cloud.time; }
-  double operator()(const TotalStationMessage& m) const { return m.observation.time; }
-  double operator()(const RgbdFrame& m) const { return m.time; }
-};
-
 }  // namespace
 
 const char* messageKindName(MessageKind kind) { return traits(kind).name; }
@@ -57,7 +47,9 @@ const std::vector<MessageKind>& allMessageKinds() {
   return kinds;
 }
 
-double stampOf(const SlamMessage& message) { return std::visit(Stamp{}, message); }
+double stampOf(const SlamMessage& message) {
+  return std::visit([](const auto& m) { return m.stamp(); }, message);
+}
 
 std::vector<MessageKind> MessageKinds::list() const {
   std::vector<MessageKind> out;

@@ -5,13 +5,16 @@ namespace slamsim::core {
 EkfOdometryPipeline::EkfOdometryPipeline(const EkfOdometrySettings& settings, const Pose2& origin)
     : ekf_(origin, settings) {}
 
-void EkfOdometryPipeline::addOdometry(const OdometryReading& reading) {
+OnlineEstimate EkfOdometryPipeline::consume(const OdometryReading& reading) {
   // The first reading only fixes where the increments start.
   if (last_odometry_) ekf_.addOdometry(last_odometry_->pose.between(reading.pose), reading.time);
   last_odometry_ = reading;
+  return {};
 }
 
-PoseEstimate EkfOdometryPipeline::addScan(const LidarScan& scan, const Pose2& laser_in_base) {
+OnlineEstimate EkfOdometryPipeline::consume(const ScanMessage& message) {
+  const LidarScan& scan = message.scan;
+  const Pose2& laser_in_base = message.laser_in_base;
   // The filter's time is the scan's last beam: the scan is de-skewed to it, and so are the
   // points the map receives.
   const std::optional<Twist2> velocity =

@@ -56,7 +56,9 @@ std::vector<Pose2> GmappingPipeline::particlePoses() const {
   return poses;
 }
 
-PoseEstimate GmappingPipeline::addScan(const LidarScan& scan, const Pose2& laser_in_base) {
+OnlineEstimate GmappingPipeline::consume(const ScanMessage& message) {
+  const LidarScan& scan = message.scan;
+  const Pose2& laser_in_base = message.laser_in_base;
   // The odometry of the scan's first beam, the instant its points are de-skewed to.
   const std::optional<OdometryReading> reading = odometry_.atOrBefore(scan.time);
   const Pose2 odometry =

@@ -41,7 +41,9 @@ GraphSlamPipeline::GraphSlamPipeline(const GraphSlamSettings& settings, const Po
 
 GraphSlamPipeline::~GraphSlamPipeline() = default;
 
-PoseEstimate GraphSlamPipeline::addScan(const LidarScan& scan, const Pose2& laser_in_base) {
+OnlineEstimate GraphSlamPipeline::consume(const ScanMessage& message) {
+  const LidarScan& scan = message.scan;
+  const Pose2& laser_in_base = message.laser_in_base;
   const std::optional<OdometryReading> odometry = odometry_.atOrBefore(scan.time);
   const Pose2 front_end_pose =
       front_end_.process(scan, odometry ? std::optional<Pose2>(odometry->pose) : std::nullopt,
@@ -54,7 +56,7 @@ PoseEstimate GraphSlamPipeline::addScan(const LidarScan& scan, const Pose2& lase
                 odometry ? odometry->velocity : std::optional<Twist2>());
   }
   keyframe_of_scan_.push_back(static_cast<int>(keyframes_.size()) - 1);
-  return {scan.time, correction_.compose(front_end_pose)};
+  return PoseEstimate{scan.time, correction_.compose(front_end_pose)};
 }
 
 bool GraphSlamPipeline::isKeyframe(const Pose2& front_end_pose) const {

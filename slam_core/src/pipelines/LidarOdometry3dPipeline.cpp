@@ -34,8 +34,9 @@ std::optional<LidarOdometry3d::WheelOdometry> LidarOdometry3dPipeline::wheelsAt(
   return wheels;
 }
 
-StampedPose3 LidarOdometry3dPipeline::addCloud(const PointCloud& cloud,
-                                               const Eigen::Isometry3d& sensor_in_base) {
+OnlineEstimate LidarOdometry3dPipeline::consume(const CloudMessage& message) {
+  const PointCloud& cloud = message.cloud;
+  const Eigen::Isometry3d& sensor_in_base = message.sensor_in_base;
   if (!odometry_) odometry_.emplace(settings_, start_);
   const LidarOdometry3d::Registration r =
       odometry_->process(cloud, sensor_in_base, wheelsAt(cloud));

@@ -8,7 +8,9 @@ LidarOdometryPipeline::LidarOdometryPipeline(const LidarOdometrySettings& settin
   odometry_matcher_.setInitialPose(origin);
 }
 
-PoseEstimate LidarOdometryPipeline::addScan(const LidarScan& scan, const Pose2& laser_in_base) {
+OnlineEstimate LidarOdometryPipeline::consume(const ScanMessage& message) {
+  const LidarScan& scan = message.scan;
+  const Pose2& laser_in_base = message.laser_in_base;
   // The odometry of the scan's first beam, the instant its points are de-skewed to.
   const std::optional<OdometryReading> odometry = odometry_.atOrBefore(scan.time);
   const Pose2 pose = odometry_matcher_.process(

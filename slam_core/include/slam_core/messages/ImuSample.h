@@ -15,6 +15,9 @@ struct ImuSample {
   Eigen::Vector3d accel = Eigen::Vector3d::Zero();
   Eigen::Vector3d gyro = Eigen::Vector3d::Zero();
 
+  // When it was measured.
+  double stamp() const { return time; }
+
   // Every member, in the order the SLAM input log stores them.
   template <class Self, class Visit>
   static void fields(Self& s, Visit& visit) {

@@ -17,6 +17,9 @@ struct OdometryReading {
   Pose2 pose;
   std::optional<Twist2> velocity;
 
+  // When it was measured.
+  double stamp() const { return time; }
+
   // Every member, in the order the SLAM input log stores them.
   template <class Self, class Visit>
   static void fields(Self& s, Visit& visit) {

@@ -37,6 +37,9 @@ struct RgbdFrame {
   std::vector<std::uint8_t> rgb;     // width * height * 3
   std::vector<std::uint16_t> depth;  // width * height, mm
 
+  // When it was measured.
+  double stamp() const { return time; }
+
   // Every member, in the order the SLAM input log stores them.
   template <class Self, class Visit>
   static void fields(Self& s, Visit& visit) {

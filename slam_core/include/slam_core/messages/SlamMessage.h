@@ -26,6 +26,8 @@ struct ScanMessage {
   LidarScan scan;
   Pose2 laser_in_base;
 
+  double stamp() const { return scan.time; }
+
   template <class Self, class Visit>
   static void fields(Self& s, Visit& visit) {
     visit(s.scan);
@@ -40,6 +42,8 @@ struct CloudMessage {
   static constexpr char kLogTag = 'C';
   PointCloud cloud;
   Eigen::Isometry3d sensor_in_base = Eigen::Isometry3d::Identity();
+
+  double stamp() const { return cloud.time; }
 
   template <class Self, class Visit>
   static void fields(Self& s, Visit& visit) {
@@ -57,6 +61,8 @@ struct TotalStationMessage {
   TotalStationObservation observation;
   Eigen::Vector3d station_position = Eigen::Vector3d::Zero();
 
+  double stamp() const { return observation.time; }
+
   template <class Self, class Visit>
   static void fields(Self& s, Visit& visit) {
     visit(s.observation);
@@ -66,8 +72,10 @@ struct TotalStationMessage {
 
 // Every message the SLAM core takes in, as one type: what a run hands its pipeline, what the
 // SLAM input log records, what transport faults delay or drop. Each alternative names its kind,
-// its log tag and its fields itself, so the log, the faults and the feed need no list of their
-// own. A new kind of input: its type, one line here and one in MessageKind, in the same place.
+// its log tag, its stamp and its fields itself, so the log, the faults, the feed and the
+// pipelines' consumers need no list of their own. A new kind of input: its type (here, beside
+// the others, or in a header of its own), one line here and one in MessageKind, in the same
+// place.
 using SlamMessage = std::variant<OdometryReading, ImuSample, ScanMessage, CloudMessage,
                                  TotalStationMessage, RgbdFrame>;
 

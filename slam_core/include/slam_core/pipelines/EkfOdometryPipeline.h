@@ -36,12 +36,17 @@ class EkfOdometryPipeline : public SlamPipeline {
   EkfOdometryPipeline(const EkfOdometrySettings& settings, const Pose2& origin);
 
   void setDrive(DriveKind drive) override { ekf_.setDrive(drive); }
-  void addOdometry(const OdometryReading& reading) override;
-  void addImu(const ImuSample& sample) override { ekf_.addImu(sample); }
-  PoseEstimate addScan(const LidarScan& scan, const Pose2& laser_in_base) override;
   std::vector<PoseEstimate> trajectory() const override { return trajectory_; }
   OccupancyRaster map() const override { return grid_.toRaster(); }
   std::vector<PipelineCounter> counters() const override;
+
+ protected:
+  OnlineEstimate consume(const OdometryReading& reading) override;
+  OnlineEstimate consume(const ImuSample& sample) override {
+    ekf_.addImu(sample);
+    return {};
+  }
+  OnlineEstimate consume(const ScanMessage& message) override;
 
  private:
   EkfOdometry ekf_;

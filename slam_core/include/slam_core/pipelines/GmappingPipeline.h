@@ -140,13 +140,18 @@ class GmappingPipeline : public SlamPipeline {
  public:
   GmappingPipeline(const GmappingSettings& settings, const Pose2& origin, std::uint64_t seed);
 
-  void addOdometry(const OdometryReading& reading) override { odometry_.add(reading); }
-  PoseEstimate addScan(const LidarScan& scan, const Pose2& laser_in_base) override;
   std::vector<PoseEstimate> trajectory() const override;
   OccupancyRaster map() const override;
   std::vector<PipelineCounter> counters() const override;
   std::vector<PipelineFile> files() const override;
   std::vector<Pose2> particlePoses() const override;
+
+ protected:
+  OnlineEstimate consume(const OdometryReading& reading) override {
+    odometry_.add(reading);
+    return {};
+  }
+  OnlineEstimate consume(const ScanMessage& message) override;
 
  private:
   bool due(double time, const Pose2& odometry);

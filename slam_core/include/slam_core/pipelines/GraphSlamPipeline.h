@@ -62,8 +62,6 @@ class GraphSlamPipeline : public SlamPipeline {
   GraphSlamPipeline(const GraphSlamSettings& settings, const Pose2& origin);
   ~GraphSlamPipeline() override;
 
-  void addOdometry(const OdometryReading& reading) override { odometry_.add(reading); }
-  PoseEstimate addScan(const LidarScan& scan, const Pose2& laser_in_base) override;
   void finish() override;
 
   std::vector<PoseEstimate> trajectory() const override;
@@ -73,6 +71,13 @@ class GraphSlamPipeline : public SlamPipeline {
   std::vector<LoopClosure> loopClosures() const override { return closures_; }
 
   const PoseGraph2d& graph() const { return graph_; }
+
+ protected:
+  OnlineEstimate consume(const OdometryReading& reading) override {
+    odometry_.add(reading);
+    return {};
+  }
+  OnlineEstimate consume(const ScanMessage& message) override;
 
  private:
   struct Keyframe {

@@ -15,13 +15,18 @@ class LidarOdometry3dPipeline : public SlamPipeline {
   LidarOdometry3dPipeline(const LidarOdometry3dSettings& settings, const Pose2& origin);
 
   void setStart3d(const Eigen::Isometry3d& base_at_start) override;
-  void addOdometry(const OdometryReading& reading) override { odometry_buffer_.add(reading); }
-  StampedPose3 addCloud(const PointCloud& cloud, const Eigen::Isometry3d& sensor_in_base) override;
   std::vector<PoseEstimate> trajectory() const override;
   std::vector<StampedPose3> trajectory3d() const override { return trajectory_; }
   OccupancyRaster map() const override { return {}; }
   std::vector<Eigen::Vector3f> mapCloud() const override;
   std::vector<PipelineCounter> counters() const override;
+
+ protected:
+  OnlineEstimate consume(const OdometryReading& reading) override {
+    odometry_buffer_.add(reading);
+    return {};
+  }
+  OnlineEstimate consume(const CloudMessage& message) override;
 
  private:
   // The wheel odometry at the cloud's last instant, when the pipeline has any and uses it.

@@ -13,11 +13,16 @@ class LidarOdometryPipeline : public SlamPipeline {
  public:
   LidarOdometryPipeline(const LidarOdometrySettings& settings, const Pose2& origin);
 
-  void addOdometry(const OdometryReading& reading) override { odometry_.add(reading); }
-  PoseEstimate addScan(const LidarScan& scan, const Pose2& laser_in_base) override;
   std::vector<PoseEstimate> trajectory() const override { return trajectory_; }
   OccupancyRaster map() const override { return grid_.toRaster(); }
   std::vector<PipelineCounter> counters() const override;
+
+ protected:
+  OnlineEstimate consume(const OdometryReading& reading) override {
+    odometry_.add(reading);
+    return {};
+  }
+  OnlineEstimate consume(const ScanMessage& message) override;
 
  private:
   LidarOdometry odometry_matcher_;

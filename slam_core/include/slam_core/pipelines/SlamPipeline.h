@@ -40,7 +40,7 @@ struct PipelineCounter {
 };
 
 // A loop closure a pipeline accepted: the base pose at scan `to_scan` seen from the base pose
-// at scan `from_scan` (indexes count the scans given to addScan, from 0).
+// at scan `from_scan` (indexes count the scans the pipeline was given, from 0).
 struct LoopClosure {
   size_t from_scan = 0;
   size_t to_scan = 0;
@@ -53,27 +53,54 @@ struct PipelineFile {
   std::string content;
 };
 
+// What a message gave online: a 2D scan's estimate, a 3D scan's, or nothing.
+using OnlineEstimate = std::variant<std::monostate, PoseEstimate, StampedPose3>;
+
+// A pipeline's handler of one kind of message. SlamPipeline has one for each alternative of
+// SlamMessage, generated from the variant's list, so a new kind of message adds no method here.
+template <class Message>
+class MessageConsumer {
+ public:
+  virtual ~MessageConsumer() = default;
+
+ protected:
+  // Runners hand a pipeline only the kinds its registry entry lists (PipelineInputs), so this
+  // default, for kinds a pipeline does not take, is not reached in a run.
+  virtual OnlineEstimate consume(const Message& message) {
+    (void)message;
+    return {};
+  }
+};
+
+template <class Variant>
+class MessageConsumers;
+template <class... Message>
+class MessageConsumers<std::variant<Message...>> : public MessageConsumer<Message>... {
+ protected:
+  using MessageConsumer<Message>::consume...;
+};
+
 // A SLAM pipeline: messages go in, in time order; the runners (scenario, dataset) only feed
 // messages and ask the questions below, so none of them knows a pipeline by name.
+//
+// A pipeline overrides `consume` for each kind it takes: a complete 2D scan (ScanMessage)
+// returns the online PoseEstimate, what a robot acting on the pipeline would use at this scan;
+// a complete 3D scan (CloudMessage) the online StampedPose3; the other kinds nothing.
 //
 // Frames: the map frame's origin is the `origin` pose the pipeline was created with (the
 // scenario's start pose, or a log's first odometry pose), so estimates compare directly with
 // the ground truth of the same run.
-class SlamPipeline {
+class SlamPipeline : public MessageConsumers<SlamMessage> {
  public:
-  virtual ~SlamPipeline() = default;
+  ~SlamPipeline() override = default;
 
-  // One method per message kind; a runner calls only those of the kinds the pipeline's
-  // registry entry lists (PipelineInputs), so the others are never reached.
-  virtual void addOdometry(const OdometryReading& reading) { (void)reading; }
-  virtual void addImu(const ImuSample& sample) { (void)sample; }
-  // A complete 2D scan taken by a laser at `laser_in_base` on the robot. Returns the online
-  // estimate: what a robot acting on the pipeline would use at this scan.
-  virtual PoseEstimate addScan(const LidarScan& scan, const Pose2& laser_in_base);
-  // A complete 3D scan from a lidar at `sensor_in_base`. Returns the online estimate in 3D.
-  virtual StampedPose3 addCloud(const PointCloud& cloud, const Eigen::Isometry3d& sensor_in_base);
-  virtual void addTotalStation(const TotalStationMessage& message) { (void)message; }
-  virtual void addRgbd(const RgbdFrame& frame) { (void)frame; }
+  // Hands the message to this pipeline's consumer of its kind.
+  OnlineEstimate add(const SlamMessage& message);
+  // The same for one scan, with its online estimate; a logic error for a pipeline that does
+  // not take that kind of scan.
+  PoseEstimate addScan(const LidarScan& scan, const Pose2& laser_in_base);
+  StampedPose3 addCloud(const PointCloud& cloud, const Eigen::Isometry3d& sensor_in_base);
+
   // The base's true 3D pose at the start, for pipelines that estimate in 3D: the map frame's
   // origin is its planar part (the origin the pipeline was created with) at this height and
   // attitude. Given before the first message.
@@ -102,11 +129,5 @@ class SlamPipeline {
   // A particle filter's particles now, for a live view; none for other pipelines.
   virtual std::vector<Pose2> particlePoses() const { return {}; }
 };
-
-// What a message gave online: a 2D scan's estimate, a 3D scan's, or nothing.
-using OnlineEstimate = std::variant<std::monostate, PoseEstimate, StampedPose3>;
-
-// Hands `message` to the pipeline's method for its kind.
-OnlineEstimate dispatch(SlamPipeline& pipeline, const SlamMessage& message);
 
 }  // namespace slamsim::core

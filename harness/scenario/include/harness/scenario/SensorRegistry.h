@@ -22,7 +22,8 @@ struct SensorReadContext {
 };
 
 // One registered sensor: its key under `sensors:`, its reader and its echo. The typed config
-// lives in SensorsConfig; these two functions are the only code that knows which member.
+// lives in SensorsConfig under the sensor's name; these two functions and `attach` are the only
+// code that knows its type.
 struct SensorEntry {
   std::string name;
   // Reads and validates the sensor's key of `section` (the `sensors:` section; a disabled
@@ -78,29 +79,29 @@ Config readSensorConfig(const config::ConfigNode& node, double physics_rate) {
   return value;
 }
 
-// The entry of a sensor whose Config lists its keys in fields() and is stored in `slot`;
-// `attach(config, run)` builds it and registers its observer.
+// The entry of a sensor whose Config lists its keys in fields(), stored in SensorsConfig under
+// `name`; `attach(config, run)` builds it and registers its observer.
 template <class Config>
-SensorEntry makeSensorEntry(std::string name, std::optional<Config> SensorsConfig::*slot,
-                            int lockstep_rank,
+SensorEntry makeSensorEntry(std::string name, int lockstep_rank,
                             std::function<void(const Config&, SensorWiring&)> attach) {
   SensorEntry entry;
   entry.name = name;
   entry.lockstep_rank = lockstep_rank;
-  entry.enabled = [slot](const SensorsConfig& sensors) { return (sensors.*slot).has_value(); };
-  entry.attach = [slot, attach](const SensorsConfig& enabled, SensorWiring& run) {
-    if (enabled.*slot) attach(*(enabled.*slot), run);
+  entry.enabled = [name](const SensorsConfig& sensors) { return sensors.enabled(name); };
+  entry.attach = [name, attach](const SensorsConfig& enabled, SensorWiring& run) {
+    if (const Config* config = enabled.find<Config>(name)) attach(*config, run);
   };
-  entry.read = [name, slot](const config::ConfigNode& section, const SensorReadContext& context,
-                            SensorsConfig& out) {
+  entry.read = [name](const config::ConfigNode& section, const SensorReadContext& context,
+                      SensorsConfig& out) {
     const config::ConfigNode node = section.child(name);
     const bool enabled = node.getBool("enabled", true);
     const Config value = readSensorConfig<Config>(node, context.physics_rate);
-    if (enabled) out.*slot = value;
+    if (enabled) out.enable(name, value);
   };
-  entry.echo = [slot](const SensorsConfig& enabled) -> std::optional<nlohmann::ordered_json> {
-    if (!(enabled.*slot)) return std::nullopt;
-    return config::echoFields(*(enabled.*slot));
+  entry.echo = [name](const SensorsConfig& enabled) -> std::optional<nlohmann::ordered_json> {
+    const Config* config = enabled.find<Config>(name);
+    if (config == nullptr) return std::nullopt;
+    return config::echoFields(*config);
   };
   return entry;
 }
