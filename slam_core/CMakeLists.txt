@@ -15,6 +15,7 @@ add_library(slam_core
   src/graph/PoseGraph2d.cpp
   src/geometry/TrajectoryInterpolation.cpp
   src/io/AtomicFile.cpp
+  src/io/FormatRow.cpp
   src/io/CarmenLogWriter.cpp
   src/io/CarmenLogReader.cpp
   src/io/G2oFile.cpp

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "harness/recording/SensorRecorder.h"
+#include "harness/recording/SensorRecords.h"
 #include "slam_core/io/AtomicFile.h"
 #include "slam_core/io/PcdFile.h"
 #include "slam_core/io/PngImage.h"
@@ -71,10 +72,10 @@ class SensorRecorderTest : public ::testing::Test {
 TEST_F(SensorRecorderTest, CarmenLogHoldsParamsThenEveryLineInTimeOrder) {
   SensorRecorder recorder(dir_);
   recorder.startLaser({0.05, 0.0, 0.0}, 0.1);
-  for (double t : {0.0, 0.05, 0.1, 0.15}) recorder.odometry(t, odomAt(t), kVelocity);
+  for (double t : {0.0, 0.05, 0.1, 0.15}) recorder.carmen().odometry(t, odomAt(t), kVelocity);
   // Stamped at 0.07, between the ODOM readings at 0.05 and 0.1, delivered after the one at 0.15.
-  recorder.laser(threeBeamScan(0.07), {0.05, 0.0, 0.0}, {0.71, 0.99, 0.12});
-  recorder.odometry(0.2, odomAt(0.2), kVelocity);
+  recordLaser(recorder, threeBeamScan(0.07), {0.05, 0.0, 0.0}, {0.71, 0.99, 0.12});
+  recorder.carmen().odometry(0.2, odomAt(0.2), kVelocity);
   recorder.close();
 
   const std::vector<std::string> lines = linesOf(read("log.clf"));
@@ -102,8 +103,8 @@ TEST_F(SensorRecorderTest, CarmenLogHoldsParamsThenEveryLineInTimeOrder) {
 
 TEST_F(SensorRecorderTest, OdometryOnlyLogHasNoLaserParams) {
   SensorRecorder recorder(dir_);
-  recorder.odometry(0.0, {0.0, 0.0, 0.0}, {});
-  recorder.odometry(0.02, {0.01, -0.02, -0.5}, {0.5, 0.0, -0.25});
+  recorder.carmen().odometry(0.0, {0.0, 0.0, 0.0}, {});
+  recorder.carmen().odometry(0.02, {0.01, -0.02, -0.5}, {0.5, 0.0, -0.25});
   recorder.close();
   const std::vector<std::string> lines = linesOf(read("log.clf"));
   ASSERT_EQ(lines.size(), 3u);
@@ -118,10 +119,10 @@ TEST_F(SensorRecorderTest, OdometryOnlyLogHasNoLaserParams) {
 TEST_F(SensorRecorderTest, LaserBeamTimesGiveTheFirstAndLastBeamOffsets) {
   SensorRecorder recorder(dir_);
   recorder.startLaser({}, 0.1);
-  recorder.laser(threeBeamScan(0.07), {}, {});
+  recordLaser(recorder, threeBeamScan(0.07), {}, {});
   core::LidarScan later = threeBeamScan(0.17);
   later.beam_time = {0.001, 0.0015, 0.0625};
-  recorder.laser(later, {}, {});
+  recordLaser(recorder, later, {}, {});
   recorder.close();
   EXPECT_EQ(read("laser_beam_times.csv"),
             "t,beams,first_offset_s,last_offset_s\n"
@@ -135,15 +136,15 @@ TEST_F(SensorRecorderTest, ImuEncoderAndTotalStationCsvHaveTheDocumentedColumns)
   imu.time = 0.005;
   imu.accel = {0.1, -0.2, 9.81};
   imu.gyro = {0.001, 0.0, -0.5};
-  recorder.imu(imu);
+  recordImu(recorder, imu);
   imu.time = 0.01;
   imu.accel = {1.23456789012, 0.0, 0.0};  // nine significant digits survive
   imu.gyro = {1e-10, 0.0, 0.0};
-  recorder.imu(imu);
+  recordImu(recorder, imu);
   core::WheelEncoderSample ticks;
   ticks.time = 0.02;
   ticks.ticks = {1, -2, 3, 4000000000LL};  // beyond 32 bits
-  recorder.encoders(ticks);
+  recordEncoders(recorder, ticks);
   core::TotalStationObservation ts;
   ts.time = 1.5;
   ts.station = "TS1";
@@ -152,9 +153,9 @@ TEST_F(SensorRecorderTest, ImuEncoderAndTotalStationCsvHaveTheDocumentedColumns)
   ts.vertical_angle = M_PI / 2;
   ts.slope_distance = 12.3456789;
   ts.position = {1.0, 2.0, 0.3};
-  recorder.totalStation(ts);
+  recordTotalStation(recorder, ts);
   ts.target = "CP1";
-  recorder.totalStation(ts);
+  recordTotalStation(recorder, ts);
   recorder.close();
 
   EXPECT_EQ(read("imu.csv"),
@@ -178,8 +179,8 @@ TEST_F(SensorRecorderTest, Lidar3dCloudsAreNumberedPcdFilesWithAnIndex) {
   first.points.push_back({-1.0f, 0.5f, 0.25f, 0.05f, 7});
   core::PointCloud second;
   second.time = 0.2;  // a scan with no returns
-  recorder.lidar3d(first);
-  recorder.lidar3d(second);
+  recordLidar3d(recorder, first);
+  recordLidar3d(recorder, second);
   recorder.close();
 
   EXPECT_EQ(read("lidar3d.csv"),
@@ -207,7 +208,7 @@ TEST_F(SensorRecorderTest, RgbdFramesAreDepthAndRgbPngsWithIntrinsicsInTheIndex)
   frame.intrinsics = {3, 2, 525.0, 525.5, 1.0, 0.5};
   frame.depth = {0, 1000, 65535, 1, 2, 3};  // mm; 0 = no measurement
   frame.rgb = {255, 0, 0, 0, 255, 0, 0, 0, 255, 1, 2, 3, 4, 5, 6, 7, 8, 9};
-  recorder.rgbd(frame);
+  recordRgbd(recorder, frame);
   recorder.close();
 
   EXPECT_EQ(read("rgbd.csv"),
@@ -226,12 +227,29 @@ TEST_F(SensorRecorderTest, RgbdFramesAreDepthAndRgbPngsWithIntrinsicsInTheIndex)
   EXPECT_EQ(rgb.samples, std::vector<std::uint16_t>(frame.rgb.begin(), frame.rgb.end()));
 }
 
+// A stream the recorder knows nothing about: a CSV with its header once, and numbered files in
+// a folder created on first use; files of streams nobody wrote do not exist.
+TEST_F(SensorRecorderTest, AnyStreamWritesLinesAndNumberedFiles) {
+  SensorRecorder recorder(dir_);
+  recorder.appendLine("wind.csv", "t,speed\n", "0.5,3.25");
+  recorder.appendLine("wind.csv", "t,speed\n", "1.0,4");
+  EXPECT_EQ(recorder.nextIndex("gusts"), 0);
+  EXPECT_EQ(recorder.nextIndex("gusts"), 1);
+  EXPECT_EQ(recorder.nextIndex("calm"), 0);
+  recorder.writeFile("gusts/000001.bin", "abc");
+  recorder.close();
+  EXPECT_EQ(read("wind.csv"), "t,speed\n0.5,3.25\n1.0,4\n");
+  EXPECT_EQ(read("gusts/000001.bin"), "abc");
+  EXPECT_FALSE(fs::exists(dir_ + "/imu.csv"));
+  EXPECT_TRUE(fs::exists(dir_ + "/log.clf"));
+}
+
 TEST_F(SensorRecorderTest, CloseReportsAWriteThatFailed) {
   if (!fs::exists("/dev/full")) GTEST_SKIP() << "needs /dev/full";
   fs::create_directories(dir_);
   fs::create_symlink("/dev/full", dir_ + "/imu.csv");  // every write to it fails: disk full
   SensorRecorder recorder(dir_);
-  recorder.imu(core::ImuSample{});
+  recordImu(recorder, core::ImuSample{});
   EXPECT_THROW(recorder.close(), core::IoError);
 }
 

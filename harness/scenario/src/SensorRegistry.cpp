@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "harness/recording/SensorRecords.h"
 #include "sensors_sim/ImuSensor.h"
 #include "sensors_sim/Lidar2dSensor.h"
 #include "sensors_sim/Lidar3dSensor.h"
@@ -28,12 +29,12 @@ void attachEncoders(const sensors::WheelEncoderConfig& c, SensorWiring& run) {
   run.observe("encoders", c.rate, [encoders, odometry, &run](double t) {
     core::WheelEncoderSample sample = encoders->sample(t);
     run.faults().encoders(sample);
-    if (run.recorder()) run.recorder()->encoders(sample);
+    if (run.recorder()) recordEncoders(*run.recorder(), sample);
     odometry->update(sample);
     core::OdometryReading reading{sample.time, odometry->pose(), odometry->velocity()};
     run.faults().odometry(reading);
     if (run.recorder()) {
-      run.recorder()->odometry(t, reading.pose, reading.velocity.value_or(core::Twist2{}));
+      run.recorder()->carmen().odometry(t, reading.pose, reading.velocity.value_or(core::Twist2{}));
     }
     run.publish(std::move(reading), {}, t);
     run.count("encoder_samples");
@@ -47,7 +48,7 @@ void attachImu(const sensors::ImuConfig& c, SensorWiring& run) {
     run.faults().imu(sample);
     run.publish(sample, {}, sample.time);
     run.count("imu_samples");
-    if (run.recorder()) run.recorder()->imu(sample);
+    if (run.recorder()) recordImu(*run.recorder(), sample);
   });
 }
 
@@ -64,7 +65,7 @@ void attachLidar2d(const sensors::Lidar2dConfig& c, SensorWiring& run) {
     run.count("lidar2d_scans");
     const double end = scan->time + (scan->beam_time.empty() ? 0.0 : scan->beam_time.back());
     const MessageTruth truth = run.scanCompleted(scan->time, end);
-    if (run.recorder()) run.recorder()->laser(*scan, mount, *truth.base2d);
+    if (run.recorder()) recordLaser(*run.recorder(), *scan, mount, *truth.base2d);
     run.publish(core::ScanMessage{std::move(*scan), mount}, truth, end);
   });
 }
@@ -77,7 +78,7 @@ void attachLidar3d(const sensors::Lidar3dConfig& c, SensorWiring& run) {
     if (!cloud) return;
     run.faults().lidarCloud(*cloud);
     run.count("lidar3d_scans");
-    if (run.recorder()) run.recorder()->lidar3d(*cloud);
+    if (run.recorder()) recordLidar3d(*run.recorder(), *cloud);
     run.publish(core::CloudMessage{std::move(*cloud), mount}, run.truthNow(), t);
   });
 }
@@ -87,7 +88,7 @@ void attachRgbd(const sensors::RgbdConfig& c, SensorWiring& run) {
   run.observe("rgbd", c.rate, [camera, &run](double t) {
     core::RgbdFrame frame = camera->capture(t);
     run.count("rgbd_frames");
-    if (run.recorder()) run.recorder()->rgbd(frame);
+    if (run.recorder()) recordRgbd(*run.recorder(), frame);
     run.publish(std::move(frame), {}, t);
   });
 }
@@ -108,7 +109,7 @@ SensorEntry totalStationEntry() {
         const Eigen::Vector3d station_position = survey->station(o.station)->position;
         if (!run.faults().totalStation(o, station_position)) continue;
         run.count(o.target == "prism" ? "total_station_prism" : "total_station_control_points");
-        if (run.recorder()) run.recorder()->totalStation(o);
+        if (run.recorder()) recordTotalStation(*run.recorder(), o);
         run.publish(core::TotalStationMessage{std::move(o), station_position}, {}, t);
       }
     });

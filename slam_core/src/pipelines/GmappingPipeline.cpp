@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
-#include <cstdio>
 
+#include "slam_core/io/FormatRow.h"
 #include "slam_core/rbpf/ParticleSnapshot.h"
 
 namespace slamsim::core {
@@ -14,16 +13,6 @@ namespace {
 Pose2 blend(const Pose2& a, const Pose2& b, double t) {
   return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y),
           normalizeAngle(a.yaw + t * normalizeAngle(b.yaw - a.yaw))};
-}
-
-std::string formatRow(const char* format, ...) __attribute__((format(printf, 1, 2)));
-std::string formatRow(const char* format, ...) {
-  char buffer[256];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(buffer, sizeof buffer, format, args);
-  va_end(args);
-  return buffer;
 }
 
 }  // namespace
