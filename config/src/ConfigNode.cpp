@@ -109,6 +109,11 @@ std::string yamlText(const YAML::Node& node) {
 }  // namespace
 
 std::string formatNumber(double v) {
+  // Whole numbers a double holds exactly (integer keys' bounds among them) print every digit,
+  // so a range or a refused value reads as the integer it is.
+  if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 9.007199254740992e15) {
+    return std::to_string(static_cast<long long>(v));
+  }
   std::ostringstream out;
   out << v;
   return out.str();

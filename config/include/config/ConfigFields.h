@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -43,7 +44,11 @@ class FieldReader {
   void operator()(const char* key, double& value, Range range = Range::any()) {
     value = node_.getDouble(key, value, range);
   }
+  // An int's range never reaches past what an int holds, so a huge value is refused with the
+  // key's range rather than wrapping around into it.
   void operator()(const char* key, int& value, Range range = Range::any()) {
+    range.lo = std::max(range.lo, static_cast<double>(std::numeric_limits<int>::min()));
+    range.hi = std::min(range.hi, static_cast<double>(std::numeric_limits<int>::max()));
     value = static_cast<int>(node_.getInt(key, value, range));
   }
   void operator()(const char* key, size_t& value, Range range = Range::nonNegative()) {
