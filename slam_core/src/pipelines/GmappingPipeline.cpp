@@ -49,7 +49,7 @@ OnlineEstimate GmappingPipeline::consume(const ScanMessage& message) {
   const LidarScan& scan = message.scan;
   const Pose2& laser_in_base = message.laser_in_base;
   // The odometry of the scan's first beam, the instant its points are de-skewed to.
-  const std::optional<OdometryReading> reading = odometry_.atOrBefore(scan.time);
+  const std::optional<OdometryReading> reading = odometryAtOrBefore(scan.time);
   const Pose2 odometry =
       reading ? reading->pose : (last_scan_odometry_ ? *last_scan_odometry_ : Pose2{});
   scan_times_.push_back(scan.time);

@@ -44,7 +44,7 @@ GraphSlamPipeline::~GraphSlamPipeline() = default;
 OnlineEstimate GraphSlamPipeline::consume(const ScanMessage& message) {
   const LidarScan& scan = message.scan;
   const Pose2& laser_in_base = message.laser_in_base;
-  const std::optional<OdometryReading> odometry = odometry_.atOrBefore(scan.time);
+  const std::optional<OdometryReading> odometry = odometryAtOrBefore(scan.time);
   const Pose2 front_end_pose =
       front_end_.process(scan, odometry ? std::optional<Pose2>(odometry->pose) : std::nullopt,
                          laser_in_base, odometry ? odometry->velocity : std::nullopt);

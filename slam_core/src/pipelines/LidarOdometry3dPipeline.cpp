@@ -21,7 +21,7 @@ std::optional<LidarOdometry3d::WheelOdometry> LidarOdometry3dPipeline::wheelsAt(
     const PointCloud& cloud) const {
   if (!settings_.wheel_odometry) return std::nullopt;
   const double time = LidarOdometry3d::scanEnd(cloud);
-  const std::optional<OdometryReading> reading = odometry_buffer_.atOrBefore(time);
+  const std::optional<OdometryReading> reading = odometryAtOrBefore(time);
   if (!reading) return std::nullopt;
   LidarOdometry3d::WheelOdometry wheels{reading->pose, reading->velocity};
   // Carried forward at its velocity to the scan's last instant (encoders tick at their own

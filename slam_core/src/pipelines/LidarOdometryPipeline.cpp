@@ -12,7 +12,7 @@ OnlineEstimate LidarOdometryPipeline::consume(const ScanMessage& message) {
   const LidarScan& scan = message.scan;
   const Pose2& laser_in_base = message.laser_in_base;
   // The odometry of the scan's first beam, the instant its points are de-skewed to.
-  const std::optional<OdometryReading> odometry = odometry_.atOrBefore(scan.time);
+  const std::optional<OdometryReading> odometry = odometryAtOrBefore(scan.time);
   const Pose2 pose = odometry_matcher_.process(
       scan, odometry ? std::optional<Pose2>(odometry->pose) : std::nullopt, laser_in_base,
       odometry ? odometry->velocity : std::nullopt);

@@ -3,7 +3,7 @@
 #include <deque>
 #include <optional>
 
-#include "slam_core/pipelines/SlamPipeline.h"
+#include "slam_core/messages/OdometryReading.h"
 
 namespace slamsim::core {
 

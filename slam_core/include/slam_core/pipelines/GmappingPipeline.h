@@ -5,8 +5,7 @@
 #include <vector>
 
 #include "config/ConfigNode.h"
-#include "slam_core/odometry/OdometryBuffer.h"
-#include "slam_core/pipelines/SlamPipeline.h"
+#include "slam_core/pipelines/OdometryBufferingPipeline.h"
 #include "slam_core/rbpf/ParticleConvergence.h"
 #include "slam_core/rbpf/RbpfFilter.h"
 
@@ -136,7 +135,7 @@ struct GmappingImprovedSettings {
 //   both ends and blended by time; map: its map.
 // files(): particles.csv (one row per processed scan: particle count, N_eff, spreads,
 // resampling) and particles_*.png snapshots.
-class GmappingPipeline : public SlamPipeline {
+class GmappingPipeline : public OdometryBufferingPipeline {
  public:
   GmappingPipeline(const GmappingSettings& settings, const Pose2& origin, std::uint64_t seed);
 
@@ -147,10 +146,6 @@ class GmappingPipeline : public SlamPipeline {
   std::vector<Pose2> particlePoses() const override;
 
  protected:
-  OnlineEstimate consume(const OdometryReading& reading) override {
-    odometry_.add(reading);
-    return {};
-  }
   OnlineEstimate consume(const ScanMessage& message) override;
 
  private:
@@ -162,7 +157,6 @@ class GmappingPipeline : public SlamPipeline {
 
   GmappingSettings settings_;
   RbpfFilter filter_;
-  OdometryBuffer odometry_;
   ConvergenceDetector convergence_;
   std::vector<double> scan_times_;
   std::vector<Pose2> scan_odometry_;  // the odometry pose at each scan

@@ -8,8 +8,7 @@
 #include "slam_core/loop_closure/LoopClosureSearch.h"
 #include "slam_core/loop_closure/LoopClosureSettings.h"
 #include "slam_core/mapping/ScanArchive.h"
-#include "slam_core/odometry/OdometryBuffer.h"
-#include "slam_core/pipelines/SlamPipeline.h"
+#include "slam_core/pipelines/OdometryBufferingPipeline.h"
 #include "slam_core/scan_matching/LidarOdometry.h"
 
 namespace slamsim::core {
@@ -57,7 +56,7 @@ struct GraphSlamSettings {
 //   optimised every few keyframes while closures wait and once at the end.
 // Online poses are the front end's corrected by the last optimisation; the final trajectory
 // hangs each scan on its keyframe's optimised pose; the map is rendered from it.
-class GraphSlamPipeline : public SlamPipeline {
+class GraphSlamPipeline : public OdometryBufferingPipeline {
  public:
   GraphSlamPipeline(const GraphSlamSettings& settings, const Pose2& origin);
   ~GraphSlamPipeline() override;
@@ -73,10 +72,6 @@ class GraphSlamPipeline : public SlamPipeline {
   const PoseGraph2d& graph() const { return graph_; }
 
  protected:
-  OnlineEstimate consume(const OdometryReading& reading) override {
-    odometry_.add(reading);
-    return {};
-  }
   OnlineEstimate consume(const ScanMessage& message) override;
 
  private:
@@ -105,7 +100,6 @@ class GraphSlamPipeline : public SlamPipeline {
 
   GraphSlamSettings settings_;
   LidarOdometry front_end_;
-  OdometryBuffer odometry_;
   PoseGraph2d graph_;
   std::vector<Keyframe> keyframes_;
   std::optional<OpenSubmap> open_submap_;

@@ -3,14 +3,13 @@
 #include <optional>
 
 #include "slam_core/lidar3d/LidarOdometry3d.h"
-#include "slam_core/odometry/OdometryBuffer.h"
-#include "slam_core/pipelines/SlamPipeline.h"
+#include "slam_core/pipelines/OdometryBufferingPipeline.h"
 
 namespace slamsim::core {
 
 // `lidar_odom_3d`: 3D scan-to-local-map odometry (LidarOdometry3d), one pose per 3D scan, and
 // the run's 3D map. Its planar trajectory (x, y, yaw) is scored like any 2D pipeline's.
-class LidarOdometry3dPipeline : public SlamPipeline {
+class LidarOdometry3dPipeline : public OdometryBufferingPipeline {
  public:
   LidarOdometry3dPipeline(const LidarOdometry3dSettings& settings, const Pose2& origin);
 
@@ -22,10 +21,6 @@ class LidarOdometry3dPipeline : public SlamPipeline {
   std::vector<PipelineCounter> counters() const override;
 
  protected:
-  OnlineEstimate consume(const OdometryReading& reading) override {
-    odometry_buffer_.add(reading);
-    return {};
-  }
   OnlineEstimate consume(const CloudMessage& message) override;
 
  private:
@@ -34,7 +29,6 @@ class LidarOdometry3dPipeline : public SlamPipeline {
   LidarOdometry3dSettings settings_;
   Eigen::Isometry3d start_;
   std::optional<LidarOdometry3d> odometry_;
-  OdometryBuffer odometry_buffer_;
   std::vector<StampedPose3> trajectory_;
 };
 

@@ -1,15 +1,14 @@
 #pragma once
 
 #include "slam_core/mapping/OccupancyGrid.h"
-#include "slam_core/odometry/OdometryBuffer.h"
-#include "slam_core/pipelines/SlamPipeline.h"
+#include "slam_core/pipelines/OdometryBufferingPipeline.h"
 #include "slam_core/scan_matching/LidarOdometry.h"
 
 namespace slamsim::core {
 
 // `lidar_odom`: scan-to-local-map matching (LidarOdometry), predicted by the wheel odometry
 // when there is any. Its poses are final when made, so the map grows scan by scan.
-class LidarOdometryPipeline : public SlamPipeline {
+class LidarOdometryPipeline : public OdometryBufferingPipeline {
  public:
   LidarOdometryPipeline(const LidarOdometrySettings& settings, const Pose2& origin);
 
@@ -18,15 +17,10 @@ class LidarOdometryPipeline : public SlamPipeline {
   std::vector<PipelineCounter> counters() const override;
 
  protected:
-  OnlineEstimate consume(const OdometryReading& reading) override {
-    odometry_.add(reading);
-    return {};
-  }
   OnlineEstimate consume(const ScanMessage& message) override;
 
  private:
   LidarOdometry odometry_matcher_;
-  OdometryBuffer odometry_;
   OccupancyGrid grid_;
   std::vector<PoseEstimate> trajectory_;
 };
