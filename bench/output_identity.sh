@@ -33,7 +33,8 @@
 # Resources: scenario files come from ROOT (--root, default: this script's checkout); worlds
 # and robots come from wherever BIN finds them (the tree it was built from, or $SLAMSIM_ROOT).
 # Freiburg logs: $SLAMSIM_CARMEN_DIR, else ../shared/data/carmen beside ROOT, as the tests.
-# Cost on d3df091 (2 shared cores): 52 runs, about 16 minutes and 11 GB per record, most of the
+# Cost on d3df091 (2 shared cores): 52 runs, about 16 minutes and 11 GB per record (56 runs and
+# 29–38 minutes on 0a89ac6, the cores shared with other work), most of the
 # bytes the recorded 3D scans of the survey scenarios; delete runs/ once the digests are compared.
 set -euo pipefail
 export LC_ALL=C  # one sort order for file lists and digests, whatever the user's locale
