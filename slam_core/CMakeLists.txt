@@ -13,6 +13,7 @@ add_library(slam_core
   src/geometry/Se3.cpp
   src/graph/PathUncertainty.cpp
   src/graph/PoseGraph2d.cpp
+  src/graph/PoseGraph3d.cpp
   src/geometry/TrajectoryInterpolation.cpp
   src/io/AtomicFile.cpp
   src/io/FormatRow.cpp

@@ -49,6 +49,7 @@ slamsim_test(slam_core_tests
     slam_core/SlamMessageTest.cpp
     slam_core/ScanArchiveTest.cpp
     slam_core/PoseGraph2dTest.cpp
+    slam_core/PoseGraph3dTest.cpp
     slam_core/MapServerFormatTest.cpp
     slam_core/MecanumKinematicsMathTest.cpp
     slam_core/OccupancyGridTest.cpp

@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "PoseGraphSolver.h"
+
 namespace slamsim::core {
 namespace {
 
@@ -59,18 +61,7 @@ struct RelativePoseError {
   Eigen::Matrix3d sqrt_information_;
 };
 
-// nullptr (plain least squares) for kNone; the caller owns the result.
-ceres::LossFunction* makeLoss(RobustLoss loss, double scale) {
-  switch (loss) {
-    case RobustLoss::kHuber:
-      return new ceres::HuberLoss(scale);
-    case RobustLoss::kCauchy:
-      return new ceres::CauchyLoss(scale);
-    case RobustLoss::kNone:
-      break;
-  }
-  return nullptr;
-}
+using pose_graph::makeLoss;
 
 using State = std::vector<std::array<double, 3>>;
 
@@ -120,27 +111,11 @@ std::vector<double> lossScales(const PoseGraphOptions& options,
   return scales;
 }
 
-void configureLinearSolver(ceres::Solver::Options& options) {
-  // Sparse Cholesky on the normal equations is what makes thousands of vertices cheap. Eigen's
-  // simplicial factorisation comes first: on 2D pose graphs it beat CHOLMOD's supernodal one
-  // (which leans on whatever BLAS is installed) by 2-3x, and its bits do not depend on that
-  // BLAS. The iterative fallback needs no sparse library and never forms a dense matrix.
-  options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  if (ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::EIGEN_SPARSE)) {
-    options.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
-  } else if (ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)) {
-    options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
-  } else {
-    options.linear_solver_type = ceres::CGNR;
-    options.preconditioner_type = ceres::JACOBI;
-  }
-}
-
 // `final_stage`: the last solve, whose answer the caller sees. Intermediate stages of the loss
 // schedule only need to bring the poses near their basin, so they keep Ceres' default tolerances.
 ceres::Solver::Options solverOptions(int max_iterations, bool final_stage) {
   ceres::Solver::Options options;
-  configureLinearSolver(options);
+  pose_graph::configureLinearSolver(options);
   options.max_num_iterations = max_iterations;
   if (final_stage) {
     // Tighter than Ceres' defaults (1e-6, 1e-8): a pose graph's cost is flat near its minimum,
