@@ -6,6 +6,20 @@
 
 namespace slamsim::core {
 
+std::optional<LidarOdometry3d::WheelOdometry> wheelOdometryAt(
+    const std::optional<OdometryReading>& reading, double time) {
+  if (!reading) return std::nullopt;
+  LidarOdometry3d::WheelOdometry wheels{reading->pose, reading->velocity};
+  // Carried forward at its velocity to the scan's last instant (encoders tick at their own
+  // rate, so the newest reading is up to one period old).
+  if (reading->velocity) {
+    const double dt = time - reading->time;
+    const Twist2& v = *reading->velocity;
+    wheels.pose = reading->pose.compose({v.vx * dt, v.vy * dt, v.wz * dt});
+  }
+  return wheels;
+}
+
 LidarOdometry3dPipeline::LidarOdometry3dPipeline(const LidarOdometry3dSettings& settings,
                                                  const Pose2& origin)
     : settings_(settings), start_(Eigen::Isometry3d::Identity()) {
@@ -21,17 +35,7 @@ std::optional<LidarOdometry3d::WheelOdometry> LidarOdometry3dPipeline::wheelsAt(
     const PointCloud& cloud) const {
   if (!settings_.wheel_odometry) return std::nullopt;
   const double time = LidarOdometry3d::scanEnd(cloud);
-  const std::optional<OdometryReading> reading = odometryAtOrBefore(time);
-  if (!reading) return std::nullopt;
-  LidarOdometry3d::WheelOdometry wheels{reading->pose, reading->velocity};
-  // Carried forward at its velocity to the scan's last instant (encoders tick at their own
-  // rate, so the newest reading is up to one period old).
-  if (reading->velocity) {
-    const double dt = time - reading->time;
-    const Twist2& v = *reading->velocity;
-    wheels.pose = reading->pose.compose({v.vx * dt, v.vy * dt, v.wz * dt});
-  }
-  return wheels;
+  return wheelOdometryAt(odometryAtOrBefore(time), time);
 }
 
 OnlineEstimate LidarOdometry3dPipeline::consume(const CloudMessage& message) {

@@ -7,6 +7,11 @@
 
 namespace slamsim::core {
 
+// The wheel odometry at `time` (a cloud's last instant) from the newest reading at or before
+// it, carried forward at its velocity; nothing when there is no reading yet.
+std::optional<LidarOdometry3d::WheelOdometry> wheelOdometryAt(
+    const std::optional<OdometryReading>& reading, double time);
+
 // `lidar_odom_3d`: 3D scan-to-local-map odometry (LidarOdometry3d), one pose per 3D scan, and
 // the run's 3D map. Its planar trajectory (x, y, yaw) is scored like any 2D pipeline's.
 class LidarOdometry3dPipeline : public OdometryBufferingPipeline {
