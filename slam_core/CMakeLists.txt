@@ -14,6 +14,7 @@ add_library(slam_core
   src/graph/PathUncertainty.cpp
   src/graph/PoseGraph2d.cpp
   src/graph/PoseGraph3d.cpp
+  src/graph/PrismNoise.cpp
   src/geometry/TrajectoryInterpolation.cpp
   src/io/AtomicFile.cpp
   src/io/FormatRow.cpp
