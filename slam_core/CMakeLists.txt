@@ -50,6 +50,7 @@ add_library(slam_core
   src/pipelines/LidarOdometryPipeline.cpp
   src/pipelines/PipelineRegistry.cpp
   src/pipelines/SlamPipeline.cpp
+  src/pipelines/TsmPipeline.cpp
   src/random/SeededRng.cpp
   src/rbpf/KldSampling.cpp
   src/rbpf/LowVarianceResampler.cpp

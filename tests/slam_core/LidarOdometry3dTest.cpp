@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <vector>
 
 #include "slam_core/geometry/Se3.h"
@@ -19,6 +20,7 @@
 #include "slam_core/lidar3d/VoxelHashMap.h"
 #include "slam_core/lidar3d/VoxelMapIcp3d.h"
 #include "slam_core/pipelines/LidarOdometry3dPipeline.h"
+#include "slam_core/pipelines/TsmPipeline.h"
 
 namespace slamsim::core {
 namespace {
@@ -498,6 +500,62 @@ TEST(LidarOdometry3dPipelineTest, GivesA3dTrajectoryAndAMap) {
                 p.z() < 4.15)
         << p.transpose();
   }
+}
+
+// tsm on the same arc, with the prism tracked at 20 Hz from a station in the room's corner
+// (exact positions, 1 cm off at one instant): one pose per scan within the front end's
+// accuracy, the prism observations between the first and the last scan as factors, the one
+// before the first scan dropped, control points left alone, the off one down-weighted.
+TEST(TsmPipelineTest, HangsPrismObservationsOnItsKeyframes) {
+  TsmSettings settings;
+  settings.front_end.voxel_size = 0.3;
+  settings.front_end.range_max = 30.0;
+  settings.keyframe_distance = 0.5;
+  settings.optimize_every = 2;
+  TsmPipeline pipeline(settings, Pose2{4.0, 4.0, -0.3});
+  pipeline.setStart3d(arc(0.1 - 0.1 / 900));
+  const Eigen::Isometry3d mount = pose(0.0, 0.0, 0.5, 0.0, 0.0, 0.0);
+  const Eigen::Vector3d prism(-0.08, 0.0, 0.32);
+  TotalStationMessage control;
+  control.observation.target = "CP1";
+  pipeline.add(control);
+  for (int s = 0; s < 30; ++s) {
+    for (int k = 2 * s; k < 2 * s + 2; ++k) {
+      const double stamp = 0.05 * k;
+      TotalStationMessage m;
+      m.observation.time = stamp;
+      m.observation.target = "prism";
+      m.observation.position = arc(stamp) * prism;
+      if (s == 12) m.observation.position.z() += 0.5;
+      m.station_position = Eigen::Vector3d(0.5, 0.5, 1.5);
+      pipeline.add(m);
+    }
+    pipeline.addCloud(spinningScan(0.1 * s, arc, mount), mount);
+  }
+  pipeline.finish();
+  const std::vector<StampedPose3> poses = pipeline.trajectory3d();
+  ASSERT_EQ(poses.size(), 30u);
+  for (const StampedPose3& p : poses) {
+    EXPECT_LT((p.position - arc(p.time).translation()).norm(), 0.02) << p.time;
+  }
+  std::map<std::string, double> counters;
+  for (const PipelineCounter& c : pipeline.counters()) counters[c.name] = c.value;
+  EXPECT_EQ(counters["prism_observations"], 60);
+  EXPECT_EQ(counters["control_point_observations"], 1);
+  // Stamps 0 and 0.05 come before the first scan's end (0.0999 s).
+  EXPECT_EQ(counters["prism_unbracketed"], 2);
+  EXPECT_EQ(counters["prism_factors"], 58);
+  // The two half-metre-off ones carry almost no weight; a few of the first second's, where the
+  // front end (without wheels) is centimetres off while the robot speeds up, lie past the 95 %
+  // bound and count as outliers too.
+  EXPECT_GE(counters["prism_outliers"], 2);
+  EXPECT_LE(counters["prism_outliers"], 5);
+  PoseGraph3d graph = pipeline.graph();
+  int rejected = 0;
+  for (const PositionResidual& r : graph.optimize().positions) rejected += r.weight < 0.01;
+  EXPECT_EQ(rejected, 2);
+  EXPECT_GE(counters["keyframes"], 6);
+  EXPECT_GE(counters["optimisations"], 2);
 }
 
 }  // namespace

@@ -19,11 +19,11 @@ std::shared_ptr<const PipelineSettings> readSettings(const PipelineEntry& entry,
 TEST(PipelineRegistryTest, KnowsEveryPipelineByName) {
   const std::vector<std::string> names = PipelineRegistry::instance().names();
   for (const char* n : {"lidar_odom", "ekf_le", "ekf_lei", "graph", "gmapping", "gmapping_improved",
-                        "lidar_odom_3d"}) {
+                        "lidar_odom_3d", "tsm"}) {
     EXPECT_TRUE(PipelineRegistry::instance().has(n)) << n;
     EXPECT_EQ(PipelineRegistry::instance().find(n).name, n);
   }
-  EXPECT_EQ(names.size(), 7u);
+  EXPECT_EQ(names.size(), 8u);
 }
 
 TEST(PipelineRegistryTest, UnknownNameListsTheKnownOnes) {
@@ -49,7 +49,7 @@ TEST(PipelineRegistryTest, InputsEachPipelineNeeds) {
   EXPECT_FALSE(r.find("lidar_odom").inputs.required.contains(K::kOdometry));
   EXPECT_TRUE(r.find("lidar_odom").inputs.used().contains(K::kOdometry));
   EXPECT_FALSE(r.find("graph").inputs.required.contains(K::kOdometry));
-  // Every pipeline takes one lidar: the 2D one, or lidar_odom_3d the 3D one.
+  // Every pipeline takes one lidar: the 2D one, or lidar_odom_3d and tsm the 3D one.
   for (const std::string& n : r.names()) {
     const PipelineInputs& in = r.find(n).inputs;
     EXPECT_NE(in.required.contains(K::kLidar2d), in.required.contains(K::kLidar3d)) << n;
@@ -59,11 +59,14 @@ TEST(PipelineRegistryTest, InputsEachPipelineNeeds) {
   }
   EXPECT_TRUE(r.find("lidar_odom_3d").inputs.required.contains(K::kLidar3d));
   EXPECT_FALSE(r.find("lidar_odom_3d").inputs.required.contains(K::kOdometry));
-  // No pipeline takes the total station or the camera yet.
+  // tsm alone takes the total station, and needs it; no pipeline takes the camera yet.
   for (const std::string& n : r.names()) {
-    EXPECT_FALSE(r.find(n).inputs.used().contains(K::kTotalStation)) << n;
+    EXPECT_EQ(r.find(n).inputs.used().contains(K::kTotalStation), n == "tsm") << n;
     EXPECT_FALSE(r.find(n).inputs.used().contains(K::kRgbd)) << n;
   }
+  EXPECT_TRUE(r.find("tsm").inputs.required.contains(K::kTotalStation));
+  EXPECT_TRUE(r.find("tsm").inputs.required.contains(K::kLidar3d));
+  EXPECT_TRUE(r.find("tsm").inputs.optional.contains(K::kOdometry));
 }
 
 // Every pipeline's settings: read -> echo -> read gives the same echo, with defaults and with
@@ -81,12 +84,31 @@ TEST(PipelineRegistryTest, SettingsRoundTripThroughTheirEcho) {
   EXPECT_EQ(j["loop_closure"]["threshold"], 0.7);
   EXPECT_EQ(j["loop_closure"]["search_radius"], 3.5);
   EXPECT_EQ(readSettings(graph, j.dump())->echo(), j);
+
+  // tsm: the prism's mount, its noise, the loss and a front-end key, changed and read back.
+  const PipelineEntry& tsm = PipelineRegistry::instance().find("tsm");
+  const nlohmann::ordered_json t =
+      readSettings(tsm, "{prism_in_base: [0.1, -0.2, 0.5], prism_loss: huber}",
+                   {"prism.model_sigma=0.02", "front_end.voxel_size=0.4", "optimize_every=3"})
+          ->echo();
+  EXPECT_EQ(t["prism_in_base"], nlohmann::ordered_json::parse("[0.1, -0.2, 0.5]"));
+  EXPECT_EQ(t["prism_loss"], "huber");
+  EXPECT_EQ(t["prism"]["model_sigma"], 0.02);
+  EXPECT_EQ(t["front_end"]["voxel_size"], 0.4);
+  EXPECT_EQ(t["optimize_every"], 3);
+  EXPECT_EQ(readSettings(tsm, t.dump())->echo(), t);
+  EXPECT_EQ(readSettings(tsm, "{}")->echo()["prism_in_base"],
+            nlohmann::ordered_json::parse("[-0.08, 0.0, 0.32]"));
 }
 
 TEST(PipelineRegistryTest, BadSettingsAreConfigErrors) {
   const PipelineEntry& graph = PipelineRegistry::instance().find("graph");
   EXPECT_THROW(readSettings(graph, "{}", {"loop_closure.threshold=1.5"}), config::ConfigError);
   EXPECT_THROW(readSettings(graph, "{}", {"loop_closure.typo=1"}), config::ConfigError);
+  const PipelineEntry& tsm = PipelineRegistry::instance().find("tsm");
+  EXPECT_THROW(readSettings(tsm, "{prism_in_base: [0.1, 0.2]}"), config::ConfigError);
+  EXPECT_THROW(readSettings(tsm, "{prism_loss: magic}"), config::ConfigError);
+  EXPECT_THROW(readSettings(tsm, "{front_end: {range_min: 5, range_max: 4}}"), config::ConfigError);
   EXPECT_THROW(readSettings(PipelineRegistry::instance().find("lidar_odom"), "{matcher: magic}"),
                config::ConfigError);
   const PipelineEntry& gmapping = PipelineRegistry::instance().find("gmapping_improved");

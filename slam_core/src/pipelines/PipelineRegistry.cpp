@@ -5,6 +5,7 @@
 #include "slam_core/pipelines/GraphSlamPipeline.h"
 #include "slam_core/pipelines/LidarOdometry3dPipeline.h"
 #include "slam_core/pipelines/LidarOdometryPipeline.h"
+#include "slam_core/pipelines/TsmPipeline.h"
 
 namespace slamsim::core {
 namespace {
@@ -67,6 +68,12 @@ PipelineRegistry makeRegistry() {
       {{MessageKind::kLidar3d}, {MessageKind::kOdometry}},
       [](const LidarOdometry3dSettings& s, const Pose2& origin, std::uint64_t) {
         return std::make_unique<LidarOdometry3dPipeline>(s, origin);
+      }));
+  r.add(makePipelineEntry<TsmSettings>(
+      "tsm", "3D lidar odometry and total-station prism positions in an SE(3) pose graph (Ceres)",
+      {{MessageKind::kLidar3d, MessageKind::kTotalStation}, {MessageKind::kOdometry}},
+      [](const TsmSettings& s, const Pose2& origin, std::uint64_t) {
+        return std::make_unique<TsmPipeline>(s, origin);
       }));
   return r;
 }
