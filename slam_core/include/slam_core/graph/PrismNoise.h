@@ -11,12 +11,14 @@ namespace slamsim::core {
 // (a pipeline is not told the simulated sensor's configuration; the defaults are the shipped
 // scenarios' instrument, 1" and 2 mm + 2 ppm) and an isotropic term for what the position
 // factor's model leaves out (the stamp against the scans', the front end's motion between a
-// keyframe and the observation, the mast's sway).
+// keyframe and the observation, the mast's sway). Its default: with 5 mm, 30 % of
+// building_parking's prism factors lay beyond the 95 % bound of their chi-square, about what a
+// sigma twice as large gives; the front end's scan-to-scan jitter is of that order.
 struct PrismNoise {
   double angle_sigma_arcsec = 1.0;
   double distance_sigma_mm = 2.0;
   double distance_sigma_ppm = 2.0;
-  double model_sigma = 0.005;  // m
+  double model_sigma = 0.01;  // m
 
   template <class Fields>
   void fields(Fields& f) {
