@@ -183,6 +183,49 @@ TEST(PoseGraph3dTest, InterpolationWeightsBetweenKeyframes) {
   EXPECT_LT((predictedPosition(f, a, b) - body * f.point_in_body).norm(), 1e-12);
 }
 
+// Odometry whose every step pitches 2 mrad too far bends the chain nose-down; the gravity
+// measured at each keyframe (no positions at all) holds every attitude to its true tilt.
+TEST(PoseGraph3dTest, GravityFactorsStopAPitchDrift) {
+  const std::vector<Eigen::Isometry3d> truth = truePath(51);
+  auto tilt = [](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+    const Eigen::Vector3d up_a = a.rotation().transpose() * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d up_b = b.rotation().transpose() * Eigen::Vector3d::UnitZ();
+    return std::acos(std::min(1.0, up_a.dot(up_b)));
+  };
+  auto build = [&](bool gravity) {
+    PoseGraph3d graph;
+    Eigen::Isometry3d dead_reckoned = truth[0];
+    graph.addVertex(dead_reckoned);
+    for (std::size_t i = 1; i < truth.size(); ++i) {
+      Eigen::Isometry3d motion = truth[i - 1].inverse() * truth[i];
+      motion.linear() = motion.linear() * Eigen::AngleAxisd(0.002, Eigen::Vector3d::UnitY());
+      dead_reckoned = dead_reckoned * motion;
+      graph.addVertex(dead_reckoned);
+      graph.addEdge({static_cast<int>(i - 1), static_cast<int>(i), motion,
+                     diagonalInformation3d(0.01, 0.002)});
+    }
+    for (std::size_t i = 0; gravity && i < truth.size(); ++i) {
+      GravityFactor3d f;
+      f.from = f.to = static_cast<int>(i);
+      f.up_in_body = truth[i].rotation().transpose() * Eigen::Vector3d::UnitZ();
+      f.sigma = 0.002;
+      graph.addGravityFactor(f);
+    }
+    graph.optimize();
+    return graph;
+  };
+  const PoseGraph3d drifting = build(false);
+  EXPECT_GT(tilt(drifting.vertex(50), truth[50]), 0.09);
+  const PoseGraph3d held = build(true);
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    EXPECT_LT(tilt(held.vertex(static_cast<int>(i)), truth[i]), 0.002) << i;
+  }
+  GravityFactor3d bad;
+  bad.up_in_body = Eigen::Vector3d(0.0, 0.0, 2.0);
+  PoseGraph3d graph = build(false);
+  EXPECT_THROW(graph.addGravityFactor(bad), std::invalid_argument);
+}
+
 TEST(PoseGraph3dTest, RejectsBadInput) {
   PoseGraph3d graph;
   graph.addVertex(Eigen::Isometry3d::Identity());

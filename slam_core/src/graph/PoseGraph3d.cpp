@@ -34,11 +34,11 @@ Eigen::Quaternion<T> slerp(const Eigen::Quaternion<T>& a, const Eigen::Quaternio
   return a * Eigen::Quaternion<T>(step[0], step[1], step[2], step[3]);
 }
 
-// PositionFactor3d's model: the body point at the interpolation of the two pose estimates.
-template <typename T>
-Vector3<T> predict(const PositionFactor3d& f, const Vector3<T>& p_a,
-                   const Eigen::Quaternion<T>& q_a, const Vector3<T>& p_b,
-                   const Eigen::Quaternion<T>& q_b) {
+// The body's pose between two vertices as PositionFactor3d and GravityFactor3d model it.
+template <typename T, typename Factor>
+void interpolateBody(const Factor& f, const Vector3<T>& p_a, const Eigen::Quaternion<T>& q_a,
+                     const Vector3<T>& p_b, const Eigen::Quaternion<T>& q_b, Vector3<T>& p,
+                     Eigen::Quaternion<T>& q) {
   const Eigen::Quaternion<T> q_from =
       q_a * Eigen::Quaterniond(f.from_offset.rotation()).template cast<T>();
   const Vector3<T> p_from = q_a * f.from_offset.translation().template cast<T>() + p_a;
@@ -46,8 +46,18 @@ Vector3<T> predict(const PositionFactor3d& f, const Vector3<T>& p_a,
       q_b * Eigen::Quaterniond(f.to_offset.rotation()).template cast<T>();
   const Vector3<T> p_to = q_b * f.to_offset.translation().template cast<T>() + p_b;
   const double w = f.fraction;
-  const Eigen::Quaternion<T> q = slerp(q_from, q_to, w);
-  const Vector3<T> p = T(1.0 - w) * p_from + T(w) * p_to;
+  q = slerp(q_from, q_to, w);
+  p = T(1.0 - w) * p_from + T(w) * p_to;
+}
+
+// PositionFactor3d's model: the body point at the interpolation of the two pose estimates.
+template <typename T>
+Vector3<T> predict(const PositionFactor3d& f, const Vector3<T>& p_a,
+                   const Eigen::Quaternion<T>& q_a, const Vector3<T>& p_b,
+                   const Eigen::Quaternion<T>& q_b) {
+  Vector3<T> p;
+  Eigen::Quaternion<T> q;
+  interpolateBody(f, p_a, q_a, p_b, q_b, p, q);
   return q * f.point_in_body.template cast<T>() + p;
 }
 
@@ -104,6 +114,34 @@ struct PositionError3d {
  private:
   PositionFactor3d factor_;
   Eigen::Matrix3d sqrt_information_;
+};
+
+// The world's up seen in the interpolated body frame, against the measured one, in sigmas
+// (for small tilts the difference of the unit vectors is the tilt angle; its component along
+// up is second order).
+struct GravityError3d {
+  explicit GravityError3d(const GravityFactor3d& factor) : factor_(factor) {}
+
+  template <typename T>
+  bool operator()(const T* pa, const T* qa, const T* pb, const T* qb, T* residual) const {
+    Vector3<T> p;
+    Eigen::Quaternion<T> q;
+    interpolateBody(factor_, Vector3<T>(Eigen::Map<const Vector3<T>>(pa)),
+                    Eigen::Quaternion<T>(Eigen::Map<const Eigen::Quaternion<T>>(qa)),
+                    Vector3<T>(Eigen::Map<const Vector3<T>>(pb)),
+                    Eigen::Quaternion<T>(Eigen::Map<const Eigen::Quaternion<T>>(qb)), p, q);
+    const Vector3<T> up = q.conjugate() * Vector3<T>(T(0.0), T(0.0), T(1.0));
+    Eigen::Map<Vector3<T>> r(residual);
+    r = (up - factor_.up_in_body.template cast<T>()) / T(factor_.sigma);
+    return true;
+  }
+  template <typename T>
+  bool operator()(const T* p, const T* q, T* residual) const {
+    return (*this)(p, q, p, q, residual);
+  }
+
+ private:
+  GravityFactor3d factor_;
 };
 
 bool isVertex(int id, std::size_t count) { return id >= 0 && static_cast<std::size_t>(id) < count; }
@@ -200,6 +238,20 @@ void PoseGraph3d::addPositionFactor(const PositionFactor3d& factor) {
   positions_.push_back(factor);
 }
 
+void PoseGraph3d::addGravityFactor(const GravityFactor3d& factor) {
+  if (!isVertex(factor.from, vertexCount()) || !isVertex(factor.to, vertexCount())) {
+    throw std::invalid_argument(
+        notAVertex("gravity factor vertex", std::max(factor.from, factor.to), vertexCount()));
+  }
+  if (!(factor.fraction >= 0.0 && factor.fraction <= 1.0)) {
+    throw std::invalid_argument("PoseGraph3d: factor fraction outside [0, 1]");
+  }
+  if (!(factor.sigma > 0.0) || !(std::abs(factor.up_in_body.norm() - 1.0) < 1e-6)) {
+    throw std::invalid_argument("PoseGraph3d: gravity factor sigma <= 0 or up not a unit vector");
+  }
+  gravities_.push_back(factor);
+}
+
 void PoseGraph3d::setVertex(int id, const Eigen::Isometry3d& pose) {
   if (!isVertex(id, vertexCount())) throw std::out_of_range(notAVertex("id", id, vertexCount()));
   translations_[static_cast<std::size_t>(id)] = pose.translation();
@@ -240,16 +292,33 @@ double squaredEdgeError(const RelativePoseEdge3d& e, const Translations& p, cons
   return residual.squaredNorm();
 }
 
+double squaredGravityError(const GravityFactor3d& f, const Translations& p, const Rotations& q) {
+  const auto a = static_cast<std::size_t>(f.from);
+  const auto b = static_cast<std::size_t>(f.to);
+  Eigen::Vector3d residual;
+  const GravityError3d error(f);
+  error(p[a].data(), q[a].coeffs().data(), p[b].data(), q[b].coeffs().data(), residual.data());
+  return residual.squaredNorm();
+}
+
+// The graph's parts, for the functions below.
+struct GraphTerms {
+  const std::vector<RelativePoseEdge3d>& edges;
+  const std::vector<PositionFactor3d>& positions;
+  const std::vector<GravityFactor3d>& gravities;
+  Translations& p;
+  Rotations& q;
+};
+
 // Ceres' cost 0.5 * sum rho(s), `loss` on the position factors (nullptr: quadratic); fills
 // `residuals` with each factor's chi2 and weight rho'(s) when given.
-double evaluate(const std::vector<RelativePoseEdge3d>& edges,
-                const std::vector<PositionFactor3d>& positions, const Translations& p,
-                const Rotations& q, const ceres::LossFunction* loss,
+double evaluate(const GraphTerms& g, const ceres::LossFunction* loss,
                 std::vector<PositionResidual>* residuals) {
   double cost = 0.0;
-  for (const RelativePoseEdge3d& e : edges) cost += 0.5 * squaredEdgeError(e, p, q);
-  for (const PositionFactor3d& f : positions) {
-    const double chi2 = squaredPositionError(f, p, q);
+  for (const RelativePoseEdge3d& e : g.edges) cost += 0.5 * squaredEdgeError(e, g.p, g.q);
+  for (const GravityFactor3d& f : g.gravities) cost += 0.5 * squaredGravityError(f, g.p, g.q);
+  for (const PositionFactor3d& f : g.positions) {
+    const double chi2 = squaredPositionError(f, g.p, g.q);
     double rho[3] = {chi2, 1.0, 0.0};
     if (loss != nullptr) loss->Evaluate(chi2, rho);
     cost += 0.5 * rho[0];
@@ -276,6 +345,49 @@ std::vector<double> lossScales(const PoseGraph3dOptions& options,
   return scales;
 }
 
+// A factor on vertices a and b, or on a alone when they are the same.
+template <class Functor, int N, class Factor>
+void addFactor(ceres::Problem& problem, const Factor& f, ceres::LossFunction* loss,
+               const GraphTerms& g) {
+  const auto a = static_cast<std::size_t>(f.from);
+  const auto b = static_cast<std::size_t>(f.to);
+  if (a == b) {
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Functor, N, 3, 4>(new Functor(f)),
+                             loss, g.p[a].data(), g.q[a].coeffs().data());
+  } else {
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<Functor, N, 3, 4, 3, 4>(new Functor(f)), loss,
+        g.p[a].data(), g.q[a].coeffs().data(), g.p[b].data(), g.q[b].coeffs().data());
+  }
+}
+
+// Every term of the graph, `position_loss` on the position factors; each quaternion on the
+// manifold, the fixed vertex (if it takes part) constant.
+void addResiduals(ceres::Problem& problem, const GraphTerms& g, ceres::LossFunction* position_loss,
+                  ceres::Manifold* manifold, int fixed_vertex) {
+  for (const RelativePoseEdge3d& e : g.edges) {
+    const auto a = static_cast<std::size_t>(e.from);
+    const auto b = static_cast<std::size_t>(e.to);
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RelativePoseError3d, 6, 3, 4, 3, 4>(
+                                 new RelativePoseError3d(e)),
+                             nullptr, g.p[a].data(), g.q[a].coeffs().data(), g.p[b].data(),
+                             g.q[b].coeffs().data());
+  }
+  for (const GravityFactor3d& f : g.gravities) addFactor<GravityError3d, 3>(problem, f, nullptr, g);
+  for (const PositionFactor3d& f : g.positions) {
+    addFactor<PositionError3d, 3>(problem, f, position_loss, g);
+  }
+  for (std::size_t i = 0; i < g.q.size(); ++i) {
+    double* q = g.q[i].coeffs().data();
+    if (!problem.HasParameterBlock(q)) continue;
+    problem.SetManifold(q, manifold);
+    if (static_cast<int>(i) == fixed_vertex) {
+      problem.SetParameterBlockConstant(g.p[i].data());
+      problem.SetParameterBlockConstant(q);
+    }
+  }
+}
+
 }  // namespace
 
 PoseGraph3dSummary PoseGraph3d::optimize(const PoseGraph3dOptions& options) {
@@ -285,11 +397,11 @@ PoseGraph3dSummary PoseGraph3d::optimize(const PoseGraph3dOptions& options) {
   if (options.max_iterations < 0 || !(options.position_loss_scale > 0.0)) {
     throw std::invalid_argument("PoseGraph3d: max_iterations < 0 or loss scale not positive");
   }
+  const GraphTerms terms{edges_, positions_, gravities_, translations_, rotations_};
   const std::unique_ptr<ceres::LossFunction> target_loss(
       makeLoss(options.position_loss, options.position_loss_scale));
   PoseGraph3dSummary summary;
-  summary.initial_cost =
-      evaluate(edges_, positions_, translations_, rotations_, target_loss.get(), nullptr);
+  summary.initial_cost = evaluate(terms, target_loss.get(), nullptr);
   summary.converged = true;
   const std::vector<double> scales = lossScales(options, positions_, translations_, rotations_);
   ceres::EigenQuaternionManifold quaternion_manifold;
@@ -300,46 +412,15 @@ PoseGraph3dSummary PoseGraph3d::optimize(const PoseGraph3dOptions& options) {
     problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
     problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
     ceres::Problem problem(problem_options);
-    for (const RelativePoseEdge3d& e : edges_) {
-      const auto a = static_cast<std::size_t>(e.from);
-      const auto b = static_cast<std::size_t>(e.to);
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RelativePoseError3d, 6, 3, 4, 3, 4>(
-                                   new RelativePoseError3d(e)),
-                               nullptr, translations_[a].data(), rotations_[a].coeffs().data(),
-                               translations_[b].data(), rotations_[b].coeffs().data());
-    }
-    for (const PositionFactor3d& f : positions_) {
-      const auto a = static_cast<std::size_t>(f.from);
-      const auto b = static_cast<std::size_t>(f.to);
-      if (a == b) {
-        problem.AddResidualBlock(
-            new ceres::AutoDiffCostFunction<PositionError3d, 3, 3, 4>(new PositionError3d(f)),
-            loss.get(), translations_[a].data(), rotations_[a].coeffs().data());
-      } else {
-        problem.AddResidualBlock(
-            new ceres::AutoDiffCostFunction<PositionError3d, 3, 3, 4, 3, 4>(new PositionError3d(f)),
-            loss.get(), translations_[a].data(), rotations_[a].coeffs().data(),
-            translations_[b].data(), rotations_[b].coeffs().data());
-      }
-    }
+    addResiduals(problem, terms, loss.get(), &quaternion_manifold, options.fixed_vertex);
     if (problem.NumResidualBlocks() == 0) break;
-    for (std::size_t i = 0; i < vertexCount(); ++i) {
-      double* q = rotations_[i].coeffs().data();
-      if (!problem.HasParameterBlock(q)) continue;
-      problem.SetManifold(q, &quaternion_manifold);
-      if (static_cast<int>(i) == options.fixed_vertex) {
-        problem.SetParameterBlockConstant(translations_[i].data());
-        problem.SetParameterBlockConstant(q);
-      }
-    }
     ceres::Solver::Summary solved;
     ceres::Solve(solverOptions(options.max_iterations, final_stage), &problem, &solved);
     summary.iterations += static_cast<int>(solved.iterations.size());
     if (final_stage) summary.converged = solved.termination_type == ceres::CONVERGENCE;
   }
   for (Eigen::Quaterniond& q : rotations_) q.normalize();
-  summary.final_cost = evaluate(edges_, positions_, translations_, rotations_, target_loss.get(),
-                                &summary.positions);
+  summary.final_cost = evaluate(terms, target_loss.get(), &summary.positions);
   return summary;
 }
 

@@ -44,6 +44,20 @@ struct PositionFactor3d {
   Eigen::Matrix3d information = Eigen::Matrix3d::Identity();
 };
 
+// The direction of gravity measured in the body (an accelerometer's mean specific force,
+// normalised, while the body is not accelerating) at an instant between two vertices, the
+// body's attitude there interpolated as for PositionFactor3d. It makes roll and pitch
+// absolute, which relative edges alone let drift.
+struct GravityFactor3d {
+  int from = 0;
+  int to = 0;
+  double fraction = 0.0;
+  Eigen::Isometry3d from_offset = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d to_offset = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d up_in_body = Eigen::Vector3d::UnitZ();  // unit vector
+  double sigma = 0.005;                                   // rad, on each of the tilt's two axes
+};
+
 // Where the factor's point is at the vertices' poses `from` and `to` (the factor's model).
 Eigen::Vector3d predictedPosition(const PositionFactor3d& factor, const Eigen::Isometry3d& from,
                                   const Eigen::Isometry3d& to);
@@ -83,8 +97,9 @@ struct PoseGraph3dSummary {
 
 // An SE(3) pose graph: vertices are poses (translation, unit quaternion on Ceres'
 // EigenQuaternionManifold) in a world frame, relative-pose edges between them and absolute
-// position factors on interpolated body points. optimize() solves by Levenberg-Marquardt,
-// single-threaded so that the same graph gives the same bits.
+// position factors on interpolated body points, and gravity factors on interpolated attitudes.
+// optimize() solves by Levenberg-Marquardt, single-threaded so that the same graph gives the same
+// bits.
 class PoseGraph3d {
  public:
   // Appends a vertex with its initial estimate; returns its id (0, 1, 2, ...).
@@ -93,6 +108,9 @@ class PoseGraph3d {
   // [0, 1] or information that is not symmetric positive definite.
   void addEdge(const RelativePoseEdge3d& edge);
   void addPositionFactor(const PositionFactor3d& factor);
+  // Throws std::invalid_argument as addPositionFactor, or for a non-positive sigma or an
+  // up_in_body that is not a unit vector.
+  void addGravityFactor(const GravityFactor3d& factor);
   // Throw std::out_of_range for an unknown id.
   void setVertex(int id, const Eigen::Isometry3d& pose);
   Eigen::Isometry3d vertex(int id) const;
@@ -100,6 +118,7 @@ class PoseGraph3d {
   std::size_t vertexCount() const { return translations_.size(); }
   const std::vector<RelativePoseEdge3d>& edges() const { return edges_; }
   const std::vector<PositionFactor3d>& positionFactors() const { return positions_; }
+  const std::vector<GravityFactor3d>& gravityFactors() const { return gravities_; }
 
   // Optimises every vertex but options.fixed_vertex in place. Throws std::invalid_argument for
   // a fixed_vertex that is not a vertex (nor -1), max_iterations < 0 or a non-positive scale.
@@ -110,6 +129,7 @@ class PoseGraph3d {
   std::vector<Eigen::Quaterniond> rotations_;
   std::vector<RelativePoseEdge3d> edges_;
   std::vector<PositionFactor3d> positions_;
+  std::vector<GravityFactor3d> gravities_;
 };
 
 }  // namespace slamsim::core
