@@ -505,7 +505,8 @@ TEST(LidarOdometry3dPipelineTest, GivesA3dTrajectoryAndAMap) {
 // tsm on the same arc, with the prism tracked at 20 Hz from a station in the room's corner
 // (exact positions, 1 cm off at one instant): one pose per scan within the front end's
 // accuracy, the prism observations between the first and the last scan as factors, the one
-// before the first scan dropped, control points left alone, the off one down-weighted.
+// before the first scan dropped, control points left alone, the off one down-weighted; the
+// IMU's gravity a factor for each interval in which it reads g alone.
 TEST(TsmPipelineTest, HangsPrismObservationsOnItsKeyframes) {
   TsmSettings settings;
   settings.front_end.voxel_size = 0.3;
@@ -529,6 +530,14 @@ TEST(TsmPipelineTest, HangsPrismObservationsOnItsKeyframes) {
       if (s == 12) m.observation.position.z() += 0.5;
       m.station_position = Eigen::Vector3d(0.5, 0.5, 1.5);
       pipeline.add(m);
+    }
+    // A level IMU (the arc neither climbs nor banks); from 2 s on, 2 m/s^2 sideways in
+    // every sample, which the gate refuses.
+    for (int k = 10 * s; k < 10 * s + 10; ++k) {
+      ImuSample imu;
+      imu.time = 0.01 * k;
+      imu.accel = Eigen::Vector3d(0.0, s >= 20 ? 2.0 : 0.0, 9.81);
+      pipeline.add(imu);
     }
     pipeline.addCloud(spinningScan(0.1 * s, arc, mount), mount);
   }
@@ -556,6 +565,9 @@ TEST(TsmPipelineTest, HangsPrismObservationsOnItsKeyframes) {
   EXPECT_EQ(rejected, 2);
   EXPECT_GE(counters["keyframes"], 6);
   EXPECT_GE(counters["optimisations"], 2);
+  EXPECT_GE(counters["gravity_factors"], 3);
+  EXPECT_GE(counters["gravity_rejected"], 1);
+  EXPECT_EQ(counters["gravity_factors"], pipeline.graph().gravityFactors().size());
 }
 
 }  // namespace

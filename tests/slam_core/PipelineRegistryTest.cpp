@@ -67,6 +67,7 @@ TEST(PipelineRegistryTest, InputsEachPipelineNeeds) {
   EXPECT_TRUE(r.find("tsm").inputs.required.contains(K::kTotalStation));
   EXPECT_TRUE(r.find("tsm").inputs.required.contains(K::kLidar3d));
   EXPECT_TRUE(r.find("tsm").inputs.optional.contains(K::kOdometry));
+  EXPECT_TRUE(r.find("tsm").inputs.optional.contains(K::kImu));
 }
 
 // Every pipeline's settings: read -> echo -> read gives the same echo, with defaults and with
@@ -89,13 +90,15 @@ TEST(PipelineRegistryTest, SettingsRoundTripThroughTheirEcho) {
   const PipelineEntry& tsm = PipelineRegistry::instance().find("tsm");
   const nlohmann::ordered_json t =
       readSettings(tsm, "{prism_in_base: [0.1, -0.2, 0.5], prism_loss: huber}",
-                   {"prism.model_sigma=0.02", "front_end.voxel_size=0.4", "optimize_every=3"})
+                   {"prism.model_sigma=0.02", "front_end.voxel_size=0.4", "optimize_every=3",
+                    "gravity.enabled=false"})
           ->echo();
   EXPECT_EQ(t["prism_in_base"], nlohmann::ordered_json::parse("[0.1, -0.2, 0.5]"));
   EXPECT_EQ(t["prism_loss"], "huber");
   EXPECT_EQ(t["prism"]["model_sigma"], 0.02);
   EXPECT_EQ(t["front_end"]["voxel_size"], 0.4);
   EXPECT_EQ(t["optimize_every"], 3);
+  EXPECT_EQ(t["gravity"]["enabled"], false);
   EXPECT_EQ(readSettings(tsm, t.dump())->echo(), t);
   EXPECT_EQ(readSettings(tsm, "{}")->echo()["prism_in_base"],
             nlohmann::ordered_json::parse("[-0.08, 0.0, 0.32]"));

@@ -71,7 +71,8 @@ PipelineRegistry makeRegistry() {
       }));
   r.add(makePipelineEntry<TsmSettings>(
       "tsm", "3D lidar odometry and total-station prism positions in an SE(3) pose graph (Ceres)",
-      {{MessageKind::kLidar3d, MessageKind::kTotalStation}, {MessageKind::kOdometry}},
+      {{MessageKind::kLidar3d, MessageKind::kTotalStation},
+       {MessageKind::kOdometry, MessageKind::kImu}},
       [](const TsmSettings& s, const Pose2& origin, std::uint64_t) {
         return std::make_unique<TsmPipeline>(s, origin);
       }));

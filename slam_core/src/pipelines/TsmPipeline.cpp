@@ -1,6 +1,7 @@
 #include "slam_core/pipelines/TsmPipeline.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "slam_core/geometry/TrajectoryInterpolation.h"
 #include "slam_core/pipelines/LidarOdometry3dPipeline.h"
@@ -66,6 +67,12 @@ OnlineEstimate TsmPipeline::consume(const TotalStationMessage& message) {
   return {};
 }
 
+OnlineEstimate TsmPipeline::consume(const ImuSample& sample) {
+  accel_sum_ += sample.accel;
+  ++accel_samples_;
+  return {};
+}
+
 bool TsmPipeline::keyframeDue(const Eigen::Isometry3d& pose) const {
   if (keyframes_.empty()) return true;
   const Eigen::Isometry3d step = keyframes_.back().odometry.inverse() * pose;
@@ -93,6 +100,33 @@ void TsmPipeline::addKeyframe(std::size_t scan) {
     graph_.addEdge(edge);
   }
   keyframes_.push_back(keyframe);
+  if (keyframes_.size() > 1) addGravity(keyframes_.size() - 1);
+  accel_sum_.setZero();
+  accel_samples_ = 0;
+}
+
+void TsmPipeline::addGravity(std::size_t to) {
+  constexpr double kGravity = 9.81;  // m/s^2, the simulator's
+  const TsmGravitySettings& g = settings_.gravity;
+  if (!g.enabled || accel_samples_ < g.min_samples) return;
+  const Eigen::Vector3d mean = accel_sum_ / accel_samples_;
+  if (std::abs(mean.norm() - kGravity) > g.max_deviation) {
+    ++gravity_rejected_;
+    return;
+  }
+  const Keyframe& a = keyframes_[to - 1];
+  const Keyframe& b = keyframes_[to];
+  const double time = 0.5 * (a.time + b.time);
+  const Eigen::Isometry3d base = isometry(*interpolate(scans_, time));
+  GravityFactor3d f;
+  f.from = static_cast<int>(to - 1);
+  f.to = static_cast<int>(to);
+  f.fraction = 0.5;
+  f.from_offset = a.odometry.inverse() * base;
+  f.to_offset = b.odometry.inverse() * base;
+  f.up_in_body = mean.normalized();
+  f.sigma = g.sigma;
+  graph_.addGravityFactor(f);
 }
 
 void TsmPipeline::attachBracketed() {
@@ -194,6 +228,8 @@ std::vector<PipelineCounter> TsmPipeline::counters() const {
       {"prism_unbracketed", static_cast<double>(prism_unbracketed_)},
       {"prism_outliers", static_cast<double>(outliers)},  // weight below one half at the end
       {"control_point_observations", static_cast<double>(control_point_observations_)},
+      {"gravity_factors", static_cast<double>(graph_.gravityFactors().size())},
+      {"gravity_rejected", static_cast<double>(gravity_rejected_)},
       {"optimisations", static_cast<double>(optimisations_)},
       {"final_cost", last_summary_.final_cost}};
   if (odometry_) {

@@ -13,6 +13,26 @@
 
 namespace slamsim::core {
 
+// Roll and pitch from the accelerometer: its specific force averaged over each keyframe
+// interval is gravity's direction in the base when the base did not accelerate, which the
+// magnitude tells (a mean within max_deviation of g). The IMU's axes are taken as the base's
+// (the shipped robot's `imu` site is not rotated).
+struct TsmGravitySettings {
+  bool enabled = true;
+  double sigma = 0.005;         // rad: vibration on the rollers, what the gate lets through
+  double max_deviation = 0.05;  // m/s^2
+  int min_samples = 20;         // per interval
+
+  template <class Fields>
+  void fields(Fields& f) {
+    using config::Range;
+    f("enabled", enabled);
+    f("sigma", sigma, Range::closed(1e-5, 1.0));
+    f("max_deviation", max_deviation, Range::positive());
+    f("min_samples", min_samples, Range::closed(1, 1000000));
+  }
+};
+
 struct TsmSettings {
   LidarOdometry3dSettings front_end;
   double keyframe_distance = 1.0;  // m travelled before a scan becomes a keyframe
@@ -32,6 +52,7 @@ struct TsmSettings {
   PrismNoise prism;
   RobustLoss prism_loss = RobustLoss::kCauchy;
   double prism_loss_scale = 2.7955;  // in sigmas: the 95 % bound of chi-square with 3 dof
+  TsmGravitySettings gravity;
 
   template <class Fields>
   void fields(Fields& f) {
@@ -51,6 +72,7 @@ struct TsmSettings {
               {"huber", RobustLoss::kHuber},
               {"none", RobustLoss::kNone}});
     f("prism_loss_scale", prism_loss_scale, Range::positive());
+    f.section("gravity", gravity);
   }
   // Checks across keys, after fields(): the front end's.
   void validate(const config::ConfigNode& slam) const;
@@ -67,6 +89,8 @@ struct TsmSettings {
 //   observation waits until a keyframe after it exists; one before the first keyframe is
 //   dropped. Control points are not used yet. The survey's frame is the map frame: the
 //   pipeline starts at the run's start pose in the world, and the survey is that world's.
+//   Gravity: with an IMU, each keyframe interval whose mean specific force is gravity alone
+//   gives a gravity factor at the interval's middle (TsmGravitySettings).
 //   Back end: PoseGraph3d, the first keyframe held (it is the start pose), graduated Cauchy on
 //   the prism factors, optimised every optimize_every keyframes and at finish().
 // Online poses are the front end's corrected by the newest keyframe's correction; the final
@@ -89,6 +113,7 @@ class TsmPipeline : public OdometryBufferingPipeline {
  protected:
   OnlineEstimate consume(const CloudMessage& message) override;
   OnlineEstimate consume(const TotalStationMessage& message) override;
+  OnlineEstimate consume(const ImuSample& sample) override;
 
  private:
   struct Keyframe {
@@ -102,6 +127,8 @@ class TsmPipeline : public OdometryBufferingPipeline {
   // Turns the waiting prism observations that now lie between two keyframes into factors.
   void attachBracketed();
   PositionFactor3d prismFactor(const TotalStationMessage& message, std::size_t from) const;
+  // The gravity factor of the interval that keyframe `to` closes, when its IMU samples pass.
+  void addGravity(std::size_t to);
   void optimise();
   // The keyframe's pose in the graph times its front-end pose's inverse.
   Eigen::Isometry3d correction(std::size_t keyframe) const;
@@ -121,6 +148,9 @@ class TsmPipeline : public OdometryBufferingPipeline {
   int prism_observations_ = 0;
   int prism_unbracketed_ = 0;
   int control_point_observations_ = 0;
+  Eigen::Vector3d accel_sum_ = Eigen::Vector3d::Zero();  // since the last keyframe
+  int accel_samples_ = 0;
+  int gravity_rejected_ = 0;  // intervals the gate refused
 };
 
 }  // namespace slamsim::core
