@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 #include "TestPaths.h"
 #include "harness/run/ScenarioRunner.h"
@@ -158,6 +159,27 @@ TEST(ScenarioRunTest, LidarOdometry3dFollowsTheParkingDeck) {
   EXPECT_GT(r.map_cloud.size(), 100000u);
   EXPECT_LE(r.map_cloud_distance->mean, 0.08);
   EXPECT_FALSE(r.map.has_value());  // a 3D map only: no occupancy grid
+}
+
+// tsm along the same 40 s, the total station tracking the prism from the lower deck: each
+// prism observation a factor, and the 3D error well under lidar_odom_3d's bounds above (the
+// whole route gives 0.02 m, docs/RESULTS.md).
+TEST(ScenarioRunTest, TsmHoldsTheParkingDeckToThePrism) {
+  const ScenarioConfig c =
+      loadScenario(test::sourceDir() + "/scenarios/building_parking.yaml",
+                   {"slam.pipeline=tsm", "duration=40", "expect.route_complete=false"}, kResources);
+  const RunResult r = runScenario(c);
+  ASSERT_TRUE(r.trajectory3d_errors.has_value());
+  const std::int64_t scans = r.sensor_counts.at("lidar3d_scans");
+  EXPECT_EQ(r.estimate.size(), static_cast<size_t>(scans));
+  std::map<std::string, double> counters;
+  for (const core::PipelineCounter& k : r.slam_counters) counters[k.name] = k.value;
+  EXPECT_GT(counters["prism_factors"], 300);
+  EXPECT_GT(counters["keyframes"], 15);
+  EXPECT_GT(counters["gravity_factors"], 0);
+  EXPECT_GT(r.trajectory3d_errors->distance, 15.0);
+  EXPECT_LE(r.trajectory3d_errors->ate_rmse, 0.03);
+  EXPECT_LE(r.trajectory3d_errors->error_rate, 0.002);
 }
 
 TEST(ScenarioRunTest, ExpectationFailureIsReported) {
