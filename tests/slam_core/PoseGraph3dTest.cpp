@@ -128,7 +128,8 @@ TEST(PoseGraph3dTest, PrismFactorsCorrectAScaleDrift) {
 }
 
 // One observation 5 m off (a reflection, a wrong target) gets almost no weight under Cauchy
-// and moves no keyframe by more than 2 mm; without a robust loss it would pull metres' worth.
+// and moves no keyframe by more than 2 mm; without a robust loss it pulls its neighbours by
+// decimetres.
 TEST(PoseGraph3dTest, OutlierPrismObservationIsDownWeighted) {
   const std::vector<Eigen::Isometry3d> truth = truePath();
   PoseGraph3d clean = driftingGraph(truth, true);
