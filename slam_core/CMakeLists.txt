@@ -13,6 +13,8 @@ add_library(slam_core
   src/geometry/Se3.cpp
   src/graph/PathUncertainty.cpp
   src/graph/PoseGraph2d.cpp
+  src/graph/PoseGraph3d.cpp
+  src/graph/PrismNoise.cpp
   src/geometry/TrajectoryInterpolation.cpp
   src/io/AtomicFile.cpp
   src/io/FormatRow.cpp
@@ -48,6 +50,7 @@ add_library(slam_core
   src/pipelines/LidarOdometryPipeline.cpp
   src/pipelines/PipelineRegistry.cpp
   src/pipelines/SlamPipeline.cpp
+  src/pipelines/TsmPipeline.cpp
   src/random/SeededRng.cpp
   src/rbpf/KldSampling.cpp
   src/rbpf/LowVarianceResampler.cpp
