@@ -62,6 +62,7 @@ add_library(slam_core
   src/scan_matching/LidarOdometry.cpp
   src/scan_matching/MotionPrior.cpp
   src/scan_matching/SeenFreeSpace.cpp
+  src/scan_matching/SparseSurfaceSamples.cpp
   src/scan_matching/LocalMap2d.cpp
   src/scan_matching/PointToLineIcp.cpp
 )

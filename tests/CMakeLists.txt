@@ -58,6 +58,7 @@ slamsim_test(slam_core_tests
     slam_core/LidarOdometryTest.cpp
     slam_core/PathUncertaintyTest.cpp
     slam_core/SeenFreeSpaceTest.cpp
+    slam_core/SparseSurfaceSamplesTest.cpp
     slam_core/PoseEkf2dTest.cpp
     slam_core/InertialOdometryEkf2dTest.cpp
     slam_core/EkfOdometryTest.cpp

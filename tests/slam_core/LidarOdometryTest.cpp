@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "SyntheticRoom.h"
@@ -153,6 +154,69 @@ TEST(LidarOdometryTest, PointsOnAPersonWalkingByLeaveTheMatchAndTheMap) {
       EXPECT_EQ(lo.removedMapPoints(), 0u);
     }
     expectNear(estimate, {1.5 + 0.06 * 24, 2.0, 0.0}, 0.02);
+  }
+}
+
+// Ray casting in a 2.5 m wide corridor along x with door recesses 1 m wide and 15 cm deep in
+// both walls at x = 7.5 and 22.5 and a 2 m side opening in the south wall at x = 15 (a stub
+// closed 3.6 m further), a stretch of large_loop's first corridor; beams beyond 12 m return
+// nothing.
+double castCorridor(double x, double y, double angle) {
+  test::Ray ray(x, y, angle);
+  for (double side : {-1.0, 1.0}) {
+    const double wall = 1.25 * side, back = 1.4 * side;
+    // Wall segments between the recesses (and, in the south wall, the opening).
+    std::vector<std::pair<double, double>> gaps = {{7.0, 8.0}, {22.0, 23.0}};
+    if (side < 0) gaps.push_back({14.0, 16.0});
+    std::sort(gaps.begin(), gaps.end());
+    double from = -10.0;
+    for (const auto& [a, b] : gaps) {
+      ray.segment(from, wall, a, wall);
+      from = b;
+    }
+    ray.segment(from, wall, 40.0, wall);
+    for (const auto& [a, b] : gaps) {
+      const double depth = (b - a > 1.5) ? -4.85 : back;  // the opening's stub, or a recess
+      ray.segment(a, wall, a, depth);
+      ray.segment(b, wall, b, depth);
+      ray.segment(a, depth, b, depth);
+    }
+  }
+  return ray.nearest() <= 12.0 ? ray.nearest() : LidarScan::kNoReturn;
+}
+
+LidarScan corridorScanAt(const Pose2& pose, double time) {
+  LidarScan scan;
+  scan.time = time;
+  scan.angle_min = -M_PI;
+  scan.angle_increment = 2 * M_PI / 360;
+  scan.range_max = 12.0;
+  for (int i = 0; i < 360; ++i) {
+    scan.ranges.push_back(
+        castCorridor(pose.x, pose.y, pose.yaw + scan.angle_min + i * scan.angle_increment));
+  }
+  return scan;
+}
+
+// The start of a run in a corridor: the map is the first scan alone, whose far wall points lie
+// too far apart for a normal. Paired point to point they would follow the beams, which move
+// with the robot, and hold the estimate where the robot started while it drives off
+// (large_loop lost 1.2 m so in its first 2 s); the few recess and opening edges in view must
+// carry the match along the axis.
+TEST(LidarOdometryTest, KeepsUpWithARobotDrivingOffAlongACorridor) {
+  LidarOdometry lo;
+  const Pose2 start{10.0, 0.0, 0.0};
+  lo.setInitialPose(start);
+  constexpr double kPeriod = 1.0 / 16.0;
+  // From rest to 1 m/s in 1 s, then 1 m/s: 2.5 m in 3 s.
+  auto along = [](double t) { return t < 1.0 ? 0.5 * t * t : 0.5 + (t - 1.0); };
+  for (int k = 0; k <= 48; ++k) {
+    const double t = k * kPeriod;
+    const Pose2 truth = start.compose({along(t), 0.0, 0.0});
+    const Pose2 estimate = lo.process(corridorScanAt(truth, t), odometryOf(truth), {});
+    SCOPED_TRACE("t = " + std::to_string(t));
+    ASSERT_NEAR(estimate.x, truth.x, 0.05);
+    ASSERT_NEAR(estimate.y, truth.y, 0.02);
   }
 }
 

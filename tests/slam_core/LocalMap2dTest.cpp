@@ -120,6 +120,48 @@ TEST(LocalMap2dTest, IsolatedPointsAndBlobsHaveNoNormal) {
   }
 }
 
+// A point its key scan marked as a sparse surface sample stays one while the map has too few
+// points near it for a normal; with enough, it has a normal like any wall point. Unmarked
+// isolated points (a pole) are features.
+TEST(LocalMap2dTest, SparseSurfaceSamplesWithoutANormalAreMarked) {
+  LocalMap2d map(2, 0.01);
+  Points points = wall({0.0, 0.0}, {1.0, 0.0}, 10);                    // dense: a line
+  for (int k = 0; k < 4; ++k) points.push_back({0.0, 3.0 + 0.5 * k});  // a sparse wall
+  points.push_back({-5.0, 5.0});                                       // a pole
+  std::vector<bool> marked(points.size(), true);
+  marked.back() = false;
+  map.addKeyScan(points, marked);
+  ASSERT_EQ(map.size(), points.size());
+  auto expectSparseWallMarked = [&map] {
+    for (size_t i = 0; i < map.size(); ++i) {
+      SCOPED_TRACE("point " + std::to_string(i));
+      const bool sparse = map.point(i).x() == 0.0 && map.point(i).y() >= 3.0;
+      EXPECT_EQ(map.sparseSurface(i), sparse);
+      if (sparse) {
+        EXPECT_FALSE(map.hasNormal(i));
+      }
+    }
+  };
+  expectSparseWallMarked();
+  // The marks stay with their points when others leave the map.
+  map.removeIf([](const Eigen::Vector2d& p) { return p.y() == 0.0 && p.x() > 0.2; });
+  ASSERT_EQ(map.size(), points.size() - 5);
+  expectSparseWallMarked();
+  // A second scan samples the sparse wall densely: its points have normals, no sparse samples.
+  map.addKeyScan(wall({0.0, 3.0}, {0.0, 1.0}, 31));
+  for (size_t i = 0; i < map.size(); ++i) {
+    SCOPED_TRACE("point " + std::to_string(i));
+    EXPECT_FALSE(map.sparseSurface(i));
+  }
+}
+
+// Unmarked scans (the default) have no sparse surface samples, however isolated their points.
+TEST(LocalMap2dTest, UnmarkedScansHaveNoSparseSurfaceSamples) {
+  LocalMap2d map(1, 0.01);
+  map.addKeyScan({{0.0, 0.0}, {0.0, 1.0}, {0.0, 2.0}});
+  for (size_t i = 0; i < map.size(); ++i) EXPECT_FALSE(map.sparseSurface(i));
+}
+
 TEST(LocalMap2dTest, MovedMapAnswersQueriesLikeTheOriginal) {
   const Points corner = [] {
     Points p = wall({0.0, 0.0}, {1.0, 0.0}, 20);

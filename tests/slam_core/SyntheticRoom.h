@@ -12,28 +12,40 @@
 
 namespace slamsim::core::test {
 
+// A ray from (x, y) at `angle`: the distance to the nearest of the segments offered to it
+// (infinite while none is hit). The ray caster of the synthetic scenes.
+class Ray {
+ public:
+  Ray(double x, double y, double angle)
+      : x_(x), y_(y), dx_(std::cos(angle)), dy_(std::sin(angle)) {}
+  void segment(double ax, double ay, double bx, double by) {
+    const double ex = bx - ax, ey = by - ay;
+    const double den = dx_ * ey - dy_ * ex;
+    if (std::abs(den) < 1e-12) return;
+    const double t = ((ax - x_) * ey - (ay - y_) * ex) / den;
+    const double u = ((ax - x_) * dy_ - (ay - y_) * dx_) / den;
+    if (t > 0 && u >= 0 && u <= 1) best_ = std::min(best_, t);
+  }
+  double nearest() const { return best_; }
+
+ private:
+  double x_, y_, dx_, dy_;
+  double best_ = std::numeric_limits<double>::infinity();
+};
+
 // Ray casting in a 6 x 4 m room with a 1 x 0.5 m box: the synthetic fixture of the scan
 // matching and fusion tests.
 inline double castRoom(double x, double y, double angle) {
-  const double dx = std::cos(angle), dy = std::sin(angle);
-  double best = std::numeric_limits<double>::infinity();
-  auto segment = [&](double ax, double ay, double bx, double by) {
-    const double ex = bx - ax, ey = by - ay;
-    const double den = dx * ey - dy * ex;
-    if (std::abs(den) < 1e-12) return;
-    const double t = ((ax - x) * ey - (ay - y) * ex) / den;
-    const double u = ((ax - x) * dy - (ay - y) * dx) / den;
-    if (t > 0 && u >= 0 && u <= 1) best = std::min(best, t);
-  };
-  segment(0, 0, 6, 0);
-  segment(6, 0, 6, 4);
-  segment(6, 4, 0, 4);
-  segment(0, 4, 0, 0);
-  segment(4, 1, 5, 1);
-  segment(5, 1, 5, 1.5);
-  segment(5, 1.5, 4, 1.5);
-  segment(4, 1.5, 4, 1);
-  return best;
+  Ray ray(x, y, angle);
+  ray.segment(0, 0, 6, 0);
+  ray.segment(6, 0, 6, 4);
+  ray.segment(6, 4, 0, 4);
+  ray.segment(0, 4, 0, 0);
+  ray.segment(4, 1, 5, 1);
+  ray.segment(5, 1, 5, 1.5);
+  ray.segment(5, 1.5, 4, 1.5);
+  ray.segment(4, 1.5, 4, 1);
+  return ray.nearest();
 }
 
 // A scan of the room; beam i is measured from sensorPose(i) (a moving sensor) at

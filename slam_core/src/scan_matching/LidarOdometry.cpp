@@ -47,7 +47,10 @@ void LidarOdometry::addKey(const std::vector<Eigen::Vector2d>& points, const Pos
   for (const Eigen::Vector2d& p : points) {
     world.emplace_back(c * p.x() - s * p.y() + laser.x, s * p.x() + c * p.y() + laser.y);
   }
-  map_.addKeyScan(std::move(world));
+  // The points are still in beam order here, which tells a sparsely sampled wall from a feature.
+  map_.addKeyScan(std::move(world), settings_.skip_sparse_surface_samples
+                                        ? sparseSurfaceSamples(points)
+                                        : std::vector<bool>{});
   correlative_stale_ = true;
   recovery_stale_ = true;
   if (settings_.reject_moving && pending_scan_ != nullptr) free_space_.add(*pending_scan_, laser);

@@ -36,15 +36,22 @@ struct LocalMap2d::Index {
   }
 };
 
+std::vector<size_t> voxelDownsampleIndices(const std::vector<Eigen::Vector2d>& points,
+                                           double voxel) {
+  std::map<std::pair<long, long>, bool> seen;  // ordered: no hash-order dependence
+  std::vector<size_t> kept;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const std::pair<long, long> key{static_cast<long>(std::floor(points[i].x() / voxel)),
+                                    static_cast<long>(std::floor(points[i].y() / voxel))};
+    if (seen.emplace(key, true).second) kept.push_back(i);
+  }
+  return kept;
+}
+
 std::vector<Eigen::Vector2d> voxelDownsample(const std::vector<Eigen::Vector2d>& points,
                                              double voxel) {
-  std::map<std::pair<long, long>, bool> seen;  // ordered: no hash-order dependence
   std::vector<Eigen::Vector2d> out;
-  for (const Eigen::Vector2d& p : points) {
-    const std::pair<long, long> key{static_cast<long>(std::floor(p.x() / voxel)),
-                                    static_cast<long>(std::floor(p.y() / voxel))};
-    if (seen.emplace(key, true).second) out.push_back(p);
-  }
+  for (size_t i : voxelDownsampleIndices(points, voxel)) out.push_back(points[i]);
   return out;
 }
 
@@ -60,6 +67,7 @@ LocalMap2d& LocalMap2d::operator=(LocalMap2d&& other) noexcept {
   points_ = std::move(other.points_);
   normals_ = std::move(other.normals_);
   has_normal_ = std::move(other.has_normal_);
+  sparse_surface_ = std::move(other.sparse_surface_);
   index_ = std::move(other.index_);
   // The k-d tree reads the points through a pointer to the owning map's vector, which is now
   // this one's; left alone it would read the moved-from (or destroyed) map.
@@ -67,18 +75,26 @@ LocalMap2d& LocalMap2d::operator=(LocalMap2d&& other) noexcept {
   return *this;
 }
 
-void LocalMap2d::addKeyScan(std::vector<Eigen::Vector2d> points) {
-  key_scans_.push_back(std::move(points));
+void LocalMap2d::addKeyScan(std::vector<Eigen::Vector2d> points, std::vector<bool> sparse_surface) {
+  sparse_surface.resize(points.size(), false);
+  key_scans_.push_back({std::move(points), std::move(sparse_surface)});
   while (key_scans_.size() > max_key_scans_) key_scans_.pop_front();
   rebuild();
 }
 
 size_t LocalMap2d::removeIf(const std::function<bool(const Eigen::Vector2d&)>& drop) {
   size_t removed = 0;
-  for (std::vector<Eigen::Vector2d>& scan : key_scans_) {
-    const size_t before = scan.size();
-    scan.erase(std::remove_if(scan.begin(), scan.end(), drop), scan.end());
-    removed += before - scan.size();
+  for (KeyScan& scan : key_scans_) {
+    size_t kept = 0;
+    for (size_t i = 0; i < scan.points.size(); ++i) {
+      if (drop(scan.points[i])) continue;
+      scan.points[kept] = scan.points[i];
+      scan.sparse_surface[kept] = scan.sparse_surface[i];
+      ++kept;
+    }
+    removed += scan.points.size() - kept;
+    scan.points.resize(kept);
+    scan.sparse_surface.resize(kept);
   }
   if (removed > 0) rebuild();
   return removed;
@@ -86,14 +102,23 @@ size_t LocalMap2d::removeIf(const std::function<bool(const Eigen::Vector2d&)>& d
 
 void LocalMap2d::rebuild() {
   std::vector<Eigen::Vector2d> all;
+  std::vector<bool> all_sparse;
   // Newest scans first, so the voxel filter keeps the most recent evidence.
   for (auto it = key_scans_.rbegin(); it != key_scans_.rend(); ++it) {
-    all.insert(all.end(), it->begin(), it->end());
+    all.insert(all.end(), it->points.begin(), it->points.end());
+    all_sparse.insert(all_sparse.end(), it->sparse_surface.begin(), it->sparse_surface.end());
   }
-  points_ = voxelDownsample(all, voxel_);
+  const std::vector<size_t> kept = voxelDownsampleIndices(all, voxel_);
+  points_.clear();
+  std::vector<bool> sampled_sparsely;
+  for (size_t i : kept) {
+    points_.push_back(all[i]);
+    sampled_sparsely.push_back(all_sparse[i]);
+  }
   index_ = std::make_unique<Index>(&points_);
   normals_.assign(points_.size(), Eigen::Vector2d::Zero());
   has_normal_.assign(points_.size(), false);
+  sparse_surface_.assign(points_.size(), false);
   // Normal of each point: the minor axis of its neighbourhood within 0.25 m (least squares line).
   const double radius2 = 0.25 * 0.25;
   std::vector<std::pair<size_t, double>> found;
@@ -101,7 +126,12 @@ void LocalMap2d::rebuild() {
     found.clear();
     const double query[2] = {points_[i].x(), points_[i].y()};
     index_->tree.radiusSearch(query, radius2, found, nanoflann::SearchParams(32, 0.0f, false));
-    if (found.size() < 3) continue;
+    if (found.size() < 3) {
+      // Too few neighbours for a normal, and its scan saw it on a line through its neighbouring
+      // beams: a surface sampled too sparsely by the beams of the few scans that saw it here.
+      sparse_surface_[i] = sampled_sparsely[i];
+      continue;
+    }
     Eigen::Vector2d mean = Eigen::Vector2d::Zero();
     for (const auto& f : found) mean += points_[f.first];
     mean /= static_cast<double>(found.size());

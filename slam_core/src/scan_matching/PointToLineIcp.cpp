@@ -26,6 +26,13 @@ IcpResult matchPointToLine(const std::vector<Eigen::Vector2d>& scan_points, cons
       const long j = map.nearest(world, radius);
       if (j < 0) continue;
       const size_t k = static_cast<size_t>(j);
+      // A map point on a sparsely sampled surface is where a beam happened to land; the nearest
+      // scan point is the same beam's, so a point-to-point pairing follows the beams, which move
+      // with the sensor, and pulls the scan back to where the map's scan was taken (a
+      // corridor's axis gives the scene too little to outweigh that: a front end starting there
+      // held still while the robot drove 1.2 m). It says nothing about the scene; isolated
+      // points that are features (a pole, a chair leg, a corner far off) still pair.
+      if (map.sparseSurface(k)) continue;
       // d(world)/d(yaw) = (-s px - c py, c px - s py)
       const Eigen::Vector2d dyaw(-s * p.x() - c * p.y(), c * p.x() - s * p.y());
       if (map.hasNormal(k)) {

@@ -15,6 +15,7 @@
 #include "slam_core/scan_matching/MotionPrior.h"
 #include "slam_core/scan_matching/PointToLineIcp.h"
 #include "slam_core/scan_matching/SeenFreeSpace.h"
+#include "slam_core/scan_matching/SparseSurfaceSamples.h"
 
 namespace slamsim::core {
 
@@ -60,6 +61,13 @@ struct LidarOdometrySettings {
   size_t free_space_scans = 5;
   double free_space_margin = 0.3;  // m
   double free_space_margin_per_m = 0.03;
+  // Map points that sample a wall more sparsely than a normal needs (SparseSurfaceSamples: a far
+  // or grazing wall's beams land metres apart) pair with nothing in the ICP: paired point to
+  // point, each follows the beam that landed there, which moves with the sensor, and holds the
+  // scan where the map's scan was taken — a robot driving off along a corridor from a map of
+  // one scan held still for 1.2 m (large_loop), and along featureless stretches the pull shortens
+  // every step (lidar_odom on Intel: 0.177 -> 0.124 m with them left out).
+  bool skip_sparse_surface_samples = true;
   double prior_sigma_translation = 0.02;  // m
   double prior_sigma_translation_per_m = 0.05;
   double prior_sigma_rotation = 0.01;  // rad

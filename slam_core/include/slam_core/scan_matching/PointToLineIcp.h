@@ -39,7 +39,8 @@ struct IcpPrior {
 
 // Point-to-line ICP (Censi 2008 style, Gauss-Newton with a Huber loss): each scan point (sensor
 // frame) is paired with its nearest map point, and the residual is the distance along that
-// point's normal (point-to-point where the map is clutter without a line-like normal). Starts from
+// point's normal (point-to-point where the map is clutter without a line-like normal; map points
+// on a sparsely sampled surface, LocalMap2d::sparseSurface, pair with nothing). Starts from
 // `guess` (the sensor pose predicted by odometry).
 // With `prior`, its term joins every Gauss-Newton step.
 IcpResult matchPointToLine(const std::vector<Eigen::Vector2d>& scan_points, const LocalMap2d& map,
