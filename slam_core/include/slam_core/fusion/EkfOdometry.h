@@ -40,11 +40,11 @@ struct EkfOdometrySettings {
   double icp_covariance_scale = 4.0;  // the ICP covariance is optimistic (correlated residuals)
   Eigen::Vector3d measurement_floor{0.002, 0.002, 0.002};  // sigma added to a match (m, m, rad)
   double gate = 1e9;  // Mahalanobis gate on matches; ICP already rejects what it cannot pair
-  // The filters' scan matcher pairs sparse wall samples point to point, as before they were left
-  // out of lidar_odom's: left out, the matches no longer hold the fused wheels and IMU back
-  // along a featureless corridor, and there the prediction runs ahead (ekf_lei along
-  // office_corridor_slam's axis, seeds 7 and 1-3: 0.015, 0.040, 0.022, 0.029 m with them; 0.044,
-  // 0.080, 0.038, 0.072 m without).
+  // The filters' scan matcher keeps pairing sparse wall samples point to point: without their
+  // pull toward the last key scan's pose the matches no longer hold the fused wheels and IMU
+  // back along a featureless corridor, and there the prediction runs ahead (ekf_lei along
+  // office_corridor_slam's axis, seeds 7 and 1-3: 0.015, 0.040, 0.022, 0.029 m with them;
+  // 0.044, 0.080, 0.038, 0.072 m without).
   LidarOdometrySettings lidar = [] {
     LidarOdometrySettings s;
     s.skip_sparse_surface_samples = false;

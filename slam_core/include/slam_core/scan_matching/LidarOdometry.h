@@ -65,8 +65,8 @@ struct LidarOdometrySettings {
   // or grazing wall's beams land metres apart) pair with nothing in the ICP: paired point to
   // point, each follows the beam that landed there, which moves with the sensor, and holds the
   // scan where the map's scan was taken — a robot driving off along a corridor from a map of
-  // one scan held still for 1.2 m (large_loop), and along featureless stretches the pull shortens
-  // every step (lidar_odom on Intel: 0.177 -> 0.124 m with them left out).
+  // one scan held still for 1.2 m (large_loop), and along featureless stretches the pull holds
+  // back every step (lidar_odom on Intel: 0.177 -> 0.124 m with them left out).
   bool skip_sparse_surface_samples = true;
   double prior_sigma_translation = 0.02;  // m
   double prior_sigma_translation_per_m = 0.05;
